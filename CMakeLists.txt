@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.22)
+
+project(biped7
+  VERSION 0.1.0
+  DESCRIPTION "Gait planning, dynamics and control of a planar seven-link biped robot"
+  LANGUAGES CXX)
+
+# Warning flags live in CMakePresets.json (cmake-init style), not here, so that a consumer who
+# adds biped7 with add_subdirectory does not inherit our -Werror.
+option(BIPED7_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(BIPED7_BUILD_APPS "Build biped7-cli" ${PROJECT_IS_TOP_LEVEL})
+option(BIPED7_BUILD_BENCHMARKS "Build the Google Benchmark target 'bench'" OFF)
+
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# ccache makes rebuilds on the 2-core CI machine cheap; optional.
+find_program(BIPED7_CCACHE ccache)
+if(BIPED7_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${BIPED7_CCACHE}")
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+# ---- Library: headers in include/biped7, a small compiled part in src/ ----
+# The compiled part holds what touches urdfdom and yaml-cpp (URDF and YAML loading) and file
+# output, so that those types stay out of the public headers.
+add_library(biped7
+  src/urdf_loader.cpp
+  src/gait_config.cpp
+  src/atomic_file.cpp)
+add_library(biped7::biped7 ALIAS biped7)
+
+configure_file(cmake/version.hpp.in "${PROJECT_BINARY_DIR}/include/biped7/version.hpp" @ONLY)
+
+target_compile_features(biped7 PUBLIC cxx_std_17)
+set_target_properties(biped7 PROPERTIES
+  CXX_EXTENSIONS OFF
+  POSITION_INDEPENDENT_CODE ON
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(biped7 PUBLIC
+  "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
+  "$<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+target_link_libraries(biped7
+  PUBLIC Eigen3::Eigen
+  PRIVATE urdfdom::urdfdom_model yaml-cpp)
+# Where the bundled robot lives, for the default of --urdf (build tree and install tree).
+include(GNUInstallDirs)
+target_compile_definitions(biped7 PRIVATE
+  BIPED7_SOURCE_URDF="${PROJECT_SOURCE_DIR}/urdf/biped7.urdf"
+  BIPED7_INSTALLED_URDF="${CMAKE_INSTALL_FULL_DATADIR}/biped7/urdf/biped7.urdf")
+
+if(BIPED7_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+
+if(BIPED7_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(BIPED7_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+include(cmake/install-rules.cmake)

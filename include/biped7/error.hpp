@@ -1,0 +1,52 @@
+#pragma once
+/// \file error.hpp
+/// The exception channel of biped7: configuration-time problems (a bad URDF, a bad YAML key, a
+/// gait the robot cannot walk) throw a biped7::Error carrying the offending parameter and its
+/// value. The per-sample path never throws; it reports failure through its return value.
+
+#include <stdexcept>
+#include <string>
+
+namespace biped7 {
+
+/// What kind of problem an Error reports; the CLI maps it to its exit status
+/// (CONVENTIONS.md: 3 invalid input, 4 infeasible request).
+enum class ErrorKind {
+  invalid_input,  ///< a parameter, the URDF or the YAML is wrong (exit 3)
+  infeasible,     ///< the request is well formed but cannot be met (exit 4)
+};
+
+/// A configuration-time error. `what()` is one line a user can act on: it names the
+/// parameter, its value and what would be valid, e.g.
+/// "step_length = 1.5 m is out of reach: the leg reaches at most 0.58 m at hip_height_min = 0.6 m".
+class Error : public std::runtime_error {
+ public:
+  /// \param parameter the key, flag, file, link or joint at fault (e.g. "step_length")
+  /// \param value     its offending value as text (e.g. "1.5 m")
+  /// \param message   the whole one-line message
+  Error(std::string parameter, std::string value, const std::string& message,
+        ErrorKind kind = ErrorKind::invalid_input)
+      : std::runtime_error(message),
+        parameter_(std::move(parameter)),
+        value_(std::move(value)),
+        kind_(kind) {}
+
+  const std::string& parameter() const noexcept { return parameter_; }
+  const std::string& value() const noexcept { return value_; }
+  ErrorKind kind() const noexcept { return kind_; }
+
+ private:
+  std::string parameter_;
+  std::string value_;
+  ErrorKind kind_;
+};
+
+/// A request that is well formed but cannot be met: an unreachable pose, a ZMP that leaves the
+/// support polygon where it was asked to stay inside, an optimizer with no feasible point.
+class InfeasibleError : public Error {
+ public:
+  InfeasibleError(std::string parameter, std::string value, const std::string& message)
+      : Error(std::move(parameter), std::move(value), message, ErrorKind::infeasible) {}
+};
+
+}  // namespace biped7

@@ -1,0 +1,126 @@
+#pragma once
+/// \file model.hpp
+/// The robot: a read-only description of the planar seven-link biped, loaded once from a URDF
+/// (see load_model in urdf_loader.hpp) and then shared by every algorithm.
+///
+/// Planar convention (CONVENTIONS.md): every vector is the (x, z) pair of a 3-D vector in the
+/// sagittal plane, y = 0. A pitch angle θ is a rotation about +y, which maps a vector
+/// (x, z) expressed in the rotated frame to (x cos θ + z sin θ, −x sin θ + z cos θ) in the
+/// parent frame, so that a positive torso pitch leans the torso's z axis forward (+x).
+
+#include <array>
+#include <cstddef>
+#include <string>
+
+#include <Eigen/Core>
+
+namespace biped7 {
+
+/// A point or vector in the sagittal plane: (x, z), in metres.
+using Vector2d = Eigen::Matrix<double, 2, 1>;
+
+/// The two legs, in the order of the arrays of Model and of the joint vector.
+enum class Side : int { left = 0, right = 1 };
+
+/// "left" or "right", as in URDF names and the CSV.
+inline const char* side_name(Side side) noexcept { return side == Side::left ? "left" : "right"; }
+
+/// The other leg.
+inline Side other(Side side) noexcept { return side == Side::left ? Side::right : Side::left; }
+
+/// Number of actuated joints, in the order of joint_names (URDF joint convention).
+inline constexpr std::size_t joint_count = 6;
+
+/// The six URDF joints, in the order used by every joint vector of biped7 and by the gait CSV:
+/// left hip, knee, ankle, then right hip, knee, ankle.
+inline constexpr std::array<const char*, joint_count> joint_names = {
+    "left_hip", "left_knee", "left_ankle", "right_hip", "right_knee", "right_ankle"};
+
+/// Index of a joint of a leg in the joint vector: `joint_index(Side::right, 1)` is right_knee.
+/// \param joint 0 hip, 1 knee, 2 ankle
+inline constexpr std::size_t joint_index(Side side, std::size_t joint) noexcept {
+  return static_cast<std::size_t>(side) * 3 + joint;
+}
+
+/// Mass properties of one link, in its own URDF link frame.
+struct LinkInertia {
+  double mass = 0;         ///< mass in [kg]
+  Vector2d com{0, 0};      ///< centre of mass (x, z) in the link frame in [m]
+  double inertia = 0;      ///< pitch moment of inertia I_yy about the centre of mass in [kg·m²]
+};
+
+/// Limits of one revolute joint, from its URDF `<limit>` (infinite where the URDF gives none).
+struct JointLimits {
+  double lower = -1e300;   ///< lowest joint angle in [rad]
+  double upper = 1e300;    ///< highest joint angle in [rad]
+  double effort = 1e300;   ///< largest |torque| in [N·m]
+  double velocity = 1e300; ///< largest |velocity| in [rad/s]
+};
+
+/// One leg: three links (thigh, shank, foot) hung from the torso by hip, knee and ankle.
+///
+/// Frames: the thigh frame sits at the hip joint centre, the shank frame at the knee, the foot
+/// frame at the ankle; at zero joint angles they are parallel to the torso frame (URDF joint
+/// origins carry no rotation). The leg hangs along −z.
+struct Leg {
+  Vector2d hip_origin{0, 0};    ///< hip joint centre in the torso frame in [m]
+  Vector2d knee_origin{0, 0};   ///< knee joint centre in the thigh frame in [m]
+  Vector2d ankle_origin{0, 0};  ///< ankle joint centre in the shank frame in [m]
+  LinkInertia thigh, shank, foot;
+  Vector2d heel{0, 0};          ///< heel contact point in the foot frame in [m]
+  Vector2d toe{0, 0};           ///< toe contact point in the foot frame in [m]
+  Vector2d sole{0, 0};          ///< sole point under the ankle in the foot frame in [m]
+  std::array<JointLimits, 3> limits{};  ///< hip, knee, ankle
+
+  /// Thigh length (hip to knee) in [m].
+  double thigh_length() const noexcept { return knee_origin.norm(); }
+  /// Shank length (knee to ankle) in [m].
+  double shank_length() const noexcept { return ankle_origin.norm(); }
+  /// The foot profile of the chapter's Fig. 1.7, in [m]: ankle height l_an ...
+  double ankle_height() const noexcept { return -sole.y(); }
+  /// ... ankle-to-heel l_ab ...
+  double ankle_to_heel() const noexcept { return -heel.x(); }
+  /// ... and ankle-to-toe l_af.
+  double ankle_to_toe() const noexcept { return toe.x(); }
+  /// Foot length, heel to toe, in [m].
+  double foot_length() const noexcept { return toe.x() - heel.x(); }
+};
+
+/// The position of a centre of mass measured along a link's axis (from the proximal joint
+/// towards the distal one) and across it (positive forward of the axis, +x at zero angles),
+/// in [m]. `axis` is the vector from the proximal to the distal joint in the link frame.
+struct AlongAcross {
+  double along = 0;
+  double across = 0;
+};
+
+/// Splits `point` into its components along `axis` and across it (see AlongAcross).
+inline AlongAcross along_across(const Vector2d& point, const Vector2d& axis) noexcept {
+  const double n = axis.norm();
+  if (!(n > 0)) return {};
+  const Vector2d u = axis / n;
+  // The across direction is the axis turned by −90° about +y, which is +x for an axis along −z.
+  const Vector2d v(-u.y(), u.x());
+  return {point.dot(u), point.dot(v)};
+}
+
+/// The robot: torso plus two legs, every number read from the URDF.
+struct Model {
+  std::string name;        ///< the URDF's robot name
+  std::string source;      ///< the file it was read from (for error messages)
+  LinkInertia torso;       ///< torso mass properties in the torso frame (origin at the hip)
+  double torso_length = 0; ///< hip to the top of the torso in [m] (drawing only)
+  std::array<Leg, 2> legs; ///< indexed by Side
+
+  const Leg& leg(Side side) const noexcept { return legs[static_cast<std::size_t>(side)]; }
+  Leg& leg(Side side) noexcept { return legs[static_cast<std::size_t>(side)]; }
+
+  /// Total mass of the seven links in [kg].
+  double total_mass() const noexcept {
+    double m = torso.mass;
+    for (const Leg& l : legs) m += l.thigh.mass + l.shank.mass + l.foot.mass;
+    return m;
+  }
+};
+
+}  // namespace biped7

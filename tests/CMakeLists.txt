@@ -1,0 +1,40 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# biped7_add_test(NAME [extra sources...]): tests/NAME.cpp mirrors include/biped7/<concept>.hpp.
+# Each test sees the source tree's urdf/ and tests/data/ through compile definitions, and the
+# CLI's path when the CLI is built.
+function(biped7_add_test name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE biped7::biped7 GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    BIPED7_TEST_URDF="${PROJECT_SOURCE_DIR}/urdf/biped7.urdf"
+    BIPED7_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    BIPED7_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(TARGET biped7-cli)
+    target_compile_definitions(${name} PRIVATE BIPED7_CLI="$<TARGET_FILE:biped7-cli>")
+    add_dependencies(${name} biped7-cli)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+biped7_add_test(test_model)
+biped7_add_test(test_gait_config)
+biped7_add_test(test_atomic_file)
+if(TARGET biped7-cli)
+  biped7_add_test(test_cli)
+endif()
+
+# The installed package, used from an outside project (tests/consumer): install into a
+# scratch prefix, configure and build the consumer against it, run it.
+add_test(NAME installed_package_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DBIPED7_BUILD_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
+    -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
+    -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+    "-DCONSUMER_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+    "-DCONSUMER_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(installed_package_consumer PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
