@@ -6,7 +6,7 @@ include(GoogleTest)
 # CLI's path when the CLI is built.
 function(biped7_add_test name)
   add_executable(${name} ${name}.cpp ${ARGN})
-  target_link_libraries(${name} PRIVATE biped7::biped7 GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE biped7::biped7 GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     BIPED7_TEST_URDF="${PROJECT_SOURCE_DIR}/urdf/biped7.urdf"
     BIPED7_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

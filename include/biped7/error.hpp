@@ -4,6 +4,10 @@
 /// gait the robot cannot walk) throw a biped7::Error carrying the offending parameter and its
 /// value. The per-sample path never throws; it reports failure through its return value.
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -48,5 +52,22 @@ class InfeasibleError : public Error {
   InfeasibleError(std::string parameter, std::string value, const std::string& message)
       : Error(std::move(parameter), std::move(value), message, ErrorKind::infeasible) {}
 };
+
+/// The shortest decimal text that reads back to the same double ("0.3", not
+/// "0.29999999999999999"), for error messages and YAML output. "nan", "inf", "-inf" otherwise.
+inline std::string format_value(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  // Plain notation for everyday magnitudes ("10", not "1e+01"), exponents only beyond them.
+  const double magnitude = std::abs(value);
+  const bool plain = magnitude == 0 || (magnitude >= 1e-5 && magnitude < 1e15);
+  char buffer[40];
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
+    const bool has_exponent = std::strchr(buffer, 'e') != nullptr;
+    if (std::strtod(buffer, nullptr) == value && (!plain || !has_exponent)) break;
+  }
+  return buffer;
+}
 
 }  // namespace biped7

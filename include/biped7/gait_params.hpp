@@ -22,10 +22,20 @@ enum class TerrainType { level, slope, stairs };
 struct TerrainSegment {
   TerrainType type = TerrainType::level;
   int steps = 4;          ///< number of steps on this segment
-  double angle = 0;       ///< slope λ in [rad], positive uphill (slope only; YAML `angle_deg`)
+  double angle_deg = 0;   ///< slope λ in [deg] as the YAML gives it, positive uphill (slope only)
   double riser = 0;       ///< stair height h_s in [m], negative descends (stairs only)
   double clearance = 0;   ///< swing-foot height H_st above the stair level in [m] (stairs only)
+
+  /// The slope λ in [rad] (0 unless a slope). Kept in degrees above so that a configuration
+  /// written back to YAML reads back to the very same numbers.
+  double angle() const noexcept {
+    return type == TerrainType::slope ? angle_deg * 3.14159265358979323846 / 180.0 : 0.0;
+  }
 };
+
+/// Table 1 stairs: riser h_s = 0.1 m, clearance H_s = 0.15 m.
+inline constexpr double default_stair_riser = 0.1;
+inline constexpr double default_stair_clearance = 0.15;
 
 /// The fixed-ZMP target region (zmp_mode: fixed): `automatic` picks a central part of each
 /// phase's support polygon; otherwise [min, max] is an interval along the stance sole, measured

@@ -86,24 +86,6 @@ struct Leg {
   double foot_length() const noexcept { return toe.x() - heel.x(); }
 };
 
-/// The position of a centre of mass measured along a link's axis (from the proximal joint
-/// towards the distal one) and across it (positive forward of the axis, +x at zero angles),
-/// in [m]. `axis` is the vector from the proximal to the distal joint in the link frame.
-struct AlongAcross {
-  double along = 0;
-  double across = 0;
-};
-
-/// Splits `point` into its components along `axis` and across it (see AlongAcross).
-inline AlongAcross along_across(const Vector2d& point, const Vector2d& axis) noexcept {
-  const double n = axis.norm();
-  if (!(n > 0)) return {};
-  const Vector2d u = axis / n;
-  // The across direction is the axis turned by −90° about +y, which is +x for an axis along −z.
-  const Vector2d v(-u.y(), u.x());
-  return {point.dot(u), point.dot(v)};
-}
-
 /// The robot: torso plus two legs, every number read from the URDF.
 struct Model {
   std::string name;        ///< the URDF's robot name
@@ -122,5 +104,62 @@ struct Model {
     return m;
   }
 };
+
+/// The seven links, in the order of link_names.
+enum class LinkId : int { torso, left_thigh, left_shank, left_foot, right_thigh, right_shank, right_foot };
+
+/// Number of links.
+inline constexpr std::size_t link_count = 7;
+
+/// URDF link names, in LinkId order.
+inline constexpr std::array<const char*, link_count> link_names = {
+    "torso", "left_thigh", "left_shank", "left_foot", "right_thigh", "right_shank", "right_foot"};
+
+/// The link of a leg: `leg_link(Side::right, 1)` is right_shank.
+/// \param segment 0 thigh, 1 shank, 2 foot
+inline constexpr LinkId leg_link(Side side, int segment) noexcept {
+  return static_cast<LinkId>(1 + 3 * static_cast<int>(side) + segment);
+}
+
+/// Mass properties of a link.
+inline const LinkInertia& link_inertia(const Model& model, LinkId link) noexcept {
+  if (link == LinkId::torso) return model.torso;
+  const int i = static_cast<int>(link) - 1;
+  const Leg& leg = model.legs[static_cast<std::size_t>(i / 3)];
+  return i % 3 == 0 ? leg.thigh : (i % 3 == 1 ? leg.shank : leg.foot);
+}
+
+/// A link's length in [m]: torso hip to top, thigh hip to knee, shank knee to ankle, foot heel
+/// to toe.
+inline double link_length(const Model& model, LinkId link) noexcept {
+  if (link == LinkId::torso) return model.torso_length;
+  const int i = static_cast<int>(link) - 1;
+  const Leg& leg = model.legs[static_cast<std::size_t>(i / 3)];
+  return i % 3 == 0 ? leg.thigh_length() : (i % 3 == 1 ? leg.shank_length() : leg.foot_length());
+}
+
+/// A centre of mass measured along its link and across it, in [m].
+struct AlongAcross {
+  double along = 0;   ///< along the link's axis from its joint
+  double across = 0;  ///< perpendicular to the axis
+};
+
+/// Where a link's centre of mass lies relative to the link: for the torso, along = height above
+/// the hip and across = forward of the torso axis; for a thigh or shank, along = distance from
+/// the proximal joint towards the distal one and across = forward of that line (at zero angles);
+/// for a foot, along = forward of the ankle along the sole and across = above the ankle
+/// (negative: below).
+inline AlongAcross com_along_across(const Model& model, LinkId link) noexcept {
+  const Vector2d& com = link_inertia(model, link).com;
+  if (link == LinkId::torso) return {com.y(), com.x()};
+  const int i = static_cast<int>(link) - 1;
+  const Leg& leg = model.legs[static_cast<std::size_t>(i / 3)];
+  if (i % 3 == 2) return {com.x(), com.y()};
+  const Vector2d axis = i % 3 == 0 ? leg.knee_origin : leg.ankle_origin;
+  const Vector2d u = axis / axis.norm();
+  // Forward of a downward axis u = (0, −1) is +x: turn u by −90° about +y.
+  const Vector2d v(-u.y(), u.x());
+  return {com.dot(u), com.dot(v)};
+}
 
 }  // namespace biped7

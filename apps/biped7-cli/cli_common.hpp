@@ -1,0 +1,36 @@
+#pragma once
+// What every subcommand shares: the common options (--urdf, --config, --output), the exit
+// statuses of CONVENTIONS.md, and the one-line error format.
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "biped7/gait_params.hpp"
+#include "biped7/model.hpp"
+
+namespace biped7::cli {
+
+/// Exit statuses (CONVENTIONS.md, CLI).
+enum ExitStatus : int { exit_success = 0, exit_usage = 2, exit_invalid_input = 3, exit_infeasible = 4 };
+
+/// Options most subcommands take.
+struct CommonOptions {
+  std::string urdf;             ///< --urdf, empty for the bundled robot
+  std::string config;           ///< --config, empty for Table 1
+  std::string output = "-";     ///< --output, "-" for standard output
+};
+
+/// Adds --urdf and --config (and --output when `with_output`) to `command`.
+void add_common_options(CLI::App& command, CommonOptions& options, bool with_output);
+
+/// The robot named by --urdf, or the bundled one.
+Model load_robot(const CommonOptions& options);
+
+/// The gait named by --config, or Table 1.
+GaitParams load_gait(const CommonOptions& options);
+
+/// Registers a subcommand: each cmd_*.cpp defines one of these.
+void register_model_command(CLI::App& app);
+void register_config_command(CLI::App& app);
+
+}  // namespace biped7::cli

@@ -1,0 +1,54 @@
+#pragma once
+/// \file atomic_file.hpp
+/// Output files that are never left half-written (CONVENTIONS.md, CLI): the data is streamed to
+/// a temporary file beside the target and renamed over it only when complete, so a failed or
+/// interrupted run neither leaves a truncated file nor clobbers an existing one.
+
+#include <cstdio>
+#include <string>
+
+namespace biped7 {
+
+/// A file being written. Stream into `stream()`, then call commit(); if commit() is never
+/// reached (an exception, an early return) the destructor deletes the temporary file and the
+/// target stays as it was. The path "-" writes to standard output instead, directly.
+class AtomicFile {
+ public:
+  /// Creates the temporary file next to `path`. Throws biped7::Error naming `parameter`
+  /// (e.g. "--output") when the directory cannot be written.
+  explicit AtomicFile(std::string path, std::string parameter = "--output");
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  /// The stream to write to (buffered).
+  std::FILE* stream() const noexcept { return stream_; }
+  /// Writes `text`.
+  void write(const std::string& text);
+  /// Flushes, syncs and renames the temporary file to the target. Throws biped7::Error on any
+  /// write error (a full disk), in which case the target is untouched.
+  void commit();
+
+  /// The target path.
+  const std::string& path() const noexcept { return path_; }
+  /// The temporary path (empty for standard output).
+  const std::string& temporary_path() const noexcept { return temporary_; }
+
+  /// Installs SIGINT/SIGTERM/SIGHUP handlers that delete the temporary files of every open
+  /// AtomicFile before the process dies, so that even an interrupted run leaves nothing behind.
+  /// Call once from main(); harmless to call twice.
+  static void remove_temporaries_on_signal();
+
+ private:
+  std::string path_;
+  std::string parameter_;
+  std::string temporary_;
+  std::FILE* stream_ = nullptr;
+  bool committed_ = false;
+};
+
+/// Writes `text` to `path` atomically ("-" for standard output).
+void write_file_atomically(const std::string& path, const std::string& text,
+                           const std::string& parameter = "--output");
+
+}  // namespace biped7

@@ -1,0 +1,156 @@
+#pragma once
+// The table of bad inputs shared by the library tests (message text) and the CLI tests (exit
+// status and the one-line error): each URDF case is a mutation of the bundled robot, each YAML
+// case a whole file. Later fuzzing and bad-input work extends these tables.
+#include <fstream>
+#include <ostream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace biped7::testing {
+
+struct BadUrdf {
+  const char* name;
+  std::vector<std::pair<std::string, std::string>> replace_all;  // applied in order
+  const char* message;  // expected in the error
+};
+
+inline void PrintTo(const BadUrdf& bad, std::ostream* os) { *os << bad.name; }
+
+inline std::string bundled_urdf_text() {
+  std::ifstream in(BIPED7_TEST_URDF);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Applies the case's replacements to the bundled URDF; `found` reports whether every pattern
+// occurred, so that a case can never silently leave the file valid.
+inline std::string apply(const BadUrdf& bad, bool& found) {
+  std::string text = bundled_urdf_text();
+  found = true;
+  for (const auto& [from, to] : bad.replace_all) {
+    std::size_t at = text.find(from);
+    if (at == std::string::npos) found = false;
+    for (; at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+inline const std::vector<BadUrdf>& bad_urdfs() {
+  static const std::vector<BadUrdf> cases = {
+      {"MissingJoint", {{R"("left_knee")", R"("left_knee_renamed")"}}, "missing joint 'left_knee'"},
+      {"ExtraJoint",
+       {{R"(<joint name="left_toe_joint" type="fixed">)",
+         R"(<joint name="left_toe_joint" type="revolute"><axis xyz="0 1 0"/><limit lower="0" upper="1" effort="1" velocity="1"/>)"}},
+       "extra joint 'left_toe_joint'"},
+      {"WrongJointType",
+       {{R"(<joint name="right_ankle" type="revolute">)", R"(<joint name="right_ankle" type="continuous">)"}},
+       "joint 'right_ankle': type = continuous, must be revolute"},
+      {"PrismaticJoint",
+       {{R"(<joint name="left_hip" type="revolute">)", R"(<joint name="left_hip" type="prismatic">)"}},
+       "joint 'left_hip': type = prismatic, must be revolute"},
+      {"WrongJointAxis",
+       {{R"(<child link="left_shank"/>
+    <origin xyz="0 0 -0.3" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>)",
+         R"(<child link="left_shank"/>
+    <origin xyz="0 0 -0.3" rpy="0 0 0"/>
+    <axis xyz="1 0 0"/>)"}},
+       "joint 'left_knee': axis = (1 0 0), must be (0 1 0)"},
+      {"MissingContactFrame", {{R"("right_toe")", R"("right_tiptoe")"}}, "missing contact frame 'right_toe'"},
+      {"ZeroMass", {{R"(<mass value="5.7"/>)", R"(<mass value="0"/>)"}}, "link 'left_shank': mass = 0 kg, must be positive"},
+      {"NegativeMass", {{R"(<mass value="3.3"/>)", R"(<mass value="-3.3"/>)"}}, "link 'left_foot': mass = -3.3 kg, must be positive"},
+      {"ZeroPitchInertia", {{R"(iyy="0.08")", R"(iyy="0")"}}, "link 'left_thigh': pitch inertia iyy = 0 kg m^2, must be positive"},
+      {"MissingInertial",
+       {{R"(<link name="right_shank">
+    <inertial>
+      <origin xyz="0 0 -0.15" rpy="0 0 0"/>
+      <mass value="5.7"/>
+      <inertia ixx="0.02" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.02"/>
+    </inertial>)",
+         R"(<link name="right_shank">)"}},
+       "link 'right_shank' has no <inertial>"},
+      {"JointOriginOffPlane",
+       {{R"(<child link="left_thigh"/>
+    <origin xyz="0 0 0")", R"(<child link="left_thigh"/>
+    <origin xyz="0 0.1 0")"}},
+       "joint 'left_hip': origin xyz = (0 0.1 0) is off the sagittal plane"},
+      {"RotatedJointOrigin",
+       {{R"(<child link="right_foot"/>
+    <origin xyz="0 0 -0.3" rpy="0 0 0"/>)", R"(<child link="right_foot"/>
+    <origin xyz="0 0 -0.3" rpy="0 0.3 0"/>)"}},
+       "joint 'right_ankle': origin rpy = (0 0.3 0) must be (0 0 0)"},
+      {"CentreOfMassOffPlane",
+       {{R"(<origin xyz="0 0 0.15" rpy="0 0 0"/>
+      <mass value="43"/>)", R"(<origin xyz="0 0.02 0.15" rpy="0 0 0"/>
+      <mass value="43"/>)"}},
+       "link 'torso': centre of mass xyz = (0 0.02 0.15) is off the sagittal plane"},
+      {"WrongRootLink", {{R"("torso")", R"("pelvis")"}}, "root link = pelvis, must be 'torso'"},
+      {"MassOnFixedFrame",
+       {{R"(<link name="left_sole"/>)", R"(<link name="left_sole"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>)"}},
+       "joint 'left_sole_joint' is fixed to link 'left_sole', which has an <inertial>"},
+      {"NotUrdfYaml", {{bundled_urdf_text(), "step_length: 0.5\n"}}, "not a valid URDF file"},
+      {"NotUrdfHtml", {{bundled_urdf_text(), "<html><body>hello</body></html>"}}, "not a valid URDF file"},
+      {"TruncatedUrdf", {{bundled_urdf_text(), bundled_urdf_text().substr(0, 3000)}}, "not a valid URDF file"},
+  };
+  return cases;
+}
+
+struct BadYaml {
+  const char* yaml;
+  const char* message;
+};
+
+inline void PrintTo(const BadYaml& bad, std::ostream* os) { *os << bad.yaml; }
+
+inline const std::vector<BadYaml>& bad_yamls() {
+  static const std::vector<BadYaml> cases = {
+      {"step_lenght: 0.5", "unknown key 'step_lenght'; valid keys are: "},
+      {"terrain: [{type: level, steps: 2, angle_deg: 3}]", "unknown key 'terrain[0].angle_deg'"},
+      {"step_length: 0.5\nstep_length: 0.6", "duplicate key 'step_length'"},
+      {"step_length: fast", "step_length = 'fast' must be a number"},
+      {"step_length: [1, 2]", "step_length = a list must be a number"},
+      {"step_length: -0.5", "step_length = -0.5 m must be positive"},
+      {"step_length: 0", "step_length = 0 m must be positive"},
+      {"cycle_time: .nan", "cycle_time = nan s must be a finite number"},
+      {"cycle_time: .inf", "cycle_time = inf s must be a finite number"},
+      {"double_support_time: 1", "double_support_time = 1 s must be less than cycle_time = 0.9 s"},
+      {"double_support_time: 0", "double_support_time = 0 s must be positive"},
+      {"ankle_peak_time: 0.1", "ankle_peak_time = 0.1 s must lie strictly between 0.18 and 0.9 s"},
+      {"ankle_peak_time: 0.95", "ankle_peak_time = 0.95 s must lie strictly between 0.18 and 0.9 s"},
+      {"ankle_peak_height: -0.1", "ankle_peak_height = -0.1 m must be positive"},
+      {"ankle_peak_distance: 1.2", "ankle_peak_distance = 1.2 m must lie strictly between 0 and 1 m"},
+      {"x_ed: -0.1", "x_ed = -0.1 m must be zero or positive"},
+      {"x_sd: 0.3", "x_sd = 0.3 m with x_ed = 0.23 m must keep x_ed + x_sd below step_length = 0.5 m"},
+      {"hip_height_min: 0.7", "hip_height_min = 0.7 m must not exceed hip_height_max = 0.62 m"},
+      {"hip_height_max: -1", "hip_height_max = -1 m must be positive"},
+      {"lift_off_angle: 2", "lift_off_angle = 2 rad must lie in [0, pi/2)"},
+      {"strike_angle: -0.1", "strike_angle = -0.1 rad must lie in [0, pi/2)"},
+      {"torso_pitch: 2", "torso_pitch = 2 rad must lie strictly between"},
+      {"sample_period: 0", "sample_period = 0 s must be positive"},
+      {"sample_period: 0.5", "sample_period = 0.5 s must not exceed double_support_time = 0.18 s"},
+      {"gravity: 0", "gravity = 0 m/s^2 must be positive"},
+      {"interpolation: linear", "interpolation = 'linear' must be spline or vandermonde"},
+      {"zmp_mode: wandering", "zmp_mode = 'wandering' must be moving or fixed"},
+      {"zmp_region: center", "zmp_region = 'center' must be auto or {min: M, max: M}"},
+      {"zmp_mode: fixed\nzmp_region: {min: 0.1, max: 0.0}", "zmp_region.min = 0.1 m must be less than zmp_region.max = 0 m"},
+      {"zmp_region: {min: 0.1}", "zmp_region = {...} must give both min and max"},
+      {"terrain: []", "terrain = [] must list at least one segment"},
+      {"terrain: level", "terrain = level must be a list of segments"},
+      {"terrain: [{type: ice, steps: 2}]", "terrain[0].type = 'ice' must be level or slope or stairs"},
+      {"terrain: [{steps: 2}]", "terrain[0].type = missing must be given"},
+      {"terrain: [{type: slope, steps: 2}]", "terrain[0].angle_deg = missing must be given for a slope"},
+      {"terrain: [{type: slope, angle_deg: 60}]", "terrain[0].angle_deg = 60 deg must lie strictly between -45 and 45 deg"},
+      {"terrain: [{type: level, steps: 0}]", "terrain[0].steps = 0 must be a whole number of at least 1"},
+      {"terrain: [{type: level, steps: 2.5}]", "terrain[0].steps = '2.5' must be a whole number"},
+      {"terrain: [{type: stairs, clearance: -0.1}]", "terrain[0].clearance = -0.1 m must be positive"},
+      {"- 1\n- 2", "a gait configuration must be a map"},
+      {"step_length: [0.5", "not valid YAML"},
+  };
+  return cases;
+}
+
+}  // namespace biped7::testing

@@ -1,0 +1,179 @@
+// biped7-cli as a user runs it: exit statuses (0, 2, 3), one-line errors on standard error, the
+// config round trip, and every bad URDF and YAML of the shared table through the CLI.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "bad_inputs.hpp"
+
+namespace biped7 {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+fs::path scratch() {
+  static const fs::path dir = [] {
+    // One directory per process: ctest runs the cases in parallel.
+    const fs::path d = fs::temp_directory_path() / ("biped7_test_cli_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+// Runs biped7-cli with `args` (shell words), capturing its streams and exit status.
+CliRun cli(const std::string& args) {
+  const fs::path out = scratch() / "stdout", err = scratch() / "stderr";
+  const std::string command = std::string("'") + BIPED7_CLI + "' " + args + " >'" + out.string() +
+                              "' 2>'" + err.string() + "' </dev/null";
+  const int raw = std::system(command.c_str());
+  CliRun run;
+  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  run.out = read(out);
+  run.err = read(err);
+  return run;
+}
+
+// CONVENTIONS.md: one line on standard error, "biped7-cli: error: ...".
+void expect_one_error_line(const CliRun& run, const std::string& text) {
+  EXPECT_THAT(run.err, StartsWith("biped7-cli: error: "));
+  EXPECT_THAT(run.err, HasSubstr(text));
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+}
+
+TEST(Cli, VersionAndHelp) {
+  const CliRun version = cli("--version");
+  EXPECT_EQ(version.status, 0);
+  EXPECT_THAT(version.out, StartsWith("biped7-cli 0."));
+  const CliRun help = cli("--help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_THAT(help.out, HasSubstr("model"));
+  EXPECT_THAT(help.out, HasSubstr("config"));
+  for (const char* sub : {"model", "config"}) {
+    const CliRun sub_help = cli(std::string(sub) + " --help");
+    EXPECT_EQ(sub_help.status, 0) << sub;
+    EXPECT_THAT(sub_help.out, HasSubstr("--output")) << sub;
+  }
+}
+
+TEST(Cli, UsageErrorsExitWithStatus2) {
+  expect_one_error_line(cli(""), "A subcommand is required");
+  EXPECT_EQ(cli("").status, 2);
+  EXPECT_EQ(cli("fly").status, 2);
+  const CliRun unknown = cli("model --wings 2");
+  EXPECT_EQ(unknown.status, 2);
+  expect_one_error_line(unknown, "--wings");
+}
+
+TEST(Cli, ModelPrintsTheRobot) {
+  const CliRun run = cli("model");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("total mass 81 kg"));
+  EXPECT_THAT(run.out, HasSubstr("left_shank"));
+  EXPECT_THAT(run.out, HasSubstr("left foot profile: l_an 0.1 m, l_ab 0.1 m, l_af 0.13 m"));
+  EXPECT_TRUE(run.err.empty());
+}
+
+TEST(Cli, ModelWritesAnOutputFile) {
+  const fs::path path = scratch() / "model.txt";
+  fs::remove(path);
+  const CliRun run = cli("model --output '" + path.string() + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(run.out.empty());
+  EXPECT_THAT(read(path), HasSubstr("total mass 81 kg"));
+}
+
+TEST(Cli, ConfigRoundTripPrintsTheSameText) {
+  const fs::path a = scratch() / "a.yaml";
+  const CliRun first = cli("config --output '" + a.string() + "'");
+  ASSERT_EQ(first.status, 0) << first.err;
+  const CliRun second = cli("config --config '" + a.string() + "'");
+  ASSERT_EQ(second.status, 0) << second.err;
+  EXPECT_EQ(second.out, read(a));
+  // and for a configuration that is not the default
+  const fs::path b = scratch() / "b.yaml", c = scratch() / "c.yaml";
+  write(b, "x_ed: 0.2\nterrain: [{type: slope, angle_deg: -8, steps: 3}, {type: stairs, riser: 0.1}]\n");
+  ASSERT_EQ(cli("config --config '" + b.string() + "' -o '" + c.string() + "'").status, 0);
+  EXPECT_EQ(cli("config --config '" + c.string() + "'").out, read(c));
+  EXPECT_THAT(read(c), HasSubstr("angle_deg: -8"));
+}
+
+TEST(Cli, MissingFilesAreInvalidInput) {
+  const CliRun urdf = cli("model --urdf /nonexistent.urdf");
+  EXPECT_EQ(urdf.status, 3);
+  expect_one_error_line(urdf, "--urdf = /nonexistent.urdf: cannot open");
+  const CliRun config = cli("config --config /nonexistent.yaml");
+  EXPECT_EQ(config.status, 3);
+  expect_one_error_line(config, "--config = /nonexistent.yaml: cannot open");
+}
+
+TEST(Cli, FailedRunLeavesAnExistingOutputUntouched) {
+  const fs::path bad = scratch() / "bad.yaml", out = scratch() / "keep.yaml";
+  write(bad, "step_length: -1\n");
+  write(out, "precious\n");
+  const CliRun run = cli("config --config '" + bad.string() + "' --output '" + out.string() + "'");
+  EXPECT_EQ(run.status, 3);
+  EXPECT_EQ(read(out), "precious\n");
+  for (const auto& entry : fs::directory_iterator(scratch()))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
+}
+
+class CliBadUrdf : public ::testing::TestWithParam<testing::BadUrdf> {};
+
+TEST_P(CliBadUrdf, ExitsWithStatus3AndOneLine) {
+  bool found = false;
+  const std::string text = testing::apply(GetParam(), found);
+  ASSERT_TRUE(found);
+  const fs::path path = scratch() / (std::string(GetParam().name) + ".urdf");
+  write(path, text);
+  const CliRun run = cli("model --urdf '" + path.string() + "'");
+  EXPECT_EQ(run.status, 3);
+  expect_one_error_line(run, GetParam().message);
+  EXPECT_THAT(run.err, HasSubstr(path.string()));
+  EXPECT_TRUE(run.out.empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(BadUrdfs, CliBadUrdf, ::testing::ValuesIn(testing::bad_urdfs()),
+                         [](const auto& test_case) { return std::string(test_case.param.name); });
+
+class CliBadYaml : public ::testing::TestWithParam<testing::BadYaml> {};
+
+TEST_P(CliBadYaml, ExitsWithStatus3AndOneLine) {
+  const fs::path path = scratch() / "bad_case.yaml";
+  write(path, GetParam().yaml);
+  const CliRun run = cli("config --config '" + path.string() + "'");
+  EXPECT_EQ(run.status, 3);
+  expect_one_error_line(run, GetParam().message);
+  EXPECT_TRUE(run.out.empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(BadYamls, CliBadYaml, ::testing::ValuesIn(testing::bad_yamls()));
+
+}  // namespace
+}  // namespace biped7
