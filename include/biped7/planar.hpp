@@ -1,0 +1,56 @@
+#pragma once
+/// \file planar.hpp
+/// Small planar helpers shared by the motion code: the (x, z) vector of a scalar type and the
+/// pitch rotation of CONVENTIONS.md with its derivative.
+///
+/// A pitch θ about +y maps a vector (x, z) of the rotated frame to
+/// (x cos θ + z sin θ, −x sin θ + z cos θ) in the parent frame (see model.hpp): a positive pitch
+/// leans a link's z axis forward (+x), and turns a foot's toe (+x) down.
+
+#include <cmath>
+
+#include <Eigen/Core>
+
+namespace biped7 {
+
+/// A point or vector (x, z) in the sagittal plane of scalar type `Scalar`, in [m] or [m/s^k].
+template <class Scalar>
+using Vector2 = Eigen::Matrix<Scalar, 2, 1>;
+
+/// R(θ) v: the vector `v` of a frame pitched by `theta` [rad], expressed in the parent frame.
+template <class Scalar, class Derived>
+Vector2<Scalar> rotate_pitch(const Scalar& theta, const Eigen::MatrixBase<Derived>& v) {
+  using std::cos;
+  using std::sin;
+  const Scalar c = cos(theta);
+  const Scalar s = sin(theta);
+  return Vector2<Scalar>(v.x() * c + v.y() * s, -v.x() * s + v.y() * c);
+}
+
+/// dR(θ)/dθ v. Its own derivative is −R(θ) v, which the acceleration terms use.
+template <class Scalar, class Derived>
+Vector2<Scalar> rotate_pitch_derivative(const Scalar& theta, const Eigen::MatrixBase<Derived>& v) {
+  using std::cos;
+  using std::sin;
+  const Scalar c = cos(theta);
+  const Scalar s = sin(theta);
+  return Vector2<Scalar>(-v.x() * s + v.y() * c, -v.x() * c - v.y() * s);
+}
+
+/// The unit vector along a surface of angle `lambda` [rad] (positive uphill): (cos λ, sin λ).
+template <class Scalar>
+Vector2<Scalar> surface_tangent(const Scalar& lambda) {
+  using std::cos;
+  using std::sin;
+  return Vector2<Scalar>(cos(lambda), sin(lambda));
+}
+
+/// The upward unit normal of a surface of angle `lambda` [rad]: (−sin λ, cos λ).
+template <class Scalar>
+Vector2<Scalar> surface_normal(const Scalar& lambda) {
+  using std::cos;
+  using std::sin;
+  return Vector2<Scalar>(-sin(lambda), cos(lambda));
+}
+
+}  // namespace biped7
