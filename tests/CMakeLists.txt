@@ -26,6 +26,17 @@ biped7_add_test(test_support_polygon)
 # Motion (issue 3): one test per header.
 biped7_add_test(test_spline)
 biped7_add_test(test_vandermonde)
+# Dynamics (issue 4): the recursive witness, the closed form, the allocation-free hot path and
+# the regeneration check of the generated headers (skipped, exit 77, without SymPy).
+biped7_add_test(test_rnea)
+biped7_add_test(test_dynamics)
+biped7_add_test(test_dynamics_no_malloc)
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME dynamics_codegen_regeneration
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/codegen/check_generated.py)
+  set_tests_properties(dynamics_codegen_regeneration PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()
 if(TARGET biped7-cli)
   biped7_add_test(test_cli)
 endif()
