@@ -23,6 +23,8 @@ biped7_add_test(test_gait_config)
 biped7_add_test(test_atomic_file)
 biped7_add_test(test_zmp)
 biped7_add_test(test_support_polygon)
+# The walk (issue 5).
+biped7_add_test(test_impact)
 # Motion (issue 3): one test per header.
 biped7_add_test(test_spline)
 biped7_add_test(test_vandermonde)

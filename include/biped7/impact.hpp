@@ -1,0 +1,74 @@
+#pragma once
+/// \file impact.hpp
+/// Heel strike as a rigid, perfectly inelastic impact (after Westervelt 2003, Lum et al. 1999, as
+/// the chapter cites): at touchdown the striking heel's velocity drops to zero in an instant
+/// while the stance foot stays held flat. With the floating-base inertia H and the stacked
+/// constraint Jacobian J of the stance foot (3 rows) and the striking heel (2 rows),
+///   H (q̇⁺ − q̇⁻) = Jᵀ Λ,   J q̇⁺ = 0   ⇒   Λ = −(J H⁻¹ Jᵀ)⁻¹ J q̇⁻,
+/// and the kinetic energy lost is ½ Δq̇ᵀ H Δq̇ ≥ 0. A plan whose heel arrives at rest (J q̇⁻ = 0)
+/// suffers no jump.
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "biped7/dynamics.hpp"
+#include "biped7/planar.hpp"
+
+namespace biped7 {
+
+/// The effect of one heel strike on the planned motion.
+template <class Scalar>
+struct ImpactReport {
+  Scalar time{0};                 ///< instant of the strike [s]
+  int step = 0;                   ///< the step that the strike begins
+  Side striking = Side::left;     ///< the foot that lands
+  Vector2<Scalar> heel_velocity{Vector2<Scalar>::Zero()};  ///< striking heel before [m/s], world
+  Vector2<Scalar> impulse{Vector2<Scalar>::Zero()};        ///< ground impulse on the heel [N·s], world
+  Vector9<Scalar> velocity_jump{Vector9<Scalar>::Zero()};  ///< q̇⁺ − q̇⁻ (floating-base order)
+  Scalar max_joint_velocity_jump{0};  ///< largest |Δq̇| of the six joints [rad/s]
+  Scalar energy_lost{0};              ///< kinetic energy lost [J]
+  Scalar energy_before{0};            ///< kinetic energy just before [J]
+  bool pulls = false;                 ///< the impulse would pull the heel into the air
+};
+
+/// The impact of the `striking` heel with the `stance` foot held flat, at floating-base state
+/// (q, q̇⁻). Returns false (and leaves `out` zero) if H or J H⁻¹ Jᵀ is singular. No allocation.
+/// \param surface_normal upward unit normal of the ground under the heel, to judge `pulls`
+template <class Scalar, class DQ, class DV>
+bool heel_strike(const FloatingBaseParameters<Scalar>& par, Side stance, const Eigen::MatrixBase<DQ>& q,
+                 const Eigen::MatrixBase<DV>& qd_minus, const Vector2<Scalar>& surface_normal,
+                 ImpactReport<Scalar>& out) noexcept {
+  const Side striking = other(stance);
+  out.striking = striking;
+  const Vector9<Scalar> qq(q), v(qd_minus);
+  Matrix9<Scalar> H;
+  generated::floating_base::mass_matrix<Scalar>(par.p, qq, H);
+  ContactState contacts;
+  (stance == Side::left ? contacts.left : contacts.right) = FootContact::flat;
+  (striking == Side::left ? contacts.left : contacts.right) = FootContact::heel;
+  ContactConstraints<Scalar> cc;
+  contact_constraints(par, contacts, qq, v, cc);
+  const Eigen::LLT<Matrix9<Scalar>> llt(H);
+  if (llt.info() != Eigen::Success) return false;
+  using HinvJt = Eigen::Matrix<Scalar, 9, Eigen::Dynamic, 0, 9, 6>;
+  using MaxMat = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+  using MaxVec = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1>;
+  const HinvJt Y = llt.solve(cc.jacobian.transpose());
+  const MaxMat A = cc.jacobian * Y;
+  const Eigen::LLT<MaxMat> schur(A);
+  if (schur.info() != Eigen::Success) return false;
+  const MaxVec jv = cc.jacobian * v;
+  const MaxVec lambda = schur.solve(-jv);
+  out.velocity_jump.noalias() = Y * lambda;
+  // Rows of the heel in the stacked constraints: the left foot's rows come first.
+  const Eigen::Index heel_row = striking == Side::left ? 0 : 3;
+  out.heel_velocity = jv.template segment<2>(heel_row);
+  out.impulse = lambda.template segment<2>(heel_row);
+  out.max_joint_velocity_jump = out.velocity_jump.template tail<6>().cwiseAbs().maxCoeff();
+  out.energy_before = Scalar(0.5) * v.dot(H * v);
+  out.energy_lost = Scalar(0.5) * out.velocity_jump.dot(H * out.velocity_jump);
+  out.pulls = out.impulse.dot(surface_normal) < Scalar(0);
+  return true;
+}
+
+}  // namespace biped7
