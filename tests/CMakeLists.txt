@@ -28,6 +28,9 @@ biped7_add_test(test_impact)
 # Motion (issue 3): one test per header.
 biped7_add_test(test_spline)
 biped7_add_test(test_vandermonde)
+biped7_add_test(test_breakpoints)
+biped7_add_test(test_ik)
+biped7_add_test(test_kinematics)
 # Dynamics (issue 4): the recursive witness, the closed form, the allocation-free hot path and
 # the regeneration check of the generated headers (skipped, exit 77, without SymPy).
 biped7_add_test(test_rnea)

@@ -1,0 +1,238 @@
+#pragma once
+/// \file ik.hpp
+/// Inverse kinematics of the legs (chapter eqs. (14)-(15)): given the hip (base) and each
+/// ankle, find the thigh and shank pitches. The chapter solves the two-link equations
+///   l_1 cos(π − θ_1) + l_2 cos(π − θ_2) = a,  l_1 sin(π − θ_1) + l_2 sin(π − θ_2) = b   (14)
+/// (and eq. (15) for the swing leg with c, d) with Matlab's fsolve; here the same equations,
+/// written for the URDF's link vectors in world coordinates,
+///   R(φ_thigh) k + R(φ_shank) a_v = p_ankle − p_hip,
+/// are solved by Newton's method started from the closed-form two-link solution on the
+/// knee-forward branch (knee angle > 0), to a residual of 1e-12 m. φ are absolute world pitches
+/// (the chapter's θ_1, θ_2 up to its angle origin π/2 and sign), k is the knee origin in the
+/// thigh frame and a_v the ankle origin in the shank frame.
+///
+/// Joint rates follow from the leg Jacobian J = [R'(φ_thigh) k, R'(φ_shank) a_v]:
+/// J φ̇ = ṗ and J φ̈ = p̈ + R(φ_thigh) k φ̇_thigh² + R(φ_shank) a_v φ̇_shank² (since R'' = −R).
+/// URDF joints: hip = φ_thigh − base pitch, knee = φ_shank − φ_thigh, ankle = foot pitch − φ_shank.
+///
+/// Per-sample functions are noexcept, allocate nothing and report failure in their result: a
+/// target out of reach, one too close to the hip, or a straight (singular) knee, with the
+/// time, the leg, the distance asked for and the reach.
+
+#include <cmath>
+#include <cstddef>
+
+#include <Eigen/Core>
+
+#include "biped7/gait_sample.hpp"
+#include "biped7/model.hpp"
+#include "biped7/planar.hpp"
+
+namespace biped7 {
+
+/// Outcome of an IK solve.
+enum class IkStatus : int {
+  ok = 0,
+  out_of_reach,   ///< hip-to-ankle distance longer than thigh + shank
+  too_close,      ///< shorter than |thigh − shank|
+  singular,       ///< within singular_tolerance of full extension: a straight knee
+  not_converged,  ///< Newton did not reach the tolerance (should not happen from the closed form)
+};
+
+inline const char* to_string(IkStatus status) noexcept {
+  switch (status) {
+    case IkStatus::ok: return "ok";
+    case IkStatus::out_of_reach: return "out of reach";
+    case IkStatus::too_close: return "too close to the hip";
+    case IkStatus::singular: return "singular (straight knee)";
+    case IkStatus::not_converged: return "not converged";
+  }
+  return "?";
+}
+
+/// Settings of the leg IK.
+struct IkSettings {
+  double tolerance = 1e-12;            ///< Newton stops when |residual| ≤ this, in [m]
+  int max_iterations = 20;
+  /// A target closer than this to full extension (thigh + shank) is reported singular, in [m]:
+  /// there the leg Jacobian loses rank and joint rates grow without bound.
+  double singular_tolerance = 1e-6;
+};
+
+/// The IK of one leg at one instant.
+template <class Scalar>
+struct LegIk {
+  IkStatus status = IkStatus::ok;
+  Side side = Side::left;
+  Scalar time{0};      ///< the sample time in [s] (for reports)
+  Scalar distance{0};  ///< hip joint to ankle distance asked for in [m]
+  Scalar reach{0};     ///< the leg's reach in [m]: thigh + shank (|thigh − shank| for too_close)
+  int iterations = 0;  ///< Newton iterations used
+  Scalar residual{0};  ///< final |residual| in [m]
+  Scalar thigh_pitch{0};  ///< absolute world pitch of the thigh in [rad]
+  Scalar shank_pitch{0};  ///< absolute world pitch of the shank in [rad]
+};
+
+/// Joint angles, velocities and accelerations of the six URDF joints (joint_names order), and
+/// the per-leg IK reports.
+template <class Scalar>
+struct JointMotion {
+  using Vector6 = Eigen::Matrix<Scalar, 6, 1>;
+  Vector6 q{Vector6::Zero()};    ///< [rad]
+  Vector6 qd{Vector6::Zero()};   ///< [rad/s]
+  Vector6 qdd{Vector6::Zero()};  ///< [rad/s²]
+  std::array<LegIk<Scalar>, 2> legs{};  ///< indexed by Side
+  /// ok, or the status of the first leg that failed.
+  IkStatus status() const noexcept {
+    return legs[0].status != IkStatus::ok ? legs[0].status : legs[1].status;
+  }
+};
+
+namespace detail {
+/// Pitch offset γ of a link vector v: v = R(γ) (0, −|v|).
+template <class Scalar>
+Scalar hang_angle(const Vector2d& v) {
+  using std::atan2;
+  return Scalar(atan2(-v.x(), -v.y()));
+}
+}  // namespace detail
+
+/// Solves the positions of one leg: thigh and shank pitches such that the ankle joint reaches
+/// `ankle` from the hip joint at `hip` (both world (x, z) in [m]). No allocation.
+template <class Scalar, class DerivedH, class DerivedA>
+LegIk<Scalar> solve_leg_position(const Leg& leg, Side side, const Scalar& time,
+                                 const Eigen::MatrixBase<DerivedH>& hip,
+                                 const Eigen::MatrixBase<DerivedA>& ankle,
+                                 const IkSettings& settings = {}) noexcept {
+  using std::abs;
+  using std::acos;
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  LegIk<Scalar> r;
+  r.side = side;
+  r.time = time;
+  const Vector2<Scalar> k = leg.knee_origin.cast<Scalar>();
+  const Vector2<Scalar> a = leg.ankle_origin.cast<Scalar>();
+  const Scalar l1 = k.norm();
+  const Scalar l2 = a.norm();
+  const Vector2<Scalar> d = ankle - hip;
+  const Scalar dist = d.norm();
+  r.distance = dist;
+  r.reach = l1 + l2;
+  if (dist > l1 + l2) {
+    r.status = IkStatus::out_of_reach;
+    return r;
+  }
+  if (dist < abs(l1 - l2) + Scalar(settings.singular_tolerance)) {
+    r.status = IkStatus::too_close;
+    r.reach = abs(l1 - l2);
+    return r;
+  }
+  if (l1 + l2 - dist < Scalar(settings.singular_tolerance)) {
+    r.status = IkStatus::singular;
+    return r;
+  }
+  // Closed form on the effective (offset-free) link angles φ' = φ + γ, for which each link
+  // vector is −l (sin φ', cos φ'): u = −d = l1 e(φ1') + l2 e(φ1' + κ), e(φ) = (sin φ, cos φ).
+  const Scalar g1 = detail::hang_angle<Scalar>(leg.knee_origin);
+  const Scalar g2 = detail::hang_angle<Scalar>(leg.ankle_origin);
+  Scalar c = (dist * dist - l1 * l1 - l2 * l2) / (Scalar(2) * l1 * l2);
+  if (c > Scalar(1)) c = Scalar(1);
+  if (c < Scalar(-1)) c = Scalar(-1);
+  const Scalar kappa = acos(c);  // > 0: the knee-forward branch
+  const Scalar psi = atan2(-d.x(), -d.y());
+  const Scalar phi1_eff = psi - atan2(l2 * sin(kappa), l1 + l2 * cos(kappa));
+  Scalar phi1 = phi1_eff - g1;
+  Scalar phi2 = phi1_eff + kappa - g2;
+  // Newton on eqs. (14)-(15): F(φ) = R(φ1) k + R(φ2) a − d.
+  for (int it = 0;; ++it) {
+    const Vector2<Scalar> f = rotate_pitch(phi1, k) + rotate_pitch(phi2, a) - d;
+    r.residual = f.norm();
+    r.iterations = it;
+    if (r.residual <= Scalar(settings.tolerance)) break;
+    if (it >= settings.max_iterations) {
+      r.status = IkStatus::not_converged;
+      break;
+    }
+    Eigen::Matrix<Scalar, 2, 2> j;
+    j.col(0) = rotate_pitch_derivative(phi1, k);
+    j.col(1) = rotate_pitch_derivative(phi2, a);
+    const Scalar det = j(0, 0) * j(1, 1) - j(0, 1) * j(1, 0);
+    phi1 -= (j(1, 1) * f.x() - j(0, 1) * f.y()) / det;
+    phi2 -= (-j(1, 0) * f.x() + j(0, 0) * f.y()) / det;
+  }
+  r.thigh_pitch = phi1;
+  r.shank_pitch = phi2;
+  return r;
+}
+
+/// World position of a leg's hip joint: base + R(base pitch) hip_origin, with its velocity and
+/// acceleration.
+template <class Scalar>
+void hip_joint_motion(const Leg& leg, const BaseState<Scalar>& base, Vector2<Scalar>& p,
+                      Vector2<Scalar>& v, Vector2<Scalar>& a) noexcept {
+  const Vector2<Scalar> o = leg.hip_origin.cast<Scalar>();
+  const Vector2<Scalar> r = rotate_pitch(base.pitch, o);
+  const Vector2<Scalar> rd = rotate_pitch_derivative(base.pitch, o);
+  p = base.position + r;
+  v = base.velocity + rd * base.pitch_d;
+  a = base.acceleration + rd * base.pitch_dd - r * (base.pitch_d * base.pitch_d);
+}
+
+/// The IK of both legs at one gait sample: joint angles, velocities and accelerations (URDF
+/// convention). Returns the overall status; `out.legs` says which leg failed and why. No
+/// allocation.
+template <class Scalar>
+IkStatus solve_ik(const Model& model, const GaitSample<Scalar>& sample, JointMotion<Scalar>& out,
+                  const IkSettings& settings = {}) noexcept {
+  for (Side side : {Side::left, Side::right}) {
+    const Leg& leg = model.leg(side);
+    const FootState<Scalar>& foot = sample.foot(side);
+    Vector2<Scalar> hp, hv, ha;
+    hip_joint_motion(leg, sample.base, hp, hv, ha);
+    LegIk<Scalar>& ik = out.legs[static_cast<std::size_t>(side)];
+    ik = solve_leg_position(leg, side, sample.time, hp, foot.ankle, settings);
+    const std::size_t i0 = joint_index(side, 0);
+    if (ik.status != IkStatus::ok) {
+      for (std::size_t j = 0; j < 3; ++j) {
+        out.q[static_cast<Eigen::Index>(i0 + j)] = Scalar(0);
+        out.qd[static_cast<Eigen::Index>(i0 + j)] = Scalar(0);
+        out.qdd[static_cast<Eigen::Index>(i0 + j)] = Scalar(0);
+      }
+      continue;
+    }
+    const Vector2<Scalar> k = leg.knee_origin.cast<Scalar>();
+    const Vector2<Scalar> a = leg.ankle_origin.cast<Scalar>();
+    const Scalar p1 = ik.thigh_pitch;
+    const Scalar p2 = ik.shank_pitch;
+    Eigen::Matrix<Scalar, 2, 2> j;
+    j.col(0) = rotate_pitch_derivative(p1, k);
+    j.col(1) = rotate_pitch_derivative(p2, a);
+    const Scalar det = j(0, 0) * j(1, 1) - j(0, 1) * j(1, 0);
+    const auto solve2 = [&](const Vector2<Scalar>& rhs) {
+      return Vector2<Scalar>((j(1, 1) * rhs.x() - j(0, 1) * rhs.y()) / det,
+                             (-j(1, 0) * rhs.x() + j(0, 0) * rhs.y()) / det);
+    };
+    // J φ̇ = ṗ_ankle − ṗ_hip.
+    const Vector2<Scalar> w = solve2(foot.ankle_d - hv);
+    // J φ̈ + J̇ φ̇ = p̈, with J̇ φ̇ = −R(φ1) k φ̇1² − R(φ2) a φ̇2².
+    const Vector2<Scalar> rhs = foot.ankle_dd - ha + rotate_pitch(p1, k) * (w.x() * w.x()) +
+                                rotate_pitch(p2, a) * (w.y() * w.y());
+    const Vector2<Scalar> al = solve2(rhs);
+    const auto at = [&](std::size_t jn) { return static_cast<Eigen::Index>(i0 + jn); };
+    out.q[at(0)] = p1 - sample.base.pitch;
+    out.q[at(1)] = p2 - p1;
+    out.q[at(2)] = foot.pitch - p2;
+    out.qd[at(0)] = w.x() - sample.base.pitch_d;
+    out.qd[at(1)] = w.y() - w.x();
+    out.qd[at(2)] = foot.pitch_d - w.y();
+    out.qdd[at(0)] = al.x() - sample.base.pitch_dd;
+    out.qdd[at(1)] = al.y() - al.x();
+    out.qdd[at(2)] = foot.pitch_dd - al.y();
+  }
+  return out.status();
+}
+
+}  // namespace biped7

@@ -1,0 +1,490 @@
+#pragma once
+/// \file trajectory.hpp
+/// The gait plan: the breakpoints of breakpoints.hpp interpolated by cubic splines or
+/// Vandermonde polynomials (GaitParams::interpolation, chapter §2.4), built once at
+/// configuration time and evaluated per sample without allocation.
+///
+/// Per swing (step k, see breakpoints.hpp):
+/// - the foot angle θ_a is one curve over [t_0, t_flat] through its four breakpoints, with zero
+///   velocity (eq. (8)) and zero acceleration at both ends;
+/// - while the toe (from t_0 to t_lift) or the heel (from t_strike to t_flat) is on the ground,
+///   the ankle follows from θ_a by the rigid rotation of the foot about that point, so the
+///   contact point does not slide and eq. (8)'s zero ankle velocities hold where θ̇_a = 0;
+/// - in the air (t_lift to t_strike) ankle x and z are curves through lift-off, peak and strike,
+///   with the velocity and acceleration of the rotations at both ends, so the ankle is C².
+/// The hip x and z are one curve each over the whole walk, built block by block with the
+/// boundary states of breakpoints.hpp (C² across steps and terrain segments). The torso pitch is
+/// the configured constant torso_pitch.
+/// A cubic spline meets a condition on velocity and acceleration at one end with one extra knot
+/// in the end interval (spline.hpp); the Vandermonde fit takes them as extra rows (degree 6 for
+/// an ankle swing, 7 for a foot angle, like the chapter's "sixth-order polynomial").
+///
+/// At construction the plan is sampled (every sample_period, at most 5 ms apart, and at every
+/// breakpoint) and every sample's IK is solved: a step the legs cannot reach throws
+/// biped7::InfeasibleError naming the parameter to blame, its value and the largest value the
+/// legs reach, e.g. "step_length = 1.2 m is out of reach: the leg reaches at most 0.62 m at
+/// hip_height_min = 0.6 m". A swing foot that would cut into the ground (a too low
+/// ankle_peak_height or stair clearance) is refused the same way.
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "biped7/breakpoints.hpp"
+#include "biped7/curve.hpp"
+#include "biped7/error.hpp"
+#include "biped7/gait_params.hpp"
+#include "biped7/gait_sample.hpp"
+#include "biped7/ik.hpp"
+#include "biped7/model.hpp"
+#include "biped7/planar.hpp"
+#include "biped7/spline.hpp"
+#include "biped7/vandermonde.hpp"
+
+namespace biped7 {
+
+/// Fits one curve through `points` with velocity and acceleration `begin` / `end` (their
+/// .value unused) at its ends, by the chosen interpolation. Configuration time.
+template <class Scalar>
+PiecewisePolynomial<Scalar> fit_with_ends(Interpolation interpolation,
+                                          const std::vector<TimedValue<Scalar>>& points,
+                                          const CurvePoint<Scalar>& begin, const CurvePoint<Scalar>& end,
+                                          const std::string& what) {
+  if (interpolation == Interpolation::spline) {
+    std::vector<Scalar> t, y;
+    for (const auto& p : points) {
+      t.push_back(p.time);
+      y.push_back(p.value);
+    }
+    return CubicSpline<Scalar>(t, y, SplineEnd<Scalar>::clamped2(begin.first, begin.second),
+                               SplineEnd<Scalar>::clamped2(end.first, end.second), what)
+        .curve();
+  }
+  std::vector<FitCondition<Scalar>> c;
+  for (const auto& p : points) c.push_back({p.time, 0, p.value});
+  const Scalar t0 = points.front().time;
+  const Scalar t1 = points.back().time;
+  c.push_back({t0, 1, begin.first});
+  c.push_back({t0, 2, begin.second});
+  c.push_back({t1, 1, end.first});
+  c.push_back({t1, 2, end.second});
+  return VandermondeFit<Scalar>(c, t0, t1, what).curve();
+}
+
+/// The first sample at which a plan fails, if any (see GaitPlan::check).
+template <class Scalar>
+struct PlanFailure {
+  enum class Kind { reach, ground } kind = Kind::reach;
+  LegIk<Scalar> ik{};      ///< for reach: the failing leg's report
+  Side side = Side::left;  ///< for ground: the foot
+  Scalar time{0};          ///< [s]
+  Scalar depth{0};         ///< for ground: how far below the ground, [m]
+};
+
+/// How far below the ground a foot may be at a sample before the plan is refused, in [m]: 1 µm,
+/// far below any physical meaning, above the rounding of the contact geometry (1e-16 m) and the
+/// sub-micrometre third-order lift of a polynomial toe (Vandermonde) at lift-off.
+inline constexpr double ground_tolerance = 1e-6;
+
+/// The planned walk.
+template <class Scalar>
+class GaitPlan {
+ public:
+  /// Builds the plan; throws biped7::Error (invalid parameter) or biped7::InfeasibleError.
+  GaitPlan(const Model& model, const GaitParams& params) : GaitPlan(model, params, true) {}
+
+  /// Builds without the feasibility check (used by it, and by tests that probe limits).
+  static GaitPlan unchecked(const Model& model, const GaitParams& params) {
+    return GaitPlan(model, params, false);
+  }
+
+  const GaitParams& params() const noexcept { return params_; }
+  const GaitBreakpoints<Scalar>& breakpoints() const noexcept { return bp_; }
+  const Terrain<Scalar>& terrain() const noexcept { return bp_.terrain; }
+  int step_count() const noexcept { return bp_.terrain.step_count(); }
+  /// End of the walk, N T_c + T_d, in [s]; it starts at 0.
+  Scalar duration() const noexcept { return bp_.t_end; }
+
+  /// The hip (base) curves over the whole walk.
+  const PiecewisePolynomial<Scalar>& hip_x() const noexcept { return hip_x_; }
+  const PiecewisePolynomial<Scalar>& hip_z() const noexcept { return hip_z_; }
+  /// The curves of swing k: foot angle θ_a over [t_0, t_flat], ankle x and z over [t_lift, t_strike].
+  const PiecewisePolynomial<Scalar>& foot_angle(int k) const noexcept { return swing(k).theta; }
+  /// The ankle z breakpoints of swing k: lift-off, the peak, strike and any stair-nosing
+  /// crossings (breakpoints.hpp), in time order.
+  const std::vector<TimedValue<Scalar>>& swing_z_points(int k) const noexcept { return swing(k).ankle_z_points; }
+  /// The time at which swing k hands over from the toe curves to the heel curves (t_peak).
+  const Scalar& swing_split(int k) const noexcept { return swing(k).split; }
+
+  /// The output sample times: 0, sample_period, 2 sample_period, … and the end of the walk.
+  std::vector<Scalar> sample_times() const { return times_every(Scalar(params_.sample_period)); }
+
+  /// The sample at `t` [s] (clamped to [0, duration()]). No allocation, never throws.
+  void evaluate(const Scalar& t_in, GaitSample<Scalar>& out) const noexcept {
+    using std::floor;
+    const Scalar t = t_in < Scalar(0) ? Scalar(0) : (t_in > bp_.t_end ? bp_.t_end : t_in);
+    out.time = t;
+    const int n = step_count();
+    const Scalar tc = Scalar(params_.cycle_time);
+    int k = static_cast<int>(floor(static_cast<double>(t / tc)));
+    if (k < 0) k = 0;
+    if (Scalar(k) * tc > t) --k;  // guard the rounding of t / T_c
+    if (k >= n) {
+      out.step = n;
+      out.phase = Phase::double_support;
+      out.support = bp_.swings.back().side;
+    } else {
+      out.step = k;
+      out.phase = t - Scalar(k) * tc < Scalar(params_.double_support_time) ? Phase::double_support
+                                                                          : Phase::single_support;
+      out.support = other(bp_.swings[static_cast<std::size_t>(k)].side);
+    }
+    const int k_now = k >= n ? n - 1 : k;
+    for (Side side : {Side::left, Side::right}) {
+      const int parity = side == Side::left ? 0 : 1;
+      const int ks = k_now % 2 == parity ? k_now : k_now - 1;
+      evaluate_foot(side, ks, t, out.foot(side));
+    }
+    const CurvePoint<Scalar> x = hip_x_.evaluate(t);
+    const CurvePoint<Scalar> z = hip_z_.evaluate(t);
+    out.base.position = Vector2<Scalar>(x.value, z.value);
+    out.base.velocity = Vector2<Scalar>(x.first, z.first);
+    out.base.acceleration = Vector2<Scalar>(x.second, z.second);
+    out.base.pitch = Scalar(params_.torso_pitch);
+    out.base.pitch_d = Scalar(0);
+    out.base.pitch_dd = Scalar(0);
+  }
+
+  /// Samples the plan (every `period`, and at every breakpoint) and returns the first sample
+  /// whose IK fails or where a foot is more than ground_tolerance below the ground.
+  std::optional<PlanFailure<Scalar>> check(const Model& model, const Scalar& period) const {
+    std::vector<Scalar> times = times_every(period);
+    for (const auto& w : bp_.swings) times.insert(times.end(), w.time.begin(), w.time.end());
+    for (const auto& b : bp_.hip) times.push_back(b.t_mid);
+    std::sort(times.begin(), times.end());
+    GaitSample<Scalar> s;
+    JointMotion<Scalar> j;
+    for (const Scalar& t : times) {
+      evaluate(t, s);
+      if (solve_ik(model, s, j) != IkStatus::ok) {
+        PlanFailure<Scalar> f;
+        f.kind = PlanFailure<Scalar>::Kind::reach;
+        f.ik = j.legs[0].status != IkStatus::ok ? j.legs[0] : j.legs[1];
+        f.time = t;
+        return f;
+      }
+      for (Side side : {Side::left, Side::right}) {
+        const Scalar gap = foot_clearance(model, s.foot(side), side);
+        if (gap < -Scalar(ground_tolerance)) {
+          PlanFailure<Scalar> f;
+          f.kind = PlanFailure<Scalar>::Kind::ground;
+          f.side = side;
+          f.time = t;
+          f.depth = -gap;
+          return f;
+        }
+      }
+    }
+    return std::nullopt;
+  }
+
+  /// How far the sole (heel to toe) of a foot in state `foot` is above the ground, in [m].
+  Scalar foot_clearance(const Model& model, const FootState<Scalar>& foot, Side side) const noexcept {
+    const Leg& leg = model.leg(side);
+    const Vector2<Scalar> heel = foot.ankle + rotate_pitch(foot.pitch, Vector2<Scalar>(leg.heel.cast<Scalar>()));
+    const Vector2<Scalar> toe = foot.ankle + rotate_pitch(foot.pitch, Vector2<Scalar>(leg.toe.cast<Scalar>()));
+    return bp_.terrain.clearance(heel, toe);
+  }
+
+ private:
+  // The curves of one swing: the foot angle; the toe (x, z) from lift-off to the split time
+  // (the peak), the heel (x, z) from there to the strike; and the ankle z breakpoints used.
+  struct SwingCurves {
+    PiecewisePolynomial<Scalar> theta, toe_x, toe_z, heel_x, heel_z;
+    Scalar split{0};
+    std::vector<TimedValue<Scalar>> ankle_z_points;
+  };
+
+  GaitPlan(const Model& model, const GaitParams& params, bool checked) : params_(params) {
+    validate(params);
+    bp_ = make_breakpoints<Scalar>(model, params);
+    build(model);
+    for (Side side : {Side::left, Side::right}) {
+      const Foothold<Scalar>& f = bp_.terrain.foothold(side == Side::left ? 0 : 1);
+      const Vector2<Scalar> sole = model.leg(side).sole.cast<Scalar>();
+      initial_[static_cast<std::size_t>(side)] = f.sole + rotate_pitch(Scalar(-f.angle), Vector2<Scalar>(-sole));
+      initial_pitch_[static_cast<std::size_t>(side)] = -f.angle;
+    }
+    if (checked) require_feasible(model);
+  }
+
+  const SwingCurves& swing(int k) const noexcept { return swings_[static_cast<std::size_t>(k)]; }
+
+  std::vector<Scalar> times_every(const Scalar& period) const {
+    std::vector<Scalar> t;
+    for (long i = 0;; ++i) {
+      const Scalar ti = Scalar(i) * period;
+      if (ti > bp_.t_end - period * Scalar(1e-9)) break;
+      t.push_back(ti);
+    }
+    t.push_back(bp_.t_end);
+    return t;
+  }
+
+  // The ankle from a point of the foot: ankle = c + R(p) o with o the ankle's offset from that
+  // point in the foot frame and p = −θ_a the foot pitch; c (with its rates) is the point's
+  // world motion (zero rates for a contact point on the ground).
+  static void ankle_from(const CurvePoint<Scalar>& theta, const Vector2<Scalar>& offset, const Vector2<Scalar>& c,
+                         const Vector2<Scalar>& cv, const Vector2<Scalar>& ca, Vector2<Scalar>& pos,
+                         Vector2<Scalar>& vel, Vector2<Scalar>& acc) noexcept {
+    const Scalar p = -theta.value;
+    const Scalar pd = -theta.first;
+    const Scalar pdd = -theta.second;
+    const Vector2<Scalar> r = rotate_pitch(p, offset);
+    const Vector2<Scalar> rd = rotate_pitch_derivative(p, offset);
+    pos = c + r;
+    vel = cv + rd * pd;
+    acc = ca + rd * pdd - r * (pd * pd);
+  }
+  // The inverse: the motion of the foot point at offset −o from the ankle.
+  static void point_from(const CurvePoint<Scalar>& theta, const Vector2<Scalar>& offset, const Vector2<Scalar>& a,
+                         const Vector2<Scalar>& av, const Vector2<Scalar>& aa, Vector2<Scalar>& pos,
+                         Vector2<Scalar>& vel, Vector2<Scalar>& acc) noexcept {
+    Vector2<Scalar> r, rv, ra;
+    const Vector2<Scalar> zero = Vector2<Scalar>::Zero();
+    ankle_from(theta, offset, zero, zero, zero, r, rv, ra);  // R(p) o and its rates
+    pos = a - r;
+    vel = av - rv;
+    acc = aa - ra;
+  }
+
+  // First time in [t0, t1] at which an increasing curve reaches `target` (bisection), if any.
+  static std::optional<Scalar> reach_time(const PiecewisePolynomial<Scalar>& c, const Scalar& target,
+                                          Scalar t0, Scalar t1) {
+    if (c.evaluate(t0).value > target || c.evaluate(t1).value < target) return std::nullopt;
+    for (int i = 0; i < 80; ++i) {
+      const Scalar mid = (t0 + t1) / Scalar(2);
+      (c.evaluate(mid).value < target ? t0 : t1) = mid;
+    }
+    return (t0 + t1) / Scalar(2);
+  }
+
+  void build(const Model& model) {
+    const Interpolation interp = params_.interpolation;
+    const CurvePoint<Scalar> rest{};
+    for (const SwingBreakpoints<Scalar>& w : bp_.swings) {
+      SwingCurves c;
+      const std::string name = std::string(side_name(w.side)) + " foot, step " + std::to_string(w.step);
+      c.theta = fit_with_ends<Scalar>(interp,
+                                      {{w.time[0], w.angle[0]}, {w.time[1], w.angle[1]},
+                                       {w.time[3], w.angle[2]}, {w.time[4], w.angle[3]}},
+                                      rest, rest, name + " angle");
+      const CurvePoint<Scalar> th_lift = c.theta.evaluate(w.time[1]);
+      const CurvePoint<Scalar> th_strike = c.theta.evaluate(w.time[3]);
+      const Vector2<Scalar> zero = Vector2<Scalar>::Zero();
+      // The ankle's motion at lift-off and strike: rigid rotation about toe and heel.
+      Vector2<Scalar> p_lift, v_lift, a_lift, p_strike, v_strike, a_strike;
+      ankle_from(th_lift, w.ankle_from_toe, w.toe_pivot, zero, zero, p_lift, v_lift, a_lift);
+      ankle_from(th_strike, w.ankle_from_heel, w.heel_pivot, zero, zero, p_strike, v_strike, a_strike);
+      const auto rate = [](const Vector2<Scalar>& v, const Vector2<Scalar>& a, int axis) {
+        return CurvePoint<Scalar>{Scalar(0), v[axis], a[axis]};
+      };
+      // A first ankle fit through lift-off, peak and strike (eqs. (3)-(7)).
+      const PiecewisePolynomial<Scalar> ankle_x = fit_with_ends<Scalar>(
+          interp, {{w.time[1], w.ankle[1].x()}, {w.time[2], w.ankle[2].x()}, {w.time[3], w.ankle[3].x()}},
+          rate(v_lift, a_lift, 0), rate(v_strike, a_strike, 0), name + " ankle x");
+      c.ankle_z_points = {{w.time[1], w.ankle[1].y()}, {w.time[2], w.ankle[2].y()}, {w.time[3], w.ankle[3].y()}};
+      // Stair nosings: H_st above each when the toe reaches it and when the heel leaves it.
+      const Leg& leg = model.leg(w.side);
+      for (std::size_t e = 0; e < w.nosings.size(); ++e) {
+        const Vector2<Scalar>& nose = w.nosings[e];
+        for (const Scalar& target : {nose.x() - Scalar(leg.toe.x()), nose.x() - Scalar(leg.heel.x())}) {
+          const std::optional<Scalar> t = reach_time(ankle_x, target, w.time[1], w.time[3]);
+          if (!t) continue;
+          bool near = false;
+          for (const auto& q : c.ankle_z_points) near = near || std::abs(static_cast<double>(q.time - *t)) < 0.02;
+          if (!near) c.ankle_z_points.push_back({*t, nose.y() + w.nosing_clearance[e]});
+        }
+      }
+      std::sort(c.ankle_z_points.begin(), c.ankle_z_points.end(),
+                [](const TimedValue<Scalar>& a, const TimedValue<Scalar>& b) { return a.time < b.time; });
+      const PiecewisePolynomial<Scalar> ankle_z = fit_with_ends<Scalar>(
+          interp, c.ankle_z_points, rate(v_lift, a_lift, 1), rate(v_strike, a_strike, 1), name + " ankle z");
+      // Refit as the toe before the split and the heel after it, so that the point leaving or
+      // joining the ground starts or ends as a pure cubic (zero velocity and acceleration) and
+      // rises from the ground rather than dipping into it; the ankle is unchanged at every
+      // breakpoint and C² at the split, where it takes the first fit's motion.
+      c.split = w.time[2];
+      const CurvePoint<Scalar> th_split = c.theta.evaluate(c.split);
+      const CurvePoint<Scalar> ax = ankle_x.evaluate(c.split);
+      const CurvePoint<Scalar> az = ankle_z.evaluate(c.split);
+      const Vector2<Scalar> ap(ax.value, az.value), av(ax.first, az.first), aa(ax.second, az.second);
+      for (int half = 0; half < 2; ++half) {
+        const Vector2<Scalar>& offset = half == 0 ? w.ankle_from_toe : w.ankle_from_heel;
+        const Vector2<Scalar>& pivot = half == 0 ? w.toe_pivot : w.heel_pivot;
+        Vector2<Scalar> cp, cv, ca;
+        point_from(th_split, offset, ap, av, aa, cp, cv, ca);
+        const Scalar t_ground = half == 0 ? w.time[1] : w.time[3];
+        const CurvePoint<Scalar> rest_point{};
+        for (int axis = 0; axis < 2; ++axis) {
+          std::vector<TimedValue<Scalar>> pts;
+          pts.push_back({t_ground, pivot[axis]});
+          if (axis == 1)
+            for (const auto& q : c.ankle_z_points) {
+              if (!(q.time > std::min(t_ground, c.split) && q.time < std::max(t_ground, c.split))) continue;
+              // The ankle breakpoint, carried to the toe or heel with the foot's pitch then.
+              const Scalar pitch = -c.theta.evaluate(q.time).value;
+              pts.push_back({q.time, q.value - rotate_pitch(pitch, offset).y()});
+            }
+          pts.push_back({c.split, cp[axis]});
+          if (half == 1) std::reverse(pts.begin(), pts.end());
+          std::sort(pts.begin(), pts.end(),
+                    [](const TimedValue<Scalar>& a, const TimedValue<Scalar>& b) { return a.time < b.time; });
+          const CurvePoint<Scalar> at_split{Scalar(0), cv[axis], ca[axis]};
+          PiecewisePolynomial<Scalar> curve =
+              half == 0 ? fit_with_ends<Scalar>(interp, pts, rest_point, at_split,
+                                                name + (axis == 0 ? " toe x" : " toe z"))
+                        : fit_with_ends<Scalar>(interp, pts, at_split, rest_point,
+                                                name + (axis == 0 ? " heel x" : " heel z"));
+          (half == 0 ? (axis == 0 ? c.toe_x : c.toe_z) : (axis == 0 ? c.heel_x : c.heel_z)) = std::move(curve);
+        }
+      }
+      swings_.push_back(std::move(c));
+    }
+    for (const HipBlock<Scalar>& b : bp_.hip) {
+      const std::string name = "hip, step " + std::to_string(b.step);
+      const PiecewisePolynomial<Scalar> x = fit_with_ends<Scalar>(interp, b.x, b.x_begin, b.x_end, name + " x");
+      hip_x_.append(x);
+      const Scalar z_mid = b.plane(x.evaluate(b.t_mid).value) + b.z_mid_height;
+      hip_z_.append(fit_with_ends<Scalar>(interp, {b.z_begin, {b.t_mid, z_mid}, b.z_end}, b.z_begin_rate,
+                                          b.z_end_rate, name + " z"));
+    }
+  }
+
+  void evaluate_foot(Side side, int k, const Scalar& t, FootState<Scalar>& f) const noexcept {
+    const auto s = static_cast<std::size_t>(side);
+    f.ankle_d.setZero();
+    f.ankle_dd.setZero();
+    f.pitch_d = Scalar(0);
+    f.pitch_dd = Scalar(0);
+    f.on_ground = true;
+    if (k < 0) {  // before its first swing: standing where it started
+      f.ankle = initial_[s];
+      f.pitch = initial_pitch_[s];
+      return;
+    }
+    const SwingBreakpoints<Scalar>& w = bp_.swings[static_cast<std::size_t>(k)];
+    const SwingCurves& c = swings_[static_cast<std::size_t>(k)];
+    if (t >= w.time[4]) {  // landed and flat
+      f.ankle = w.ankle[4];
+      f.pitch = -w.angle[3];
+      return;
+    }
+    const CurvePoint<Scalar> th = c.theta.evaluate(t);
+    f.pitch = -th.value;
+    f.pitch_d = -th.first;
+    f.pitch_dd = -th.second;
+    const Vector2<Scalar> zero = Vector2<Scalar>::Zero();
+    if (t <= w.time[1]) {  // on the toe: rigid rotation about it
+      ankle_from(th, w.ankle_from_toe, w.toe_pivot, zero, zero, f.ankle, f.ankle_d, f.ankle_dd);
+      return;
+    }
+    if (t >= w.time[3]) {  // on the heel
+      ankle_from(th, w.ankle_from_heel, w.heel_pivot, zero, zero, f.ankle, f.ankle_d, f.ankle_dd);
+      return;
+    }
+    f.on_ground = false;
+    const bool toe = t <= c.split;
+    const CurvePoint<Scalar> x = (toe ? c.toe_x : c.heel_x).evaluate(t);
+    const CurvePoint<Scalar> z = (toe ? c.toe_z : c.heel_z).evaluate(t);
+    ankle_from(th, toe ? w.ankle_from_toe : w.ankle_from_heel, Vector2<Scalar>(x.value, z.value),
+               Vector2<Scalar>(x.first, z.first), Vector2<Scalar>(x.second, z.second), f.ankle, f.ankle_d,
+               f.ankle_dd);
+  }
+
+  // Feasibility at configuration time (see the file comment).
+  void require_feasible(const Model& model) const {
+    const Scalar period = std::min(Scalar(params_.sample_period), Scalar(0.005));
+    const std::optional<PlanFailure<Scalar>> failure = check(model, period);
+    if (!failure) return;
+    const auto feasible = [&](const GaitParams& p) {
+      try {
+        validate(p);
+        return !GaitPlan::unchecked(model, p).check(model, period).has_value();
+      } catch (const Error&) {
+        return false;
+      }
+    };
+    // Largest value of a parameter in [lo, hi] that is feasible (lo feasible, hi not).
+    const auto largest = [&](double lo, double hi, auto&& with) {
+      for (int i = 0; i < 40 && hi - lo > 1e-4; ++i) {
+        const double mid = (lo + hi) / 2;
+        (feasible(with(mid)) ? lo : hi) = mid;
+      }
+      return lo;
+    };
+    const auto mm = [](double v) { return format_value(std::floor(v * 1000 + 1e-9) / 1000); };
+    const std::string at_hip = " at hip_height_min = " + format_value(params_.hip_height_min) + " m";
+    if (failure->kind == PlanFailure<Scalar>::Kind::reach) {
+      // A stair riser the legs cannot climb: blame it if the same walk on flat treads works.
+      for (std::size_t i = 0; i < params_.terrain.size(); ++i) {
+        const TerrainSegment& s = params_.terrain[i];
+        if (s.type != TerrainType::stairs || s.riser == 0) continue;
+        const auto with = [&](double h) {
+          GaitParams q = params_;
+          q.terrain[i].riser = s.riser > 0 ? h : -h;
+          return q;
+        };
+        if (!feasible(with(0))) continue;
+        const double best = largest(0, std::abs(s.riser), with);
+        const std::string key = "terrain[" + std::to_string(i) + "].riser";
+        throw InfeasibleError(key, format_value(s.riser) + " m",
+                              key + " = " + format_value(s.riser) +
+                                  " m is out of reach: the leg reaches at most " + mm(best) + " m" + at_hip);
+      }
+      // The step length, down to the shortest that validate() allows.
+      const double shortest = params_.x_ed + params_.x_sd + 1e-3;
+      const auto with_d = [&](double d) {
+        GaitParams q = params_;
+        q.step_length = d;
+        q.ankle_peak_distance = params_.ankle_peak_distance * d / params_.step_length;
+        return q;
+      };
+      if (shortest < params_.step_length && feasible(with_d(shortest))) {
+        const double best = largest(shortest, params_.step_length, with_d);
+        throw InfeasibleError("step_length", format_value(params_.step_length) + " m",
+                              "step_length = " + format_value(params_.step_length) +
+                                  " m is out of reach: the leg reaches at most " + mm(best) + " m" + at_hip);
+      }
+      const LegIk<Scalar>& ik = failure->ik;
+      throw InfeasibleError(
+          "hip_height_max", format_value(params_.hip_height_max) + " m",
+          "the gait is out of reach at t = " + format_value(static_cast<double>(failure->time)) + " s: the " +
+              side_name(ik.side) + " leg is asked to span " + mm(static_cast<double>(ik.distance)) + " m (" +
+              to_string(ik.status) + "), its reach is " + mm(static_cast<double>(ik.reach)) +
+              " m; check hip_height_min = " + format_value(params_.hip_height_min) + " m, hip_height_max = " +
+              format_value(params_.hip_height_max) + " m, x_ed and x_sd");
+    }
+    throw InfeasibleError(
+        "ankle_peak_height", format_value(params_.ankle_peak_height) + " m",
+        "ankle_peak_height = " + format_value(params_.ankle_peak_height) + " m: the " + side_name(failure->side) +
+            " foot would go " + format_value(static_cast<double>(failure->depth)) + " m into the ground at t = " +
+            format_value(static_cast<double>(failure->time)) +
+            " s; " +
+            (params_.interpolation == Interpolation::vandermonde
+                 ? std::string("the Vandermonde polynomials of this swing oscillate, use interpolation: spline")
+                 : std::string("raise ankle_peak_height (or the stairs' clearance)")));
+  }
+
+  GaitParams params_;
+  GaitBreakpoints<Scalar> bp_;
+  std::vector<SwingCurves> swings_;
+  PiecewisePolynomial<Scalar> hip_x_, hip_z_;
+  std::array<Vector2<Scalar>, 2> initial_{};
+  std::array<Scalar, 2> initial_pitch_{};
+};
+
+}  // namespace biped7
