@@ -97,6 +97,21 @@ TYPED_TEST(DynamicsTest, FloatingBaseMatchesRecursiveWitness) {
       biped7::rnea<Scalar, 9>(tree, q, zero, zero, g);
       biped7::rnea<Scalar, 9>(tree, q, qd, qdd, full);
       biped7::coriolis_matrix(par, q, qd, C);
+      // The separate generated functions agree with the combined ones (same derivation,
+      // separately generated and CSE'd code).
+      biped7::Matrix9<Scalar> Hs;
+      biped7::Vector9<Scalar> cs, gs;
+      biped7::mass_matrix(par, q, Hs);
+      biped7::coriolis_times_velocity(par, q, qd, cs);
+      biped7::gravity_vector(par, q, gs);
+      biped7::DynamicsTerms<Scalar> t2;
+      biped7::FootKinematics<Scalar> feet[2], fl;
+      biped7::dynamics_terms_and_feet(par, q, qd, t2, feet);
+      biped7::foot_kinematics(par, Side::left, q, qd, fl);
+      for (double e : {rel(Hs, t.H), rel(cs, t.cqd), rel(gs, t.G), rel(t2.H, t.H),
+                       rel(t2.cqd, t.cqd), rel(t2.G, t.G), rel(feet[0].jacobian, fl.jacobian),
+                       rel(feet[0].jdot_qd, fl.jdot_qd), rel(feet[0].position, fl.position)})
+        worst = std::max(worst, e);
       const biped7::Vector9<Scalar> closed = t.H * qdd + t.cqd + t.G;
       const biped7::Vector9<Scalar> cqd_from_c = C * qd;
       const biped7::Vector9<Scalar> cqd_plus_g = t.cqd + t.G;

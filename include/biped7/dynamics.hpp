@@ -141,10 +141,8 @@ void gravity_vector(const FloatingBaseParameters<Scalar>& par, const Eigen::Matr
 template <class Scalar, class DQ, class DV>
 void dynamics_terms(const FloatingBaseParameters<Scalar>& par, const Eigen::MatrixBase<DQ>& q,
                     const Eigen::MatrixBase<DV>& qd, DynamicsTerms<Scalar>& out) noexcept {
-  const Vector9<Scalar> qq(q), vv(qd);
-  generated::floating_base::mass_matrix<Scalar>(par.p, qq, out.H);
-  generated::floating_base::coriolis_times_velocity<Scalar>(par.p, qq, vv, out.cqd);
-  generated::floating_base::gravity<Scalar>(par.p, qq, out.G);
+  generated::floating_base::dynamics_terms<Scalar>(par.p, Vector9<Scalar>(q), Vector9<Scalar>(qd),
+                                                   out.H, out.cqd, out.G);
 }
 
 /// Regressor Y (9 × 22) with Y θ = H q̈_r + C(q, q̇) q̇_r + G; θ = par.theta for the model.
@@ -193,15 +191,23 @@ struct ContactConstraints {
   Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1> jdot_qd;               ///< rows
 };
 
-/// The constraint rows of one foot's contact (appended to `out`).
+/// H, C q̇, G and the contact-point kinematics of both feet (indexed by Side), sharing one
+/// evaluation of the link sines and cosines.
 template <class Scalar, class DQ, class DV>
-void append_foot_constraint(const FloatingBaseParameters<Scalar>& par, Side side,
-                            FootContact contact, const Eigen::MatrixBase<DQ>& q,
-                            const Eigen::MatrixBase<DV>& qd,
+void dynamics_terms_and_feet(const FloatingBaseParameters<Scalar>& par,
+                             const Eigen::MatrixBase<DQ>& q, const Eigen::MatrixBase<DV>& qd,
+                             DynamicsTerms<Scalar>& terms, FootKinematics<Scalar> (&feet)[2]) noexcept {
+  generated::floating_base::dynamics_terms_and_feet<Scalar>(
+      par.p, Vector9<Scalar>(q), Vector9<Scalar>(qd), terms.H, terms.cqd, terms.G,
+      feet[0].position, feet[0].jacobian, feet[0].jdot_qd, feet[1].position, feet[1].jacobian,
+      feet[1].jdot_qd);
+}
+
+/// The constraint rows of one foot's contact (appended to `out`), from its kinematics.
+template <class Scalar>
+void append_foot_constraint(Side side, FootContact contact, const FootKinematics<Scalar>& fk,
                             ContactConstraints<Scalar>& out) noexcept {
   if (contact == FootContact::free) return;
-  FootKinematics<Scalar> fk;
-  foot_kinematics(par, side, q, qd, fk);
   const int point = contact == FootContact::heel ? 0 : (contact == FootContact::toe ? 1 : 2);
   const int r0 = out.rows;
   const int n = constraint_count(contact);
@@ -220,16 +226,26 @@ void append_foot_constraint(const FloatingBaseParameters<Scalar>& par, Side side
   out.rows = r0 + n;
 }
 
-/// The constraints of a whole contact state.
-template <class Scalar, class DQ, class DV>
-void contact_constraints(const FloatingBaseParameters<Scalar>& par, const ContactState& contacts,
-                         const Eigen::MatrixBase<DQ>& q, const Eigen::MatrixBase<DV>& qd,
+/// The constraints of a whole contact state, from both feet's kinematics (indexed by Side).
+template <class Scalar>
+void contact_constraints(const ContactState& contacts, const FootKinematics<Scalar> (&feet)[2],
                          ContactConstraints<Scalar>& out) noexcept {
   out.rows = 0;
   out.jacobian.resize(0, 9);
   out.jdot_qd.resize(0);
-  append_foot_constraint(par, Side::left, contacts.left, q, qd, out);
-  append_foot_constraint(par, Side::right, contacts.right, q, qd, out);
+  append_foot_constraint(Side::left, contacts.left, feet[0], out);
+  append_foot_constraint(Side::right, contacts.right, feet[1], out);
+}
+
+/// The constraints of a whole contact state at (q, q̇).
+template <class Scalar, class DQ, class DV>
+void contact_constraints(const FloatingBaseParameters<Scalar>& par, const ContactState& contacts,
+                         const Eigen::MatrixBase<DQ>& q, const Eigen::MatrixBase<DV>& qd,
+                         ContactConstraints<Scalar>& out) noexcept {
+  FootKinematics<Scalar> feet[2];
+  foot_kinematics(par, Side::left, q, qd, feet[0]);
+  foot_kinematics(par, Side::right, q, qd, feet[1]);
+  contact_constraints(contacts, feet, out);
 }
 
 // ------------------------------------------------------------------------------------------
@@ -251,16 +267,13 @@ void inverse_dynamics_single_support(const FloatingBaseParameters<Scalar>& par, 
                                      const Eigen::MatrixBase<DV>& qd,
                                      const Eigen::MatrixBase<DA>& qdd, Vector6<Scalar>& tau,
                                      Eigen::Matrix<Scalar, 3, 1>& wrench) noexcept {
-  const Vector9<Scalar> qq(q), vv(qd), aa(qdd);
-  Matrix9<Scalar> H;
-  Vector9<Scalar> cqd, G;
-  generated::floating_base::mass_matrix<Scalar>(par.p, qq, H);
-  generated::floating_base::coriolis_times_velocity<Scalar>(par.p, qq, vv, cqd);
-  generated::floating_base::gravity<Scalar>(par.p, qq, G);
-  Vector9<Scalar> b = cqd + G;
-  b.noalias() += H * aa;
-  FootKinematics<Scalar> fk;
-  foot_kinematics(par, stance, qq, vv, fk);
+  const Vector9<Scalar> aa(qdd);
+  DynamicsTerms<Scalar> t;
+  FootKinematics<Scalar> feet[2];
+  dynamics_terms_and_feet(par, q, qd, t, feet);
+  const FootKinematics<Scalar>& fk = feet[static_cast<std::size_t>(stance)];
+  Vector9<Scalar> b = t.cqd + t.G;
+  b.noalias() += t.H * aa;
   // J^T λ on the base rows: rows 0, 1 carry f_x, f_z (∂sole/∂(x, z) = I); row 2 carries
   // (∂sole/∂pitch)·f + n_y.
   wrench(0) = b(0);
@@ -268,9 +281,9 @@ void inverse_dynamics_single_support(const FloatingBaseParameters<Scalar>& par, 
   wrench(2) = b(2) - fk.jacobian(4, 2) * wrench(0) - fk.jacobian(5, 2) * wrench(1);
   const auto j0 = static_cast<Eigen::Index>(3 * static_cast<int>(stance));
   for (Eigen::Index j = 0; j < 6; ++j) {
-    Scalar t = b(3 + j) - fk.jacobian(4, 3 + j) * wrench(0) - fk.jacobian(5, 3 + j) * wrench(1);
-    if (j >= j0 && j < j0 + 3) t -= wrench(2);  // the foot pitch row has ones on its leg
-    tau(j) = t;
+    Scalar tj = b(3 + j) - fk.jacobian(4, 3 + j) * wrench(0) - fk.jacobian(5, 3 + j) * wrench(1);
+    if (j >= j0 && j < j0 + 3) tj -= wrench(2);  // the foot pitch row has ones on its leg
+    tau(j) = tj;
   }
 }
 
@@ -294,21 +307,23 @@ DynamicsStatus forward_dynamics(const FloatingBaseParameters<Scalar>& par,
                                 const ContactState& contacts, const Eigen::MatrixBase<DQ>& q,
                                 const Eigen::MatrixBase<DV>& qd, const Eigen::MatrixBase<DT>& tau,
                                 ForwardDynamicsResult<Scalar>& out) noexcept {
-  const Vector9<Scalar> qq(q), vv(qd);
-  Matrix9<Scalar> H;
-  Vector9<Scalar> cqd, G;
-  generated::floating_base::mass_matrix<Scalar>(par.p, qq, H);
-  generated::floating_base::coriolis_times_velocity<Scalar>(par.p, qq, vv, cqd);
-  generated::floating_base::gravity<Scalar>(par.p, qq, G);
-  Vector9<Scalar> rhs = -cqd - G;
+  DynamicsTerms<Scalar> t;
+  FootKinematics<Scalar> feet[2];
+  const bool flight = contacts.left == FootContact::free && contacts.right == FootContact::free;
+  if (flight)
+    dynamics_terms(par, q, qd, t);  // no contact: skip the feet's kinematics
+  else
+    dynamics_terms_and_feet(par, q, qd, t, feet);
+  Vector9<Scalar> rhs = -t.cqd - t.G;
   rhs.template tail<6>() += tau;
-  const Eigen::LLT<Matrix9<Scalar>> llt(H);
+  const Eigen::LLT<Matrix9<Scalar>> llt(t.H);
   if (llt.info() != Eigen::Success) return DynamicsStatus::singular_mass_matrix;
   out.qdd = llt.solve(rhs);
+  out.lambda.resize(0);
+  if (flight) return DynamicsStatus::ok;
   ContactConstraints<Scalar> cc;
-  contact_constraints(par, contacts, qq, vv, cc);
+  contact_constraints(contacts, feet, cc);
   out.lambda.resize(cc.rows);
-  if (cc.rows == 0) return DynamicsStatus::ok;
   using MaxMat = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
   using MaxVec = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1>;
   using HinvJt = Eigen::Matrix<Scalar, 9, Eigen::Dynamic, 0, 9, 6>;
@@ -405,12 +420,11 @@ template <class Scalar, class DQ, class DV, class DA>
 void inverse_dynamics(const StanceChainParameters<Scalar>& par, const Eigen::MatrixBase<DQ>& q,
                       const Eigen::MatrixBase<DV>& qd, const Eigen::MatrixBase<DA>& qdd,
                       Vector7<Scalar>& tau) noexcept {
-  const Vector7<Scalar> qq(q), vv(qd), aa(qdd);
+  const Vector7<Scalar> aa(qdd);
   Matrix7<Scalar> H;
   Vector7<Scalar> cqd, G;
-  generated::stance_chain::mass_matrix<Scalar>(par.p, qq, H);
-  generated::stance_chain::coriolis_times_velocity<Scalar>(par.p, qq, vv, cqd);
-  generated::stance_chain::gravity<Scalar>(par.p, qq, G);
+  generated::stance_chain::dynamics_terms<Scalar>(par.p, Vector7<Scalar>(q), Vector7<Scalar>(qd),
+                                                  H, cqd, G);
   tau = cqd + G;
   tau.noalias() += H * aa;
 }
@@ -421,12 +435,10 @@ template <class Scalar, class DQ, class DV, class DT>
 DynamicsStatus forward_dynamics(const StanceChainParameters<Scalar>& par,
                                 const Eigen::MatrixBase<DQ>& q, const Eigen::MatrixBase<DV>& qd,
                                 const Eigen::MatrixBase<DT>& tau, Vector7<Scalar>& qdd) noexcept {
-  const Vector7<Scalar> qq(q), vv(qd);
   Matrix7<Scalar> H;
   Vector7<Scalar> cqd, G;
-  generated::stance_chain::mass_matrix<Scalar>(par.p, qq, H);
-  generated::stance_chain::coriolis_times_velocity<Scalar>(par.p, qq, vv, cqd);
-  generated::stance_chain::gravity<Scalar>(par.p, qq, G);
+  generated::stance_chain::dynamics_terms<Scalar>(par.p, Vector7<Scalar>(q), Vector7<Scalar>(qd),
+                                                  H, cqd, G);
   const Eigen::LLT<Matrix7<Scalar>> llt(H);
   if (llt.info() != Eigen::Success) return DynamicsStatus::singular_mass_matrix;
   qdd = llt.solve(Vector7<Scalar>(tau - cqd - G));

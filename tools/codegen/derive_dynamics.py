@@ -565,8 +565,8 @@ def emit_function(fn, th_exprs, w_exprs, names):
     for oi, (oname, otype, odoc, mat) in enumerate(fn.outputs):
         for i in range(mat.rows):
             for j in range(mat.cols):
-                if fn.symmetric and j < i:
-                    continue
+                if (fn.symmetric or oname == "H") and j < i:
+                    continue  # H is symmetric: the lower triangle is mirrored
                 flat.append(mat[i, j])
                 slots.append((oi, i, j))
     th_syms = [s for s in TH if any(e.has(s) for e in flat)]
@@ -617,7 +617,7 @@ def emit_function(fn, th_exprs, w_exprs, names):
             lines.append(f"  {oname}({i}) = {txt};")
         else:
             lines.append(f"  {oname}({i}, {j}) = {txt};")
-            if fn.symmetric and i != j:
+            if (fn.symmetric or oname == "H") and i != j:
                 lines.append(f"  {oname}({j}, {i}) = {oname}({i}, {j});")
     lines.append("}")
     return "\n".join(lines)
@@ -712,6 +712,13 @@ def gen_floating_base():
         Function("gravity", "Gravity vector G(q) = dV/dq.",
                  [P_ARG, Q_ARG], [("G", V9, "9 [N, N m]", d["G"])]),
     ]
+    # H, C q' and G share one evaluation of the link sines and cosines (the per-sample cost is
+    # dominated by them): one function that returns all three.
+    fns.append(Function("dynamics_terms", "H(q), C(q, q') q' and G(q) at once (shared subexpressions).",
+                        [P_ARG, Q_ARG, QD_ARG],
+                        [("H", M9, "9x9 inertia matrix", d["H"]),
+                         ("cqd", V9, "9, C(q, q') q'", d["Cqd"]),
+                         ("G", V9, "9, gravity vector", d["G"])]))
     body = param_block(P, "Param", "floating-base")
     for fn in fns:
         body.append(emit_function(fn, th_exprs, w_exprs, allnames))
@@ -728,6 +735,7 @@ def gen_floating_base():
     cbody = ["/// Contact points of a foot, in the order of the rows of the outputs.",
              "enum FootPoint : int { heel = 0, toe = 1, sole = 2 };", ""]
     u = VB + W[:7]
+    foot_outputs = []
     for s, side in enumerate(("left", "right")):
         leg = legs[s]
         foot = origins[3 + 3 * s]
@@ -757,6 +765,21 @@ def gen_floating_base():
              ("jdqd", "Eigen::Matrix<Scalar, 6, 1>", "6: Jdot q' [m/s^2]", sp.Matrix(jdq_rows))])
         cbody.append(emit_function(fn, th_exprs, w_exprs, allnames))
         cbody.append("")
+        foot_outputs += [(f"{side}_pos", "Eigen::Matrix<Scalar, 6, 1>",
+                          f"6: {side} heel, toe, sole (x, z) [m]", sp.Matrix(pos_rows)),
+                         (f"{side}_J", "Eigen::Matrix<Scalar, 6, 9>",
+                          f"6x9: their Jacobian", sp.Matrix(jac_rows)),
+                         (f"{side}_jdqd", "Eigen::Matrix<Scalar, 6, 1>",
+                          f"6: their Jdot q'", sp.Matrix(jdq_rows))]
+    # Everything the contact dynamics needs, with one evaluation of the sines and cosines.
+    fn = Function("dynamics_terms_and_feet",
+                  "H, C q', G and the kinematics of both feet's contact points at once.",
+                  [P_ARG, Q_ARG, QD_ARG],
+                  [("H", M9, "9x9 inertia matrix", d["H"]),
+                   ("cqd", V9, "9, C(q, q') q'", d["Cqd"]),
+                   ("G", V9, "9, gravity vector", d["G"])] + foot_outputs)
+    cbody.append(emit_function(fn, th_exprs, w_exprs, allnames))
+    cbody.append("")
     fc = header("Contact-point kinematics of the floating-base model: position, Jacobian and "
                 "Jdot q' of the heel, toe and sole points of each foot.",
                 "biped7::generated::floating_base", cbody,
@@ -818,6 +841,11 @@ def gen_stance_chain():
         Function("gravity", "Gravity vector G(q) = dV/dq (gravity along world -z).",
                  [P_ARG, Q_ARG], [("G", V7, "7 [N m]", d["G"])]),
     ]
+    fns.append(Function("dynamics_terms", "H(q), C(q, q') q' and G(q) at once (shared subexpressions).",
+                        [P_ARG, Q_ARG, QD_ARG],
+                        [("H", M7, "7x7 inertia matrix", d["H"]),
+                         ("cqd", V7, "7, C(q, q') q'", d["Cqd"]),
+                         ("G", V7, "7, gravity vector", d["G"])]))
     body = param_block(P, "Param", "stance-pivot chain")
     for fn in fns:
         body.append(emit_function(fn, th_exprs, w_exprs, allnames))

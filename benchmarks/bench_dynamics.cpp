@@ -1,0 +1,107 @@
+// Timings of the per-sample dynamics (issue 4 targets on the 2-core CI machine):
+// H + C q̇ + G of the 9-coordinate model ≤ 250 ns, inverse dynamics ≤ 300 ns, forward
+// dynamics ≤ 700 ns. The recursive witness (rnea.hpp) is timed beside the closed form.
+#include <biped7/dynamics.hpp>
+#include <biped7/rnea.hpp>
+#include <biped7/urdf_loader.hpp>
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using biped7::FootContact;
+using biped7::Side;
+
+struct Fixture {
+  biped7::Model model = biped7::load_model(BIPED7_BENCH_URDF);
+  biped7::FloatingBaseParameters<double> fb = biped7::FloatingBaseParameters<double>::from_model(model);
+  biped7::PlanarTree<9> tree = biped7::make_floating_base_tree(model);
+  biped7::Vector9<double> q, qd, qdd;
+  biped7::Vector6<double> tau = biped7::Vector6<double>::Constant(10.0);
+  Fixture() {
+    q << 0.1, 0.7, 0.05, -0.3, 0.5, -0.2, 0.2, 0.3, -0.1;
+    qd << 0.2, -0.1, 0.3, 1.0, -0.5, 0.2, -0.7, 0.4, 0.1;
+    qdd << 1.0, -2.0, 0.5, 3.0, -1.0, 2.0, -0.5, 1.5, 0.3;
+  }
+};
+
+const Fixture& fixture() {
+  static const Fixture f;
+  return f;
+}
+
+void BM_HCqG_closed_form(benchmark::State& state) {
+  const Fixture& f = fixture();
+  biped7::DynamicsTerms<double> t;
+  for (auto _ : state) {
+    biped7::dynamics_terms(f.fb, f.q, f.qd, t);
+    benchmark::DoNotOptimize(t);
+  }
+}
+BENCHMARK(BM_HCqG_closed_form);
+
+void BM_HCqG_recursive_witness(benchmark::State& state) {
+  const Fixture& f = fixture();
+  biped7::Matrix9<double> H;
+  biped7::Vector9<double> cg;
+  const biped7::Vector9<double> zero = biped7::Vector9<double>::Zero();
+  for (auto _ : state) {
+    biped7::crba<double, 9>(f.tree, f.q, H);
+    biped7::rnea<double, 9>(f.tree, f.q, f.qd, zero, cg);
+    benchmark::DoNotOptimize(H);
+    benchmark::DoNotOptimize(cg);
+  }
+}
+BENCHMARK(BM_HCqG_recursive_witness);
+
+void BM_inverse_dynamics_single_support(benchmark::State& state) {
+  const Fixture& f = fixture();
+  biped7::Vector6<double> tau;
+  Eigen::Matrix<double, 3, 1> wrench;
+  for (auto _ : state) {
+    biped7::inverse_dynamics_single_support(f.fb, Side::left, f.q, f.qd, f.qdd, tau, wrench);
+    benchmark::DoNotOptimize(tau);
+    benchmark::DoNotOptimize(wrench);
+  }
+}
+BENCHMARK(BM_inverse_dynamics_single_support);
+
+void BM_inverse_dynamics_recursive_witness(benchmark::State& state) {
+  const Fixture& f = fixture();
+  biped7::Vector9<double> tau;
+  for (auto _ : state) {
+    biped7::rnea<double, 9>(f.tree, f.q, f.qd, f.qdd, tau);
+    benchmark::DoNotOptimize(tau);
+  }
+}
+BENCHMARK(BM_inverse_dynamics_recursive_witness);
+
+void forward(benchmark::State& state, biped7::ContactState cs) {
+  const Fixture& f = fixture();
+  biped7::ForwardDynamicsResult<double> r;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(biped7::forward_dynamics(f.fb, cs, f.q, f.qd, f.tau, r));
+    benchmark::DoNotOptimize(r);
+  }
+}
+void BM_forward_dynamics_flight(benchmark::State& s) { forward(s, {FootContact::free, FootContact::free}); }
+void BM_forward_dynamics_single_support(benchmark::State& s) { forward(s, {FootContact::flat, FootContact::free}); }
+void BM_forward_dynamics_double_support(benchmark::State& s) { forward(s, {FootContact::flat, FootContact::flat}); }
+BENCHMARK(BM_forward_dynamics_flight);
+BENCHMARK(BM_forward_dynamics_single_support);
+BENCHMARK(BM_forward_dynamics_double_support);
+
+void BM_stance_chain_forward_dynamics(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const auto ch = biped7::StanceChainParameters<double>::from_model(f.model, Side::left, biped7::FootPoint::sole);
+  const biped7::Vector7<double> q = f.q.tail<7>(), qd = f.qd.tail<7>();
+  const biped7::Vector7<double> tau = biped7::Vector7<double>::Zero();
+  biped7::Vector7<double> qdd;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(biped7::forward_dynamics(ch, q, qd, tau, qdd));
+    benchmark::DoNotOptimize(qdd);
+  }
+}
+BENCHMARK(BM_stance_chain_forward_dynamics);
+
+}  // namespace
