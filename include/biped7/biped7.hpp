@@ -9,3 +9,6 @@
 #include "biped7/gait_params.hpp"
 #include "biped7/gait_config.hpp"
 #include "biped7/atomic_file.hpp"
+#include "biped7/contact_state.hpp"
+#include "biped7/dynamics.hpp"
+#include "biped7/rnea.hpp"
