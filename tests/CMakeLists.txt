@@ -44,6 +44,7 @@ if(Python3_Interpreter_FOUND)
 endif()
 if(TARGET biped7-cli)
   biped7_add_test(test_cli)
+  biped7_add_test(test_cli_trajectory)
 endif()
 
 # The installed package, used from an outside project (tests/consumer): install into a

@@ -71,6 +71,8 @@ struct LegIk {
   Scalar residual{0};  ///< final |residual| in [m]
   Scalar thigh_pitch{0};  ///< absolute world pitch of the thigh in [rad]
   Scalar shank_pitch{0};  ///< absolute world pitch of the shank in [rad]
+  /// cos and sin of those pitches, as the solve found them (reused for the rates).
+  Scalar thigh_cos{1}, thigh_sin{0}, shank_cos{1}, shank_sin{0};
 };
 
 /// Joint angles, velocities and accelerations of the six URDF joints (joint_names order), and
@@ -136,19 +138,32 @@ LegIk<Scalar> solve_leg_position(const Leg& leg, Side side, const Scalar& time,
   }
   // Closed form on the effective (offset-free) link angles φ' = φ + γ, for which each link
   // vector is −l (sin φ', cos φ'): u = −d = l1 e(φ1') + l2 e(φ1' + κ), e(φ) = (sin φ, cos φ).
-  const Scalar g1 = detail::hang_angle<Scalar>(leg.knee_origin);
-  const Scalar g2 = detail::hang_angle<Scalar>(leg.ankle_origin);
+  // In the complex number w = z + i x, e(φ) is e^{iφ} and u = e^{iφ1'} (l1 + l2 e^{iκ}), so
+  // e^{iφ1'} = (u/r) e^{−iβ} with e^{iβ} = (l1 + l2 e^{iκ})/r: sines and cosines by algebra,
+  // one atan2 per angle. γ from the link vector v = R(γ)(0, −l): sin γ = −v_x/l, cos γ = −v_z/l.
   Scalar c = (dist * dist - l1 * l1 - l2 * l2) / (Scalar(2) * l1 * l2);
   if (c > Scalar(1)) c = Scalar(1);
   if (c < Scalar(-1)) c = Scalar(-1);
-  const Scalar kappa = acos(c);  // > 0: the knee-forward branch
-  const Scalar psi = atan2(-d.x(), -d.y());
-  const Scalar phi1_eff = psi - atan2(l2 * sin(kappa), l1 + l2 * cos(kappa));
-  Scalar phi1 = phi1_eff - g1;
-  Scalar phi2 = phi1_eff + kappa - g2;
-  // Newton on eqs. (14)-(15): F(φ) = R(φ1) k + R(φ2) a − d.
+  const Scalar sk = sqrt(Scalar(1) - c * c);  // sin κ ≥ 0: the knee-forward branch
+  const Scalar cb = (l1 + l2 * c) / dist;     // cos β
+  const Scalar sb = l2 * sk / dist;           // sin β
+  const Scalar ux = -d.x() / dist;
+  const Scalar uz = -d.y() / dist;
+  const Scalar s1e = ux * cb - uz * sb;  // sin φ1'
+  const Scalar c1e = uz * cb + ux * sb;  // cos φ1'
+  const Scalar s2e = s1e * c + c1e * sk;  // sin(φ1' + κ)
+  const Scalar c2e = c1e * c - s1e * sk;  // cos(φ1' + κ)
+  const Scalar sg1 = -k.x() / l1, cg1 = -k.y() / l1;
+  const Scalar sg2 = -a.x() / l2, cg2 = -a.y() / l2;
+  // φ = φ' − γ.
+  Scalar s1 = s1e * cg1 - c1e * sg1, c1 = c1e * cg1 + s1e * sg1;
+  Scalar s2 = s2e * cg2 - c2e * sg2, c2 = c2e * cg2 + s2e * sg2;
+  Scalar phi1 = atan2(s1, c1);
+  Scalar phi2 = phi1 + atan2(s2 * c1 - c2 * s1, c2 * c1 + s2 * s1);  // φ2 − φ1 continuous with κ
+  // Newton on eqs. (14)-(15): F(φ) = R(φ1) k + R(φ2) a − d, J = [R'(φ1) k, R'(φ2) a].
   for (int it = 0;; ++it) {
-    const Vector2<Scalar> f = rotate_pitch(phi1, k) + rotate_pitch(phi2, a) - d;
+    const Vector2<Scalar> f(k.x() * c1 + k.y() * s1 + a.x() * c2 + a.y() * s2 - d.x(),
+                            -k.x() * s1 + k.y() * c1 - a.x() * s2 + a.y() * c2 - d.y());
     r.residual = f.norm();
     r.iterations = it;
     if (r.residual <= Scalar(settings.tolerance)) break;
@@ -157,12 +172,20 @@ LegIk<Scalar> solve_leg_position(const Leg& leg, Side side, const Scalar& time,
       break;
     }
     Eigen::Matrix<Scalar, 2, 2> j;
-    j.col(0) = rotate_pitch_derivative(phi1, k);
-    j.col(1) = rotate_pitch_derivative(phi2, a);
+    j.col(0) = Vector2<Scalar>(-k.x() * s1 + k.y() * c1, -k.x() * c1 - k.y() * s1);
+    j.col(1) = Vector2<Scalar>(-a.x() * s2 + a.y() * c2, -a.x() * c2 - a.y() * s2);
     const Scalar det = j(0, 0) * j(1, 1) - j(0, 1) * j(1, 0);
     phi1 -= (j(1, 1) * f.x() - j(0, 1) * f.y()) / det;
     phi2 -= (-j(1, 0) * f.x() + j(0, 0) * f.y()) / det;
+    c1 = cos(phi1);
+    s1 = sin(phi1);
+    c2 = cos(phi2);
+    s2 = sin(phi2);
   }
+  r.thigh_cos = c1;
+  r.thigh_sin = s1;
+  r.shank_cos = c2;
+  r.shank_sin = s2;
   r.thigh_pitch = phi1;
   r.shank_pitch = phi2;
   return r;
@@ -174,6 +197,12 @@ template <class Scalar>
 void hip_joint_motion(const Leg& leg, const BaseState<Scalar>& base, Vector2<Scalar>& p,
                       Vector2<Scalar>& v, Vector2<Scalar>& a) noexcept {
   const Vector2<Scalar> o = leg.hip_origin.cast<Scalar>();
+  if (leg.hip_origin.isZero()) {  // hip joint at the torso origin (the bundled URDF): no trig
+    p = base.position;
+    v = base.velocity;
+    a = base.acceleration;
+    return;
+  }
   const Vector2<Scalar> r = rotate_pitch(base.pitch, o);
   const Vector2<Scalar> rd = rotate_pitch_derivative(base.pitch, o);
   p = base.position + r;
@@ -207,9 +236,13 @@ IkStatus solve_ik(const Model& model, const GaitSample<Scalar>& sample, JointMot
     const Vector2<Scalar> a = leg.ankle_origin.cast<Scalar>();
     const Scalar p1 = ik.thigh_pitch;
     const Scalar p2 = ik.shank_pitch;
+    const Scalar c1 = ik.thigh_cos, s1 = ik.thigh_sin, c2 = ik.shank_cos, s2 = ik.shank_sin;
+    // R(φ) v and dR/dφ v from one sincos per link (planar.hpp).
+    const Vector2<Scalar> rk(k.x() * c1 + k.y() * s1, -k.x() * s1 + k.y() * c1);
+    const Vector2<Scalar> ra(a.x() * c2 + a.y() * s2, -a.x() * s2 + a.y() * c2);
     Eigen::Matrix<Scalar, 2, 2> j;
-    j.col(0) = rotate_pitch_derivative(p1, k);
-    j.col(1) = rotate_pitch_derivative(p2, a);
+    j.col(0) = Vector2<Scalar>(-k.x() * s1 + k.y() * c1, -k.x() * c1 - k.y() * s1);
+    j.col(1) = Vector2<Scalar>(-a.x() * s2 + a.y() * c2, -a.x() * c2 - a.y() * s2);
     const Scalar det = j(0, 0) * j(1, 1) - j(0, 1) * j(1, 0);
     const auto solve2 = [&](const Vector2<Scalar>& rhs) {
       return Vector2<Scalar>((j(1, 1) * rhs.x() - j(0, 1) * rhs.y()) / det,
@@ -218,8 +251,7 @@ IkStatus solve_ik(const Model& model, const GaitSample<Scalar>& sample, JointMot
     // J φ̇ = ṗ_ankle − ṗ_hip.
     const Vector2<Scalar> w = solve2(foot.ankle_d - hv);
     // J φ̈ + J̇ φ̇ = p̈, with J̇ φ̇ = −R(φ1) k φ̇1² − R(φ2) a φ̇2².
-    const Vector2<Scalar> rhs = foot.ankle_dd - ha + rotate_pitch(p1, k) * (w.x() * w.x()) +
-                                rotate_pitch(p2, a) * (w.y() * w.y());
+    const Vector2<Scalar> rhs = foot.ankle_dd - ha + rk * (w.x() * w.x()) + ra * (w.y() * w.y());
     const Vector2<Scalar> al = solve2(rhs);
     const auto at = [&](std::size_t jn) { return static_cast<Eigen::Index>(i0 + jn); };
     out.q[at(0)] = p1 - sample.base.pitch;

@@ -17,6 +17,7 @@
 /// Per-sample functions are noexcept and allocate nothing.
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 
 #include <Eigen/Core>
@@ -40,21 +41,40 @@ struct LinkState {
   Vector2<Scalar> com_velocity{Vector2<Scalar>::Zero()};      ///< [m/s]
   Vector2<Scalar> com_acceleration{Vector2<Scalar>::Zero()};  ///< [m/s²]
 
+  Scalar cos_pitch{1};  ///< cos(pitch), kept with it by set_pitch() (one sincos per link)
+  Scalar sin_pitch{0};  ///< sin(pitch)
+
+  /// Sets the pitch [rad] and its cosine and sine.
+  void set_pitch(const Scalar& value) {
+    using std::cos;
+    using std::sin;
+    pitch = value;
+    cos_pitch = cos(value);
+    sin_pitch = sin(value);
+  }
+  /// R(pitch) v, dR/dθ v for a vector in the link frame (see planar.hpp).
+  template <class Derived>
+  Vector2<Scalar> rotate(const Eigen::MatrixBase<Derived>& v) const {
+    return Vector2<Scalar>(v.x() * cos_pitch + v.y() * sin_pitch, -v.x() * sin_pitch + v.y() * cos_pitch);
+  }
+  template <class Derived>
+  Vector2<Scalar> rotate_derivative(const Eigen::MatrixBase<Derived>& v) const {
+    return Vector2<Scalar>(-v.x() * sin_pitch + v.y() * cos_pitch, -v.x() * cos_pitch - v.y() * sin_pitch);
+  }
   /// World position of a point given in this link's frame, in [m].
   template <class Derived>
   Vector2<Scalar> point(const Eigen::MatrixBase<Derived>& local) const {
-    return origin + rotate_pitch(pitch, local);
+    return origin + rotate(local);
   }
   /// Its velocity in [m/s].
   template <class Derived>
   Vector2<Scalar> point_velocity(const Eigen::MatrixBase<Derived>& local) const {
-    return origin_velocity + rotate_pitch_derivative(pitch, local) * omega;
+    return origin_velocity + rotate_derivative(local) * omega;
   }
   /// Its acceleration in [m/s²].
   template <class Derived>
   Vector2<Scalar> point_acceleration(const Eigen::MatrixBase<Derived>& local) const {
-    return origin_acceleration + rotate_pitch_derivative(pitch, local) * alpha -
-           rotate_pitch(pitch, local) * (omega * omega);
+    return origin_acceleration + rotate_derivative(local) * alpha - rotate(local) * (omega * omega);
   }
 };
 
@@ -82,7 +102,7 @@ void attach(const LinkState<Scalar>& parent, const Vector2d& joint_origin, const
   child.origin = parent.point(o);
   child.origin_velocity = parent.point_velocity(o);
   child.origin_acceleration = parent.point_acceleration(o);
-  child.pitch = parent.pitch + q;
+  child.set_pitch(parent.pitch + q);
   child.omega = parent.omega + qd;
   child.alpha = parent.alpha + qdd;
 }
@@ -105,7 +125,7 @@ void forward_kinematics(const Model& model, const BaseState<Scalar>& base,
   torso.origin = base.position;
   torso.origin_velocity = base.velocity;
   torso.origin_acceleration = base.acceleration;
-  torso.pitch = base.pitch;
+  torso.set_pitch(base.pitch);
   torso.omega = base.pitch_d;
   torso.alpha = base.pitch_dd;
   detail::fill_com(model.torso, torso);
