@@ -30,7 +30,8 @@ add_library(biped7
   src/urdf_loader.cpp
   src/gait_config.cpp
   src/atomic_file.cpp
-  src/gait_params.cpp)
+  src/gait_params.cpp
+  src/gait_csv.cpp)
 add_library(biped7::biped7 ALIAS biped7)
 
 configure_file(cmake/version.hpp.in "${PROJECT_BINARY_DIR}/include/biped7/version.hpp" @ONLY)

@@ -7,6 +7,7 @@ add_executable(biped7-cli
   biped7-cli/cmd_model.cpp
   biped7-cli/cmd_config.cpp
   biped7-cli/cmd_trajectory.cpp
+  biped7-cli/cmd_walk.cpp
   biped7-cli/cmd_dynamics.cpp)
 target_link_libraries(biped7-cli PRIVATE biped7::biped7 CLI11::CLI11)
 set_target_properties(biped7-cli PROPERTIES

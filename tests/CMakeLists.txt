@@ -25,6 +25,8 @@ biped7_add_test(test_zmp)
 biped7_add_test(test_support_polygon)
 # The walk (issue 5).
 biped7_add_test(test_impact)
+biped7_add_test(test_walk)
+biped7_add_test(test_gait_csv)
 # Motion (issue 3): one test per header.
 biped7_add_test(test_spline)
 biped7_add_test(test_vandermonde)

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
+#include <algorithm>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -75,7 +77,7 @@ TEST(Cli, VersionAndHelp) {
   EXPECT_EQ(help.status, 0);
   EXPECT_THAT(help.out, HasSubstr("model"));
   EXPECT_THAT(help.out, HasSubstr("config"));
-  for (const char* sub : {"model", "config"}) {
+  for (const char* sub : {"model", "config", "walk"}) {
     const CliRun sub_help = cli(std::string(sub) + " --help");
     EXPECT_EQ(sub_help.status, 0) << sub;
     EXPECT_THAT(sub_help.out, HasSubstr("--output")) << sub;
@@ -174,6 +176,108 @@ TEST_P(CliBadYaml, ExitsWithStatus3AndOneLine) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BadYamls, CliBadYaml, ::testing::ValuesIn(testing::bad_yamls()));
+
+}  // namespace
+}  // namespace biped7
+
+namespace biped7 {
+namespace {
+
+std::vector<std::string> csv_header(const std::string& text) {
+  std::vector<std::string> names;
+  std::stringstream line(text.substr(0, text.find('\n')));
+  std::string name;
+  while (std::getline(line, name, ',')) names.push_back(name);
+  return names;
+}
+
+class CliWalkScenario : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CliWalkScenario, WritesEveryRequiredColumnInOrder) {
+  const fs::path out = scratch() / (std::string(GetParam()) + ".csv");
+  const CliRun run = cli(std::string("walk --config '") + BIPED7_SOURCE_DIR + "/scenarios/" + GetParam() +
+                         ".yaml' --output '" + out.string() + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  // CONVENTIONS.md, "Gait CSV", typed out independently of the library's list.
+  std::vector<std::string> expected = {"t", "step", "phase", "support", "base_x", "base_z", "base_pitch",
+                                       "base_xd", "base_zd", "base_pitchd", "base_xdd", "base_zdd", "base_pitchdd"};
+  for (const char* j : {"left_hip", "left_knee", "left_ankle", "right_hip", "right_knee", "right_ankle"})
+    for (const char* p : {"q_", "qd_", "qdd_", "tau_"}) expected.push_back(std::string(p) + j);
+  for (const char* c : {"zmp_x", "zmp_z", "zmp_margin", "grf_left_x", "grf_left_z", "cop_left_x", "grf_right_x",
+                        "grf_right_z", "cop_right_x"})
+    expected.emplace_back(c);
+  const std::string text = read(out);
+  EXPECT_EQ(csv_header(text), expected);
+  // time strictly increasing, every row complete
+  std::stringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  double last = -1;
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    const double t = std::strtod(line.c_str(), nullptr);
+    ASSERT_GT(t, last);
+    last = t;
+    ASSERT_EQ(std::count(line.begin(), line.end(), ','), 45) << line;
+    ++rows;
+  }
+  EXPECT_GT(rows, 1000u);
+  // the summary on standard error
+  EXPECT_THAT(run.err, HasSubstr("min stability margin"));
+  EXPECT_THAT(run.err, HasSubstr("peak |tau| [N m]: left_hip"));
+  EXPECT_THAT(run.err, HasSubstr("heel strikes:"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, CliWalkScenario,
+                         ::testing::Values("level", "level-low-hip", "slope-up-10", "slope-up-10-low-hip",
+                                           "slope-down-8", "slope-down-8-low-hip", "stairs-up", "stairs-down",
+                                           "combined"),
+                         [](const auto& test_case) {
+                           std::string name = test_case.param;
+                           for (char& c : name) if (c == '-') c = '_';
+                           return name;
+                         });
+
+TEST(CliWalk, DetailAddsTheLinkQuantities) {
+  const CliRun run = cli("walk --detail --quiet");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::vector<std::string> header = csv_header(run.out);
+  ASSERT_EQ(header.size(), 46u + 7u * 8u);
+  EXPECT_EQ(header[46], "torso_com_vx");
+  EXPECT_EQ(header.back(), "right_foot_inertial_fz");
+  EXPECT_TRUE(run.err.empty());
+}
+
+struct InfeasibleWalk {
+  const char* yaml;
+  const char* message;
+};
+
+class CliInfeasibleWalk : public ::testing::TestWithParam<InfeasibleWalk> {};
+
+TEST_P(CliInfeasibleWalk, ExitsWith4AndLeavesNoFile) {
+  const fs::path config = scratch() / "infeasible.yaml", fresh = scratch() / "fresh.csv",
+                 existing = scratch() / "existing.csv";
+  write(config, GetParam().yaml);
+  fs::remove(fresh);
+  const CliRun first = cli("walk --config '" + config.string() + "' --output '" + fresh.string() + "'");
+  EXPECT_EQ(first.status, 4);
+  expect_one_error_line(first, GetParam().message);
+  EXPECT_FALSE(fs::exists(fresh));
+  write(existing, "t,step\n0,0\n");
+  const CliRun second = cli("walk --config '" + config.string() + "' --output '" + existing.string() + "'");
+  EXPECT_EQ(second.status, 4);
+  EXPECT_EQ(read(existing), "t,step\n0,0\n");
+  for (const auto& entry : fs::directory_iterator(scratch()))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    OutOfReach, CliInfeasibleWalk,
+    ::testing::Values(InfeasibleWalk{"step_length: 1.2\nankle_peak_distance: 1.0\n",
+                                     "step_length = 1.2 m is out of reach: the leg reaches at most"},
+                      InfeasibleWalk{"terrain: [{type: stairs, riser: 0.5, steps: 2}]\n",
+                                     "terrain[0].riser = 0.5 m is out of reach: the leg reaches at most"}));
 
 }  // namespace
 }  // namespace biped7

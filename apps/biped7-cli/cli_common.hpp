@@ -32,6 +32,7 @@ GaitParams load_gait(const CommonOptions& options);
 /// Registers a subcommand: each cmd_*.cpp defines one of these.
 void register_model_command(CLI::App& app);
 void register_config_command(CLI::App& app);
+void register_walk_command(CLI::App& app);
 void register_trajectory_command(CLI::App& app);
 void register_dynamics_command(CLI::App& app);
 

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   register_model_command(app);
   register_config_command(app);
+  register_walk_command(app);
   register_trajectory_command(app);
   register_dynamics_command(app);
 

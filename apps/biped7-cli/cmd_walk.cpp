@@ -1,0 +1,75 @@
+// biped7-cli walk: the whole walking motion as the gait CSV, with a summary on standard error.
+#include <array>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "biped7/atomic_file.hpp"
+#include "biped7/error.hpp"
+#include "biped7/walk.hpp"
+#include "biped7/walk_csv.hpp"
+#include "cli_common.hpp"
+
+namespace biped7::cli {
+namespace {
+
+struct WalkOptions : CommonOptions {
+  bool detail = false;
+  bool quiet = false;
+};
+
+std::string summary_text(const WalkSummary& s) {
+  std::string out = "walk: " + std::to_string(s.steps) + " steps, " + format_value(s.duration) + " s, " +
+                    std::to_string(s.samples) + " samples\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "min stability margin %.4f m at t = %.3f s (step %d, %s support)%s\n",
+                s.min_margin, s.min_margin_time, s.min_margin_step, phase_name(s.min_margin_phase),
+                s.min_margin < 0 ? "  WARNING: the ZMP leaves the support polygon" : "");
+  out += line;
+  out += "peak |tau| [N m]:";
+  for (std::size_t j = 0; j < joint_count; ++j) {
+    std::snprintf(line, sizeof line, " %s %.2f (t %.3f s)%s", joint_names[j], s.peak_tau[j], s.peak_tau_time[j],
+                  j + 1 < joint_count ? "," : "\n");
+    out += line;
+  }
+  std::snprintf(line, sizeof line, "peak friction ratio |R_t|/R_n %.3f\n", s.peak_friction_ratio);
+  out += line;
+  out += "heel strikes:";
+  for (const ImpactReport<double>& i : s.impacts) {
+    std::snprintf(line, sizeof line, " step %d (t %.3f s, %s) heel speed %.3g m/s, energy lost %.3g J;", i.step,
+                  i.time, side_name(i.striking), i.heel_velocity.norm(), i.energy_lost);
+    out += line;
+  }
+  std::snprintf(line, sizeof line, " total %.3g J\n", s.impact_energy_lost);
+  out += line;
+  return out;
+}
+
+}  // namespace
+
+void register_walk_command(CLI::App& app) {
+  auto options = std::make_shared<WalkOptions>();
+  CLI::App* command = app.add_subcommand(
+      "walk", "Plan and evaluate the whole walk: the gait CSV (joint trajectories, torques, ZMP and "
+              "margin, ground reactions) and a summary on standard error");
+  add_common_options(*command, *options, true);
+  command->add_flag("--detail", options->detail,
+                    "Add each link's centre-of-mass velocity and acceleration, angular velocity and "
+                    "acceleration, and inertial force");
+  command->add_flag("--quiet,-q", options->quiet, "No summary on standard error");
+  command->callback([options] {
+    const Model model = load_robot(*options);
+    const WalkEvaluator<double> walk(model, load_gait(*options));
+    AtomicFile file(options->output);
+    GaitCsvWriter csv(file.stream(), options->detail ? detail_columns() : std::vector<std::string>{});
+    std::array<double, link_count * detail_columns_per_link> extra{};
+    const WalkSummary summary = run_walk(walk, [&](const WalkSample<double>& s) {
+      if (options->detail) detail_values(model, s, extra.data());
+      csv.write(to_csv_row(s), options->detail ? extra.data() : nullptr);
+    });
+    file.commit();
+    if (!options->quiet) std::fputs(summary_text(summary).c_str(), stderr);
+  });
+}
+
+}  // namespace biped7::cli

@@ -1,0 +1,393 @@
+#pragma once
+/// \file walk.hpp
+/// The whole walk, sample by sample: the planned motion (trajectory.hpp), both legs' IK
+/// (ik.hpp), the links' motion (kinematics.hpp), the ground reactions and joint torques from the
+/// floating-base dynamics (dynamics.hpp), the ZMP two ways (zmp.hpp) and the stability margin
+/// (support_polygon.hpp); and the heel-strike impact of every step (impact.hpp).
+///
+/// Contacts: a foot touches the ground at those of its heel and toe that lie on the terrain
+/// (within 1e-7 m), so a flat foot contacts along heel–toe and a foot turning about its toe or
+/// heel at that one point. The support polygon is the hull of all contact points; the ZMP lies
+/// on its line (the ground surface, or on stairs the line through the two feet's contacts).
+///
+/// Torques are those of the gait as planned with the feet held by the ground (CONVENTIONS.md):
+/// - single support: the stance foot's ground wrench (f_x, f_z, n_y) and the six torques are the
+///   unique solution of H q̈ + C q̇ + G = Sᵀτ + J_stanceᵀ λ;
+/// - double support (more unknowns than equations), the **distribution rule**: the total ground
+///   reaction R and its ZMP follow from the whole robot's motion (Newton–Euler, eq. (30)); each
+///   foot carries a force parallel to R, so that it needs no more friction than the robot as a
+///   whole (the ratio |R_t|/R_n, reported); the foot whose contact interval holds the ZMP carries
+///   all of R at the ZMP; with the ZMP between the feet, R is shared by the lever rule between
+///   the rear foot's front contact and the front foot's rear contact (w_rear = (s_front − s) /
+///   (s_front − s_rear)), which keeps both forces pushing (unilateral) exactly while the ZMP is
+///   inside the polygon. With the ZMP outside it, the foot nearer the ZMP carries all of R at the
+///   ZMP, as a foot held by the ground would: its centre of pressure then lies off its contact,
+///   which is what the negative margin reports. The six torques then follow from the joint rows;
+///   the base rows hold by construction, and their residual is returned so that tests can check
+///   it.
+///
+/// Per-sample work is noexcept, allocates nothing and reports failure through WalkStatus.
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "biped7/dynamics.hpp"
+#include "biped7/error.hpp"
+#include "biped7/gait_params.hpp"
+#include "biped7/ik.hpp"
+#include "biped7/impact.hpp"
+#include "biped7/kinematics.hpp"
+#include "biped7/model.hpp"
+#include "biped7/support_polygon.hpp"
+#include "biped7/trajectory.hpp"
+#include "biped7/zmp.hpp"
+
+namespace biped7 {
+
+/// Outcome of evaluating one sample of the walk.
+enum class WalkStatus : int {
+  ok = 0,
+  ik_failed = 1,           ///< a leg cannot reach (see WalkSample::joints.legs)
+  no_contact = 2,          ///< neither foot touches the ground
+  no_ground_reaction = 3,  ///< the ground would have to pull the robot down (no ZMP exists)
+};
+
+/// How the ground holds one foot at one sample.
+template <class Scalar>
+struct FootReaction {
+  bool in_contact = false;
+  bool heel_down = false;   ///< the heel touches the ground
+  bool toe_down = false;    ///< the toe touches the ground
+  Scalar rear{0}, front{0}; ///< the foot's contact interval along the polygon line [m]
+  Vector2<Scalar> force{Vector2<Scalar>::Zero()};  ///< ground force on the foot, world [N]
+  Vector2<Scalar> cop{Vector2<Scalar>::Zero()};    ///< its centre of pressure, world [m]
+};
+
+/// Everything about one sample of the walk.
+template <class Scalar>
+struct WalkSample {
+  GaitSample<Scalar> plan;           ///< the planned feet and base
+  JointMotion<Scalar> joints;        ///< URDF joint q, q̇, q̈ from the IK
+  RobotKinematics<Scalar> kinematics;///< every link's motion
+  Vector9<Scalar> q, qd, qdd;        ///< floating-base coordinates (base x, z, pitch, joints)
+  Vector6<Scalar> tau;               ///< joint torques, joint_names order [N·m]
+  std::array<FootReaction<Scalar>, 2> feet;  ///< indexed by Side
+  SupportPolygon<Scalar> polygon;    ///< hull of the contact points
+  Vector2<Scalar> line_tangent{Vector2<Scalar>::Zero()};  ///< unit vector along the polygon line
+  ZmpPoint<Scalar> zmp;              ///< eq. (30), from the links' motion
+  ZmpPoint<Scalar> zmp_from_reaction;///< centre of pressure of the ground reaction forces
+  Scalar margin{0};                  ///< signed stability margin of `zmp` [m]
+  Scalar friction_ratio{0};          ///< |tangential| / normal of the total ground reaction
+  Vector9<Scalar> eom_residual;      ///< H q̈ + C q̇ + G − Sᵀτ − Σ Jᵀλ: zero up to rounding
+  Vector2<Scalar> total_reaction{Vector2<Scalar>::Zero()};  ///< Σ ground forces [N]
+
+  const FootReaction<Scalar>& foot(Side side) const noexcept { return feet[static_cast<std::size_t>(side)]; }
+  FootReaction<Scalar>& foot(Side side) noexcept { return feet[static_cast<std::size_t>(side)]; }
+};
+
+/// The walk of a robot and a gait: built once (the plan, with its feasibility check, and the
+/// dynamics parameters), then evaluated at any time without allocation.
+template <class Scalar>
+class WalkEvaluator {
+ public:
+  /// Throws biped7::Error for invalid parameters and biped7::InfeasibleError for a walk the
+  /// legs cannot make.
+  WalkEvaluator(const Model& model, const GaitParams& params)
+      : model_(model),
+        params_(params),
+        plan_(model, params),
+        dynamics_(FloatingBaseParameters<Scalar>::from_model(model, params.gravity)) {}
+
+  const Model& model() const noexcept { return model_; }
+  const GaitParams& params() const noexcept { return params_; }
+  const GaitPlan<Scalar>& plan() const noexcept { return plan_; }
+  const FloatingBaseParameters<Scalar>& dynamics() const noexcept { return dynamics_; }
+
+  /// Evaluates the walk at time `t` [s]. No allocation, never throws.
+  WalkStatus evaluate(const Scalar& t, WalkSample<Scalar>& out) const noexcept {
+    plan_.evaluate(t, out.plan);
+    if (solve_ik(model_, out.plan, out.joints) != IkStatus::ok) return WalkStatus::ik_failed;
+    forward_kinematics(model_, out.plan.base, out.joints.q, out.joints.qd, out.joints.qdd, out.kinematics);
+    const BaseState<Scalar>& b = out.plan.base;
+    out.q << b.position.x(), b.position.y(), b.pitch, out.joints.q;
+    out.qd << b.velocity.x(), b.velocity.y(), b.pitch_d, out.joints.qd;
+    out.qdd << b.acceleration.x(), b.acceleration.y(), b.pitch_dd, out.joints.qdd;
+    if (!find_contacts(out)) return WalkStatus::no_contact;
+
+    // The ZMP of eq. (30) on the polygon line, from the links' motion alone.
+    LinkAccelerations<Scalar> links;
+    for (std::size_t i = 0; i < link_count; ++i) {
+      links.com[i] = out.kinematics.links[i].com;
+      links.com_acc[i] = out.kinematics.links[i].com_acceleration;
+      links.angular_acc[i] = out.kinematics.links[i].alpha;
+    }
+    if (!zmp_from_links(model_, links, Scalar(params_.gravity), out.polygon.rear, out.line_tangent, out.zmp))
+      return WalkStatus::no_ground_reaction;
+    out.margin = stability_margin(out.polygon, out.zmp.point);
+
+    // b = H q̈ + C q̇ + G, the generalized force the ground and the motors must supply; one
+    // generated call for H, C q̇, G and both feet's contact kinematics (one set of sines).
+    DynamicsTerms<Scalar> terms;
+    FootKinematics<Scalar> feet[2];
+    dynamics_terms_and_feet(dynamics_, out.q, out.qd, terms, feet);
+    Vector9<Scalar> demand = terms.cqd + terms.G;
+    demand.noalias() += terms.H * out.qdd;
+
+    const int touching = int(out.feet[0].in_contact) + int(out.feet[1].in_contact);
+    const Side stance = out.feet[0].in_contact ? Side::left : Side::right;
+    Vector9<Scalar> ground = Vector9<Scalar>::Zero();  // Σ Jᵀλ
+    if (touching == 1 && out.foot(stance).heel_down && out.foot(stance).toe_down) {
+      single_support(stance, feet[static_cast<std::size_t>(stance)], demand, out, ground);
+    } else {
+      distribute(feet, out, ground);
+    }
+    out.tau = demand.template tail<6>() - ground.template tail<6>();
+    out.eom_residual = demand - ground;
+    out.eom_residual.template tail<6>() -= out.tau;
+
+    // The ZMP again, now from the ground reaction forces.
+    Vector2<Scalar> forces[2], points[2];
+    int n = 0;
+    out.total_reaction.setZero();
+    for (std::size_t s = 0; s < 2; ++s)
+      if (out.feet[s].in_contact) {
+        forces[n] = out.feet[s].force;
+        points[n] = out.feet[s].cop;
+        out.total_reaction += forces[n];
+        ++n;
+      }
+    zmp_from_contact_forces(forces, points, n, out.polygon.rear, out.line_tangent, out.zmp_from_reaction);
+    const Vector2<Scalar> normal(-out.line_tangent.y(), out.line_tangent.x());
+    const Scalar rn = out.total_reaction.dot(normal);
+    using std::abs;
+    out.friction_ratio = rn > Scalar(0) ? abs(out.total_reaction.dot(out.line_tangent)) / rn : Scalar(0);
+    return WalkStatus::ok;
+  }
+
+  /// The heel strike that begins step `step` (1 … step_count()), at t = step · T_c: the foot
+  /// that swung in step − 1 lands on its heel while the other stays flat.
+  bool impact(int step, ImpactReport<Scalar>& out) const noexcept {
+    const Scalar t = Scalar(step) * Scalar(params_.cycle_time);
+    WalkSample<Scalar> s;
+    if (evaluate(t, s) != WalkStatus::ok) return false;
+    const Side striking = plan_.breakpoints().swings[static_cast<std::size_t>(step - 1)].side;
+    const Vector2<Scalar> n(-s.line_tangent.y(), s.line_tangent.x());
+    const bool ok = heel_strike(dynamics_, other(striking), s.q, s.qd, n, out);
+    out.time = t;
+    out.step = step;
+    return ok;
+  }
+
+ private:
+  // Which of each foot's heel and toe touch the terrain; the polygon and its line.
+  bool find_contacts(WalkSample<Scalar>& out) const noexcept {
+    using std::abs;
+    constexpr double tolerance = 1e-7;  // [m]: far above the IK's 1e-12, far below any lift
+    Vector2<Scalar> points[4];
+    int n = 0;
+    for (Side side : {Side::left, Side::right}) {
+      const auto s = static_cast<std::size_t>(side);
+      FootReaction<Scalar>& f = out.feet[s];
+      f = FootReaction<Scalar>{};
+      // In single support only the stance foot bears load, also at the lift-off instant itself,
+      // where the rear toe still touches the ground with zero force.
+      if (!out.plan.foot(side).on_ground) continue;
+      if (out.plan.phase == Phase::single_support && side != out.plan.support) continue;
+      const Vector2<Scalar>& heel = out.kinematics.heel[s];
+      const Vector2<Scalar>& toe = out.kinematics.toe[s];
+      f.heel_down = abs(heel.y() - plan_.terrain().height(heel.x())) < Scalar(tolerance);
+      f.toe_down = abs(toe.y() - plan_.terrain().height(toe.x())) < Scalar(tolerance);
+      f.in_contact = f.heel_down || f.toe_down;
+      if (f.heel_down) points[n++] = heel;
+      if (f.toe_down) points[n++] = toe;
+    }
+    if (n == 0) return false;
+    out.polygon = hull_along(points, n, Vector2<Scalar>(Scalar(1), Scalar(0)));
+    const Vector2<Scalar> d = out.polygon.front - out.polygon.rear;
+    const Scalar length = d.norm();
+    out.line_tangent = length > Scalar(0) ? Vector2<Scalar>(d / length) : Vector2<Scalar>(Scalar(1), Scalar(0));
+    for (Side side : {Side::left, Side::right}) {
+      const auto s = static_cast<std::size_t>(side);
+      FootReaction<Scalar>& f = out.feet[s];
+      if (!f.in_contact) continue;
+      const Scalar heel = along_polygon(out.polygon, out.kinematics.heel[s]);
+      const Scalar toe = along_polygon(out.polygon, out.kinematics.toe[s]);
+      f.rear = f.heel_down ? heel : toe;
+      f.front = f.toe_down ? toe : heel;
+    }
+    return true;
+  }
+
+  // Single support on a flat foot: the unique wrench of the held-foot dynamics. The base rows
+  // of H q̈ + C q̇ + G = Sᵀτ + J_soleᵀ (f_x, f_z) + J_pitchᵀ n_y carry no torque, and their
+  // Jacobian block is unit lower triangular (∂sole/∂(x, z) = I, ∂pitch/∂pitch = 1): solve down.
+  void single_support(Side stance, const FootKinematics<Scalar>& fk, const Vector9<Scalar>& demand,
+                      WalkSample<Scalar>& out, Vector9<Scalar>& ground) const noexcept {
+    FootReaction<Scalar>& f = out.foot(stance);
+    f.force = Vector2<Scalar>(demand(0), demand(1));
+    const Scalar n_y = demand(2) - fk.jacobian(4, 2) * f.force.x() - fk.jacobian(5, 2) * f.force.y();
+    // Centre of pressure: where the wrench (force at the sole point plus moment n_y) has no
+    // moment, on the sole line.
+    const Vector2<Scalar>& sole = out.kinematics.sole[static_cast<std::size_t>(stance)];
+    const Scalar moment = n_y + sole.y() * f.force.x() - sole.x() * f.force.y();
+    ZmpPoint<Scalar> cop;
+    f.cop = zero_moment_point_on_line(f.force, moment, out.polygon.rear, out.line_tangent, cop) ? cop.point : sole;
+    add_foot_force(stance, f.force, n_y, fk, ground);
+  }
+
+  // Double support (and any other contact set): the distribution rule of the file comment.
+  void distribute(const FootKinematics<Scalar> (&feet)[2], WalkSample<Scalar>& out,
+                  Vector9<Scalar>& ground) const noexcept {
+    Vector2<Scalar> total(Scalar(0), Scalar(0));
+    for (std::size_t i = 0; i < link_count; ++i) {
+      const Scalar m(link_inertia(model_, static_cast<LinkId>(i)).mass);
+      total += m * (out.kinematics.links[i].com_acceleration + Vector2<Scalar>(Scalar(0), Scalar(params_.gravity)));
+    }
+    const Scalar s = along_polygon(out.polygon, out.zmp.point);
+    // Rear and front foot by their contact intervals.
+    const bool left_rear = !out.feet[1].in_contact ||
+                           (out.feet[0].in_contact && out.feet[0].rear <= out.feet[1].rear);
+    const Side rear = left_rear ? Side::left : Side::right;
+    const Side front = other(rear);
+    FootReaction<Scalar>& r = out.foot(rear);
+    FootReaction<Scalar>& f = out.foot(front);
+    Scalar w_rear(1), rear_at = s, front_at = s;
+    if (!f.in_contact) {
+      w_rear = Scalar(1);
+    } else if (!r.in_contact) {
+      w_rear = Scalar(0);
+    } else if (s <= r.front) {
+      w_rear = Scalar(1);
+    } else if (s >= f.rear) {
+      w_rear = Scalar(0);
+    } else {
+      w_rear = (f.rear - s) / (f.rear - r.front);
+      rear_at = r.front;
+      front_at = f.rear;
+    }
+    const Vector2<Scalar> origin = out.polygon.rear;
+    r.force = w_rear * total;
+    f.force = (Scalar(1) - w_rear) * total;
+    r.cop = origin + rear_at * out.line_tangent;
+    f.cop = origin + front_at * out.line_tangent;
+    // Each foot is held by the ground (CONVENTIONS.md): its force at its centre of pressure is
+    // the force at its sole point plus the moment n_y that puts it there. For a foot turning on
+    // its heel or toe with the ZMP inside the polygon that centre is the pivot itself; with the
+    // ZMP outside, the foot carrying R has its centre of pressure off its contact (at the ZMP):
+    // the moment that a held foot must then supply is exactly what the negative margin reports.
+    for (Side side : {rear, front}) {
+      FootReaction<Scalar>& foot = out.foot(side);
+      if (!foot.in_contact) continue;
+      const auto k = static_cast<std::size_t>(side);
+      const Vector2<Scalar> arm = foot.cop - out.kinematics.sole[k];
+      const Scalar n_y = arm.y() * foot.force.x() - arm.x() * foot.force.y();
+      add_foot_force(side, foot.force, n_y, feet[k], ground);
+    }
+  }
+
+  // ground += Jᵀ λ for a foot held by the ground: force `force` at its sole point and moment n_y
+  // about +y (the flat-foot constraint rows of dynamics.hpp: sole x, z and the foot pitch).
+  static void add_foot_force(Side side, const Vector2<Scalar>& force, const Scalar& n_y,
+                             const FootKinematics<Scalar>& fk, Vector9<Scalar>& ground) noexcept {
+    ground.noalias() += fk.jacobian.template middleRows<2>(4).transpose() * force;
+    // The foot pitch is base pitch + hip + knee + ankle of that leg.
+    ground(2) += n_y;
+    ground.template segment<3>(3 + 3 * static_cast<Eigen::Index>(side)).array() += n_y;
+  }
+
+  Model model_;
+  GaitParams params_;
+  GaitPlan<Scalar> plan_;
+  FloatingBaseParameters<Scalar> dynamics_;
+};
+
+/// What a whole walk comes to (the CLI prints it on standard error).
+struct WalkSummary {
+  int steps = 0;                 ///< number of steps
+  double duration = 0;           ///< [s]
+  std::size_t samples = 0;       ///< rows evaluated
+  double min_margin = 1e300;     ///< smallest stability margin [m] ...
+  double min_margin_time = 0;    ///< ... at this time [s] ...
+  int min_margin_step = 0;       ///< ... in this step ...
+  Phase min_margin_phase = Phase::double_support;  ///< ... and phase
+  std::array<double, joint_count> peak_tau{};       ///< largest |τ| per joint [N·m]
+  std::array<double, joint_count> peak_tau_time{};  ///< when [s]
+  double peak_friction_ratio = 0;                   ///< largest |R_t| / R_n
+  double max_eom_residual = 0;                      ///< largest |EOM residual| [N or N·m]
+  std::vector<ImpactReport<double>> impacts;        ///< one per heel strike
+  double impact_energy_lost = 0;                    ///< Σ energy lost [J]
+
+  /// Peak |knee torque| over both legs [N·m].
+  double peak_knee_torque() const noexcept {
+    return peak_tau[1] > peak_tau[4] ? peak_tau[1] : peak_tau[4];
+  }
+};
+
+/// Evaluates the whole walk at its output times (every sample_period, and its end) and calls
+/// `sink(const WalkSample<double>&)` for each, in time order; returns the summary. The
+/// optimizer calls it with a sink that does nothing, the CLI with one that streams the CSV.
+/// Throws biped7::InfeasibleError naming the time and the leg if a sample cannot be evaluated.
+template <class Sink>
+WalkSummary run_walk(const WalkEvaluator<double>& walk, Sink&& sink) {
+  WalkSummary summary;
+  summary.steps = walk.plan().step_count();
+  summary.duration = walk.plan().duration();
+  WalkSample<double> sample;
+  const double period = walk.params().sample_period;
+  const double end = walk.plan().duration();
+  const auto count = static_cast<std::size_t>(std::floor(end / period + 1e-9));
+  for (std::size_t i = 0; i <= count + 1; ++i) {
+    double t = static_cast<double>(i) * period;
+    if (i == count + 1) {
+      if (end - static_cast<double>(count) * period <= 1e-9 * period) break;  // the end was sampled
+      t = end;
+    }
+    if (t > end) t = end;
+    const WalkStatus status = walk.evaluate(t, sample);
+    if (status != WalkStatus::ok) {
+      const std::string when = "t = " + format_value(t) + " s (step " + std::to_string(sample.plan.step) + ")";
+      if (status == WalkStatus::ik_failed) {
+        const LegIk<double>& leg = sample.joints.legs[0].status != IkStatus::ok ? sample.joints.legs[0] : sample.joints.legs[1];
+        throw InfeasibleError("walk", when,
+                              "the " + std::string(side_name(leg.side)) + " leg cannot reach at " + when +
+                                  ": hip to ankle " + format_value(leg.distance) + " m against a reach of " +
+                                  format_value(leg.reach) + " m (" + to_string(leg.status) + ")");
+      }
+      throw InfeasibleError("walk", when,
+                            status == WalkStatus::no_contact
+                                ? "no foot touches the ground at " + when
+                                : "the ground would have to pull the robot down at " + when + " (no ZMP exists)");
+    }
+    ++summary.samples;
+    if (sample.margin < summary.min_margin) {
+      summary.min_margin = sample.margin;
+      summary.min_margin_time = t;
+      summary.min_margin_step = sample.plan.step;
+      summary.min_margin_phase = sample.plan.phase;
+    }
+    for (std::size_t j = 0; j < joint_count; ++j) {
+      const double a = std::abs(sample.tau[static_cast<Eigen::Index>(j)]);
+      if (a > summary.peak_tau[j]) {
+        summary.peak_tau[j] = a;
+        summary.peak_tau_time[j] = t;
+      }
+    }
+    if (sample.friction_ratio > summary.peak_friction_ratio) summary.peak_friction_ratio = sample.friction_ratio;
+    const double residual = sample.eom_residual.cwiseAbs().maxCoeff();
+    if (residual > summary.max_eom_residual) summary.max_eom_residual = residual;
+    sink(static_cast<const WalkSample<double>&>(sample));
+  }
+  for (int step = 1; step <= summary.steps; ++step) {
+    ImpactReport<double> impact;
+    if (walk.impact(step, impact)) {
+      summary.impact_energy_lost += impact.energy_lost;
+      summary.impacts.push_back(impact);
+    }
+  }
+  return summary;
+}
+
+}  // namespace biped7

@@ -1,0 +1,3 @@
+# Fig. 1.8: level ground, moving ZMP, nominal hip (H_min 0.60, H_max 0.62). Table 1 otherwise.
+terrain:
+  - {type: level, steps: 6}

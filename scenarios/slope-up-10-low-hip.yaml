@@ -1,0 +1,5 @@
+# Fig. 1.11: uphill slope lambda = +10 deg, moving ZMP, lowered hip.
+hip_height_min: 0.50
+hip_height_max: 0.52
+terrain:
+  - {type: slope, angle_deg: 10, steps: 6}

@@ -1,0 +1,5 @@
+# Stairs up: Table 1 riser h_s = 0.1 m, swing clearance H_st = 0.15 m.
+terrain:
+  - {type: level, steps: 2}
+  - {type: stairs, riser: 0.1, clearance: 0.15, steps: 4}
+  - {type: level, steps: 2}

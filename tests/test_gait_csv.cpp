@@ -1,0 +1,137 @@
+// The gait CSV (gait_csv.hpp): the header is exactly CONVENTIONS.md's list, typed out here
+// independently; every number reads back to the same double; a foot in the air has zero force
+// and an empty centre of pressure; extra columns follow the required ones.
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "biped7/gait_csv.hpp"
+
+namespace biped7 {
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream in(line);
+  std::string field;
+  while (std::getline(in, field, ',')) fields.push_back(field);
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+std::string written(const std::vector<GaitCsvRow>& rows, std::vector<std::string> extra = {},
+                    const std::vector<double>& extra_values = {}) {
+  char* data = nullptr;
+  std::size_t size = 0;
+  std::FILE* memory = open_memstream(&data, &size);
+  {
+    GaitCsvWriter writer(memory, std::move(extra));
+    for (const GaitCsvRow& row : rows) writer.write(row, extra_values.empty() ? nullptr : extra_values.data());
+  }
+  std::fclose(memory);
+  std::string text(data, size);
+  std::free(data);
+  return text;
+}
+
+TEST(GaitCsv, HeaderIsTheConventionsList) {
+  const std::string expected =
+      "t,step,phase,support,base_x,base_z,base_pitch,base_xd,base_zd,base_pitchd,base_xdd,base_zdd,"
+      "base_pitchdd,"
+      "q_left_hip,qd_left_hip,qdd_left_hip,tau_left_hip,q_left_knee,qd_left_knee,qdd_left_knee,tau_left_knee,"
+      "q_left_ankle,qd_left_ankle,qdd_left_ankle,tau_left_ankle,q_right_hip,qd_right_hip,qdd_right_hip,"
+      "tau_right_hip,q_right_knee,qd_right_knee,qdd_right_knee,tau_right_knee,q_right_ankle,qd_right_ankle,"
+      "qdd_right_ankle,tau_right_ankle,"
+      "zmp_x,zmp_z,zmp_margin,grf_left_x,grf_left_z,cop_left_x,grf_right_x,grf_right_z,cop_right_x";
+  const std::string text = written({});
+  EXPECT_EQ(text, expected + "\n");
+  std::string joined;
+  for (const std::string& c : gait_csv_required_columns()) joined += (joined.empty() ? "" : ",") + c;
+  EXPECT_EQ(joined, expected);
+}
+
+TEST(GaitCsv, NumbersReadBackExactly) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(-1e3, 1e3);
+  GaitCsvRow row;
+  row.t = 0.1 + 0.2;
+  row.step = 3;
+  row.phase = Phase::single_support;
+  row.support = Side::left;
+  std::vector<double> values;
+  auto fill = [&](double& v) { v = u(rng) / 7.0; };
+  for (auto* a : {&row.base, &row.base_d, &row.base_dd}) for (double& v : *a) fill(v);
+  for (auto* a : {&row.q, &row.qd, &row.qdd, &row.tau}) for (double& v : *a) fill(v);
+  fill(row.zmp_x); fill(row.zmp_z); fill(row.zmp_margin);
+  row.in_contact = {true, true};
+  for (std::size_t f = 0; f < 2; ++f) { fill(row.grf_x[f]); fill(row.grf_z[f]); fill(row.cop_x[f]); }
+  const std::string text = written({row});
+  const std::string line = text.substr(text.find('\n') + 1, text.size() - text.find('\n') - 2);
+  const std::vector<std::string> f = split(line);
+  ASSERT_EQ(f.size(), gait_csv_required_columns().size());
+  EXPECT_EQ(f[0], "0.30000000000000004");
+  EXPECT_EQ(f[1], "3");
+  EXPECT_EQ(f[2], "single");
+  EXPECT_EQ(f[3], "left");
+  std::vector<double> expect;
+  for (auto* a : {&row.base, &row.base_d, &row.base_dd}) expect.insert(expect.end(), a->begin(), a->end());
+  for (std::size_t j = 0; j < joint_count; ++j)
+    for (double v : {row.q[j], row.qd[j], row.qdd[j], row.tau[j]}) expect.push_back(v);
+  for (double v : {row.zmp_x, row.zmp_z, row.zmp_margin}) expect.push_back(v);
+  for (std::size_t s = 0; s < 2; ++s)
+    for (double v : {row.grf_x[s], row.grf_z[s], row.cop_x[s]}) expect.push_back(v);
+  for (std::size_t k = 0; k < expect.size(); ++k)
+    EXPECT_EQ(std::strtod(f[4 + k].c_str(), nullptr), expect[k]) << "column " << 4 + k;
+}
+
+TEST(GaitCsv, FootInTheAirHasNoForceAndAnEmptyCentreOfPressure) {
+  GaitCsvRow row;
+  row.in_contact = {true, false};
+  row.grf_x = {1.5, 99};
+  row.grf_z = {800, 99};
+  row.cop_x = {0.1, 99};
+  row.base[0] = -0.0;
+  const std::string text = written({row});
+  const std::vector<std::string> f = split(text.substr(text.find('\n') + 1, text.size() - text.find('\n') - 2));
+  ASSERT_EQ(f.size(), 46u);
+  EXPECT_EQ(f[4], "0");  // no "-0"
+  EXPECT_EQ(f[40], "1.5");
+  EXPECT_EQ(f[41], "800");
+  EXPECT_EQ(f[42], "0.1");
+  EXPECT_EQ(f[43], "0");
+  EXPECT_EQ(f[44], "0");
+  EXPECT_EQ(f[45], "");
+}
+
+TEST(GaitCsv, ExtraColumnsFollowTheRequiredOnes) {
+  std::vector<std::string> names;
+  std::vector<double> values;
+  for (int k = 0; k < 300; ++k) {  // more than one buffer's worth
+    names.push_back("extra_" + std::to_string(k));
+    values.push_back(k * 0.25);
+  }
+  GaitCsvRow row;
+  const std::string text = written({row, row}, names, values);
+  const std::string header = text.substr(0, text.find('\n'));
+  EXPECT_EQ(split(header).size(), 46u + 300u);
+  EXPECT_EQ(split(header)[46], "extra_0");
+  std::stringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  int rows = 0;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = split(line);
+    ASSERT_EQ(f.size(), 346u);
+    EXPECT_EQ(f[46 + 299], "74.75");
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2);
+}
+
+}  // namespace
+}  // namespace biped7
