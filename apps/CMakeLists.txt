@@ -8,8 +8,15 @@ add_executable(biped7-cli
   biped7-cli/cmd_config.cpp
   biped7-cli/cmd_trajectory.cpp
   biped7-cli/cmd_walk.cpp
-  biped7-cli/cmd_dynamics.cpp)
+  biped7-cli/cmd_dynamics.cpp
+  biped7-cli/bundled_tools.cpp
+  biped7-cli/cmd_plot.cpp)
 target_link_libraries(biped7-cli PRIVATE biped7::biped7 CLI11::CLI11)
+# Where plot and animate find their bundled scripts (tools/plot, tools/animate): the source tree,
+# else the install, as for the bundled URDF.
+target_compile_definitions(biped7-cli PRIVATE
+  BIPED7_SOURCE_TOOLS="${PROJECT_SOURCE_DIR}/tools"
+  BIPED7_INSTALLED_TOOLS="${CMAKE_INSTALL_FULL_DATADIR}/biped7/tools")
 set_target_properties(biped7-cli PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}"
   CXX_EXTENSIONS OFF)

@@ -47,6 +47,13 @@ endif()
 if(TARGET biped7-cli)
   biped7_add_test(test_cli)
   biped7_add_test(test_cli_trajectory)
+  # Figures (issue 8): every panel of every scenario, a reference image, the errors; skipped
+  # (exit 77) when no Python 3 here has matplotlib.
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME plot_panels COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot.py
+      --cli $<TARGET_FILE:biped7-cli> --source ${PROJECT_SOURCE_DIR})
+    set_tests_properties(plot_panels PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endif()
 endif()
 
 # The installed package, used from an outside project (tests/consumer): install into a
