@@ -22,6 +22,8 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
 
 # ---- Library: headers in include/biped7, a small compiled part in src/ ----
 # The compiled part holds what touches urdfdom and yaml-cpp (URDF and YAML loading) and file
@@ -31,7 +33,8 @@ add_library(biped7
   src/gait_config.cpp
   src/atomic_file.cpp
   src/gait_params.cpp
-  src/gait_csv.cpp)
+  src/gait_csv.cpp
+  src/walk_csv.cpp)
 add_library(biped7::biped7 ALIAS biped7)
 
 configure_file(cmake/version.hpp.in "${PROJECT_BINARY_DIR}/include/biped7/version.hpp" @ONLY)
@@ -48,7 +51,7 @@ target_include_directories(biped7 PUBLIC
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_link_libraries(biped7
   PUBLIC Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model yaml-cpp)
+  PRIVATE urdfdom::urdfdom_model yaml-cpp fmt::fmt Threads::Threads)
 # Where the bundled robot lives, for the default of --urdf (build tree and install tree).
 include(GNUInstallDirs)
 target_compile_definitions(biped7 PRIVATE

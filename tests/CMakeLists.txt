@@ -26,6 +26,7 @@ biped7_add_test(test_support_polygon)
 # The walk (issue 5).
 biped7_add_test(test_impact)
 biped7_add_test(test_walk)
+biped7_add_test(test_walk_csv)
 biped7_add_test(test_gait_csv)
 # Motion (issue 3): one test per header.
 biped7_add_test(test_spline)

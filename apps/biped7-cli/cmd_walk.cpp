@@ -1,5 +1,4 @@
 // biped7-cli walk: the whole walking motion as the gait CSV, with a summary on standard error.
-#include <array>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -32,6 +31,11 @@ std::string summary_text(const WalkSummary& s) {
                   j + 1 < joint_count ? "," : "\n");
     out += line;
   }
+  out += "rms tau [N m]:";
+  for (std::size_t j = 0; j < joint_count; ++j) {
+    std::snprintf(line, sizeof line, " %s %.2f%s", joint_names[j], s.rms_tau[j], j + 1 < joint_count ? "," : "\n");
+    out += line;
+  }
   std::snprintf(line, sizeof line, "peak friction ratio |R_t|/R_n %.3f\n", s.peak_friction_ratio);
   out += line;
   out += "heel strikes:";
@@ -61,12 +65,7 @@ void register_walk_command(CLI::App& app) {
     const Model model = load_robot(*options);
     const WalkEvaluator<double> walk(model, load_gait(*options));
     AtomicFile file(options->output);
-    GaitCsvWriter csv(file.stream(), options->detail ? detail_columns() : std::vector<std::string>{});
-    std::array<double, link_count * detail_columns_per_link> extra{};
-    const WalkSummary summary = run_walk(walk, [&](const WalkSample<double>& s) {
-      if (options->detail) detail_values(model, s, extra.data());
-      csv.write(to_csv_row(s), options->detail ? extra.data() : nullptr);
-    });
+    const WalkSummary summary = write_walk_csv(walk, file.stream(), options->detail);
     file.commit();
     if (!options->quiet) std::fputs(summary_text(summary).c_str(), stderr);
   });

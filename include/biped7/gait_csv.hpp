@@ -43,11 +43,19 @@ class GaitCsvWriter {
   /// Writes one row; `extra` holds extra_columns().size() values (or is null when there are none).
   void write(const GaitCsvRow& row, const double* extra = nullptr);
 
+  /// Formats one row, newline included, into `buffer` (at least max_row_length() bytes) and
+  /// returns its length; writes nothing to the stream. Safe to call from several threads.
+  std::size_t format(char* buffer, const GaitCsvRow& row, const double* extra = nullptr) const noexcept;
+
+  /// The most bytes a row can take.
+  std::size_t max_row_length() const noexcept { return 32 * (64 + extra_columns_.size()); }
+
   const std::vector<std::string>& extra_columns() const noexcept { return extra_columns_; }
 
  private:
   std::FILE* stream_;
   std::vector<std::string> extra_columns_;
+  std::vector<char> buffer_;  // one row, sized once
 };
 
 /// Appends the shortest round-trip text of `value` to `buffer` at `at`, returns the new end.

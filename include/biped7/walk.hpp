@@ -28,8 +28,11 @@
 ///
 /// Per-sample work is noexcept, allocates nothing and reports failure through WalkStatus.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -315,6 +318,7 @@ struct WalkSummary {
   Phase min_margin_phase = Phase::double_support;  ///< ... and phase
   std::array<double, joint_count> peak_tau{};       ///< largest |τ| per joint [N·m]
   std::array<double, joint_count> peak_tau_time{};  ///< when [s]
+  std::array<double, joint_count> rms_tau{};        ///< root mean square τ per joint over the samples [N·m]
   double peak_friction_ratio = 0;                   ///< largest |R_t| / R_n
   double max_eom_residual = 0;                      ///< largest |EOM residual| [N or N·m]
   std::vector<ImpactReport<double>> impacts;        ///< one per heel strike
@@ -326,60 +330,89 @@ struct WalkSummary {
   }
 };
 
-/// Evaluates the whole walk at its output times (every sample_period, and its end) and calls
-/// `sink(const WalkSample<double>&)` for each, in time order; returns the summary. The
-/// optimizer calls it with a sink that does nothing, the CLI with one that streams the CSV.
-/// Throws biped7::InfeasibleError naming the time and the leg if a sample cannot be evaluated.
-template <class Sink>
-WalkSummary run_walk(const WalkEvaluator<double>& walk, Sink&& sink) {
-  WalkSummary summary;
+/// The output times of a walk: 0, sample_period, 2 sample_period, … and its end.
+struct WalkTimes {
+  double period = 0;      ///< [s]
+  double end = 0;         ///< [s]
+  std::size_t count = 0;  ///< number of samples
+
+  explicit WalkTimes(const WalkEvaluator<double>& walk)
+      : period(walk.params().sample_period), end(walk.plan().duration()) {
+    const auto whole = static_cast<std::size_t>(std::floor(end / period + 1e-9));
+    // the end is a sample of its own unless the last period lands on it
+    count = whole + (end - static_cast<double>(whole) * period <= 1e-9 * period ? 1 : 2);
+  }
+  /// Time of sample i [s].
+  double at(std::size_t i) const noexcept {
+    const double t = static_cast<double>(i) * period;
+    return i + 1 == count || t > end ? end : t;
+  }
+};
+
+/// Throws the InfeasibleError of a sample that could not be evaluated, naming the time and the leg.
+[[noreturn]] inline void throw_walk_failure(WalkStatus status, double t, const WalkSample<double>& sample) {
+  const std::string when = "t = " + format_value(t) + " s (step " + std::to_string(sample.plan.step) + ")";
+  if (status == WalkStatus::ik_failed) {
+    const LegIk<double>& leg = sample.joints.legs[0].status != IkStatus::ok ? sample.joints.legs[0] : sample.joints.legs[1];
+    throw InfeasibleError("walk", when,
+                          "the " + std::string(side_name(leg.side)) + " leg cannot reach at " + when +
+                              ": hip to ankle " + format_value(leg.distance) + " m against a reach of " +
+                              format_value(leg.reach) + " m (" + to_string(leg.status) + ")");
+  }
+  throw InfeasibleError("walk", when,
+                        status == WalkStatus::no_contact
+                            ? "no foot touches the ground at " + when
+                            : "the ground would have to pull the robot down at " + when + " (no ZMP exists)");
+}
+
+/// Adds one sample to a summary (rms_tau holds sums of squares until finish_summary).
+inline void accumulate(WalkSummary& summary, const WalkSample<double>& sample) noexcept {
+  const double t = sample.plan.time;
+  ++summary.samples;
+  if (sample.margin < summary.min_margin) {
+    summary.min_margin = sample.margin;
+    summary.min_margin_time = t;
+    summary.min_margin_step = sample.plan.step;
+    summary.min_margin_phase = sample.plan.phase;
+  }
+  for (std::size_t j = 0; j < joint_count; ++j) {
+    const double a = std::abs(sample.tau[static_cast<Eigen::Index>(j)]);
+    summary.rms_tau[j] += a * a;
+    if (a > summary.peak_tau[j]) {
+      summary.peak_tau[j] = a;
+      summary.peak_tau_time[j] = t;
+    }
+  }
+  if (sample.friction_ratio > summary.peak_friction_ratio) summary.peak_friction_ratio = sample.friction_ratio;
+  const double residual = sample.eom_residual.cwiseAbs().maxCoeff();
+  if (residual > summary.max_eom_residual) summary.max_eom_residual = residual;
+}
+
+/// Merges the summary of a later stretch of samples into `summary` (ties keep the earlier).
+inline void merge(WalkSummary& summary, const WalkSummary& later) noexcept {
+  summary.samples += later.samples;
+  if (later.min_margin < summary.min_margin) {
+    summary.min_margin = later.min_margin;
+    summary.min_margin_time = later.min_margin_time;
+    summary.min_margin_step = later.min_margin_step;
+    summary.min_margin_phase = later.min_margin_phase;
+  }
+  for (std::size_t j = 0; j < joint_count; ++j) {
+    summary.rms_tau[j] += later.rms_tau[j];
+    if (later.peak_tau[j] > summary.peak_tau[j]) {
+      summary.peak_tau[j] = later.peak_tau[j];
+      summary.peak_tau_time[j] = later.peak_tau_time[j];
+    }
+  }
+  summary.peak_friction_ratio = std::max(summary.peak_friction_ratio, later.peak_friction_ratio);
+  summary.max_eom_residual = std::max(summary.max_eom_residual, later.max_eom_residual);
+}
+
+/// Completes a summary: the RMS torques, the walk's steps and duration, and its heel strikes.
+inline void finish_summary(const WalkEvaluator<double>& walk, WalkSummary& summary) {
   summary.steps = walk.plan().step_count();
   summary.duration = walk.plan().duration();
-  WalkSample<double> sample;
-  const double period = walk.params().sample_period;
-  const double end = walk.plan().duration();
-  const auto count = static_cast<std::size_t>(std::floor(end / period + 1e-9));
-  for (std::size_t i = 0; i <= count + 1; ++i) {
-    double t = static_cast<double>(i) * period;
-    if (i == count + 1) {
-      if (end - static_cast<double>(count) * period <= 1e-9 * period) break;  // the end was sampled
-      t = end;
-    }
-    if (t > end) t = end;
-    const WalkStatus status = walk.evaluate(t, sample);
-    if (status != WalkStatus::ok) {
-      const std::string when = "t = " + format_value(t) + " s (step " + std::to_string(sample.plan.step) + ")";
-      if (status == WalkStatus::ik_failed) {
-        const LegIk<double>& leg = sample.joints.legs[0].status != IkStatus::ok ? sample.joints.legs[0] : sample.joints.legs[1];
-        throw InfeasibleError("walk", when,
-                              "the " + std::string(side_name(leg.side)) + " leg cannot reach at " + when +
-                                  ": hip to ankle " + format_value(leg.distance) + " m against a reach of " +
-                                  format_value(leg.reach) + " m (" + to_string(leg.status) + ")");
-      }
-      throw InfeasibleError("walk", when,
-                            status == WalkStatus::no_contact
-                                ? "no foot touches the ground at " + when
-                                : "the ground would have to pull the robot down at " + when + " (no ZMP exists)");
-    }
-    ++summary.samples;
-    if (sample.margin < summary.min_margin) {
-      summary.min_margin = sample.margin;
-      summary.min_margin_time = t;
-      summary.min_margin_step = sample.plan.step;
-      summary.min_margin_phase = sample.plan.phase;
-    }
-    for (std::size_t j = 0; j < joint_count; ++j) {
-      const double a = std::abs(sample.tau[static_cast<Eigen::Index>(j)]);
-      if (a > summary.peak_tau[j]) {
-        summary.peak_tau[j] = a;
-        summary.peak_tau_time[j] = t;
-      }
-    }
-    if (sample.friction_ratio > summary.peak_friction_ratio) summary.peak_friction_ratio = sample.friction_ratio;
-    const double residual = sample.eom_residual.cwiseAbs().maxCoeff();
-    if (residual > summary.max_eom_residual) summary.max_eom_residual = residual;
-    sink(static_cast<const WalkSample<double>&>(sample));
-  }
+  for (double& r : summary.rms_tau) r = std::sqrt(r / static_cast<double>(summary.samples));
   for (int step = 1; step <= summary.steps; ++step) {
     ImpactReport<double> impact;
     if (walk.impact(step, impact)) {
@@ -387,6 +420,35 @@ WalkSummary run_walk(const WalkEvaluator<double>& walk, Sink&& sink) {
       summary.impacts.push_back(impact);
     }
   }
+}
+
+/// Evaluates samples [begin, end) of the walk, calling `sink(const WalkSample<double>&)` for each
+/// in time order, and returns their (unfinished) summary. Throws InfeasibleError on a sample that
+/// cannot be evaluated.
+template <class Sink>
+WalkSummary run_walk_samples(const WalkEvaluator<double>& walk, const WalkTimes& times, std::size_t begin,
+                             std::size_t end, Sink&& sink) {
+  WalkSummary summary;
+  WalkSample<double> sample;
+  for (std::size_t i = begin; i < end; ++i) {
+    const double t = times.at(i);
+    const WalkStatus status = walk.evaluate(t, sample);
+    if (status != WalkStatus::ok) throw_walk_failure(status, t, sample);
+    accumulate(summary, sample);
+    sink(static_cast<const WalkSample<double>&>(sample));
+  }
+  return summary;
+}
+
+/// Evaluates the whole walk at its output times (every sample_period, and its end) and calls
+/// `sink(const WalkSample<double>&)` for each, in time order; returns the summary. The
+/// optimizer calls it with a sink that does nothing, the CLI streams the CSV (walk_csv.hpp).
+/// Throws biped7::InfeasibleError naming the time and the leg if a sample cannot be evaluated.
+template <class Sink>
+WalkSummary run_walk(const WalkEvaluator<double>& walk, Sink&& sink) {
+  const WalkTimes times(walk);
+  WalkSummary summary = run_walk_samples(walk, times, 0, times.count, std::forward<Sink>(sink));
+  finish_summary(walk, summary);
   return summary;
 }
 

@@ -4,6 +4,7 @@
 /// link's centre-of-mass velocity and acceleration, angular velocity and acceleration, and
 /// inertial force −m a (the quantities of the chapter's figures c–g).
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -72,5 +73,12 @@ inline void detail_values(const Model& model, const WalkSample<double>& s, doubl
     o[7] = -m * l.com_acceleration.y();
   }
 }
+
+/// Evaluates the whole walk and streams its gait CSV (with the `--detail` columns when `detail`)
+/// to `stream`; returns the summary, exactly as run_walk would. Samples are evaluated and
+/// formatted in blocks on `threads` threads and written in time order, so memory stays flat
+/// (a few blocks) however long the walk. Throws InfeasibleError like run_walk; the stream may
+/// then hold a partial CSV, which AtomicFile discards.
+WalkSummary write_walk_csv(const WalkEvaluator<double>& walk, std::FILE* stream, bool detail, unsigned threads = 2);
 
 }  // namespace biped7
