@@ -24,6 +24,7 @@
 /// Model, at configuration time.
 
 #include <cstddef>
+#include <type_traits>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -32,6 +33,7 @@
 #include "biped7/dynamics_parameters.hpp"
 #include "biped7/generated/floating_base_contacts.hpp"
 #include "biped7/generated/floating_base_dynamics.hpp"
+#include "biped7/generated/floating_base_fast.hpp"
 #include "biped7/generated/floating_base_regressor.hpp"
 #include "biped7/generated/stance_chain_dynamics.hpp"
 #include "biped7/generated/stance_chain_regressor.hpp"
@@ -60,12 +62,19 @@ struct FloatingBaseParameters {
   Eigen::Matrix<Scalar, generated::floating_base::param_count, 1> p;
   /// Base inertial parameters of the regressor, layout generated::floating_base::base_param::BaseParam.
   Eigen::Matrix<Scalar, generated::floating_base::base_param_count, 1> theta;
+  /// The robot-only subexpressions of the fast closed form, computed from p once per model
+  /// (generated::floating_base::fast::precompute); call update_constants() after changing p.
+  Eigen::Matrix<Scalar, generated::floating_base::fast::constant_count, 1> k;
+
+  /// Recomputes k from p.
+  void update_constants() noexcept { generated::floating_base::fast::precompute<Scalar>(p, k); }
 
   /// \param gravity g along world −z [m/s²]
   static FloatingBaseParameters from_model(const Model& model, double gravity = default_gravity) {
     FloatingBaseParameters r;
     r.p = floating_base_parameter_vector(model, gravity).template cast<Scalar>();
     r.theta = floating_base_base_parameters(model).template cast<Scalar>();
+    r.update_constants();
     return r;
   }
 };
@@ -106,11 +115,64 @@ struct DynamicsTerms {
   Vector9<Scalar> G;    ///< gravity vector, 9 [N, N·m]
 };
 
+namespace dynamics_detail {
+
+/// The argument itself when it already is the fixed-size vector the generated code takes (no
+/// copy), otherwise a copy of it in that type.
+template <class Scalar, int N, class D>
+decltype(auto) fixed_vector(const Eigen::MatrixBase<D>& v) noexcept {
+  if constexpr (std::is_same_v<D, Eigen::Matrix<Scalar, N, 1>>)
+    return static_cast<const D&>(v.derived());
+  else
+    return Eigen::Matrix<Scalar, N, 1>(v);
+}
+
+/// In-place L D L^T factorization of a symmetric positive definite n×n matrix (n ≤ MaxN,
+/// lower triangle read): on return the strict lower triangle holds the unit lower factor L and `d_inv` the
+/// inverses of D. No square roots; the fixed bounds let the compiler unroll. Returns false if
+/// a pivot is not positive (the matrix is not positive definite).
+template <class Scalar, int MaxN>
+bool ldlt_in_place(Eigen::Matrix<Scalar, MaxN, MaxN>& a, Eigen::Matrix<Scalar, MaxN, 1>& d_inv,
+                   int n = MaxN) noexcept {
+  for (int j = 0; j < n; ++j) {
+    // a(j, k) for k < j holds L(j, k) D(k); turn it into L(j, k) after use.
+    Scalar dj = a(j, j);
+    for (int k = 0; k < j; ++k) dj -= a(j, k) * a(j, k) * d_inv(k);
+    if (!(dj > Scalar(0))) return false;
+    d_inv(j) = Scalar(1) / dj;
+    for (int i = j + 1; i < n; ++i) {
+      Scalar s = a(i, j);
+      for (int k = 0; k < j; ++k) s -= a(i, k) * a(j, k) * d_inv(k);
+      a(i, j) = s;  // L(i, j) D(j)
+    }
+  }
+  for (int j = 0; j < n; ++j)
+    for (int i = j + 1; i < n; ++i) a(i, j) *= d_inv(j);
+  return true;
+}
+
+/// x ← L⁻¹ x (unit lower L from ldlt_in_place).
+template <class Scalar, int MaxN, class X>
+void forward_substitute(const Eigen::Matrix<Scalar, MaxN, MaxN>& l, X& x, int n = MaxN) noexcept {
+  for (int j = 0; j < n; ++j)
+    for (int i = j + 1; i < n; ++i) x(i) -= l(i, j) * x(j);
+}
+
+/// x ← L⁻ᵀ x.
+template <class Scalar, int MaxN, class X>
+void back_substitute(const Eigen::Matrix<Scalar, MaxN, MaxN>& l, X& x, int n = MaxN) noexcept {
+  for (int j = n - 1; j >= 0; --j)
+    for (int i = j + 1; i < n; ++i) x(j) -= l(i, j) * x(i);
+}
+
+}  // namespace dynamics_detail
+
 /// H(q), 9×9, symmetric positive definite.
 template <class Scalar, class DQ>
 void mass_matrix(const FloatingBaseParameters<Scalar>& par, const Eigen::MatrixBase<DQ>& q,
                  Matrix9<Scalar>& H) noexcept {
-  generated::floating_base::mass_matrix<Scalar>(par.p, Vector9<Scalar>(q), H);
+  generated::floating_base::fast::mass_matrix<Scalar>(
+      par.k, dynamics_detail::fixed_vector<Scalar, 9>(q), H);
 }
 
 /// C(q, q̇), 9×9, from Christoffel symbols (Ḣ − 2C is skew-symmetric).
@@ -141,8 +203,22 @@ void gravity_vector(const FloatingBaseParameters<Scalar>& par, const Eigen::Matr
 template <class Scalar, class DQ, class DV>
 void dynamics_terms(const FloatingBaseParameters<Scalar>& par, const Eigen::MatrixBase<DQ>& q,
                     const Eigen::MatrixBase<DV>& qd, DynamicsTerms<Scalar>& out) noexcept {
-  generated::floating_base::dynamics_terms<Scalar>(par.p, Vector9<Scalar>(q), Vector9<Scalar>(qd),
-                                                   out.H, out.cqd, out.G);
+  generated::floating_base::fast::dynamics_terms<Scalar>(
+      par.k, dynamics_detail::fixed_vector<Scalar, 9>(q),
+      dynamics_detail::fixed_vector<Scalar, 9>(qd), out.H, out.cqd, out.G);
+}
+
+/// The generalized forces H q̈ + C q̇ + G (9) of the free floating base, without forming H:
+/// the inverse dynamics that Pinocchio's rnea computes.
+template <class Scalar, class DQ, class DV, class DA>
+void generalized_forces(const FloatingBaseParameters<Scalar>& par, const Eigen::MatrixBase<DQ>& q,
+                        const Eigen::MatrixBase<DV>& qd, const Eigen::MatrixBase<DA>& qdd,
+                        Vector9<Scalar>& f) noexcept {
+  Eigen::Matrix<Scalar, 2, 9> left_sole, right_sole;
+  generated::floating_base::fast::inverse_dynamics_terms<Scalar>(
+      par.k, dynamics_detail::fixed_vector<Scalar, 9>(q),
+      dynamics_detail::fixed_vector<Scalar, 9>(qd), dynamics_detail::fixed_vector<Scalar, 9>(qdd),
+      f, left_sole, right_sole);
 }
 
 /// Regressor Y (9 × 22) with Y θ = H q̈_r + C(q, q̇) q̇_r + G; θ = par.theta for the model.
@@ -197,8 +273,9 @@ template <class Scalar, class DQ, class DV>
 void dynamics_terms_and_feet(const FloatingBaseParameters<Scalar>& par,
                              const Eigen::MatrixBase<DQ>& q, const Eigen::MatrixBase<DV>& qd,
                              DynamicsTerms<Scalar>& terms, FootKinematics<Scalar> (&feet)[2]) noexcept {
-  generated::floating_base::dynamics_terms_and_feet<Scalar>(
-      par.p, Vector9<Scalar>(q), Vector9<Scalar>(qd), terms.H, terms.cqd, terms.G,
+  generated::floating_base::fast::dynamics_terms_and_feet<Scalar>(
+      par.k, dynamics_detail::fixed_vector<Scalar, 9>(q),
+      dynamics_detail::fixed_vector<Scalar, 9>(qd), terms.H, terms.cqd, terms.G,
       feet[0].position, feet[0].jacobian, feet[0].jdot_qd, feet[1].position, feet[1].jacobian,
       feet[1].jdot_qd);
 }
@@ -267,21 +344,22 @@ void inverse_dynamics_single_support(const FloatingBaseParameters<Scalar>& par, 
                                      const Eigen::MatrixBase<DV>& qd,
                                      const Eigen::MatrixBase<DA>& qdd, Vector6<Scalar>& tau,
                                      Eigen::Matrix<Scalar, 3, 1>& wrench) noexcept {
-  const Vector9<Scalar> aa(qdd);
-  DynamicsTerms<Scalar> t;
-  FootKinematics<Scalar> feet[2];
-  dynamics_terms_and_feet(par, q, qd, t, feet);
-  const FootKinematics<Scalar>& fk = feet[static_cast<std::size_t>(stance)];
-  Vector9<Scalar> b = t.cqd + t.G;
-  b.noalias() += t.H * aa;
+  // b = H q̈ + C q̇ + G and the sole Jacobians in one generated call, without forming H.
+  Vector9<Scalar> b;
+  Eigen::Matrix<Scalar, 2, 9> sole[2];
+  generated::floating_base::fast::inverse_dynamics_terms<Scalar>(
+      par.k, dynamics_detail::fixed_vector<Scalar, 9>(q),
+      dynamics_detail::fixed_vector<Scalar, 9>(qd), dynamics_detail::fixed_vector<Scalar, 9>(qdd),
+      b, sole[0], sole[1]);
+  const Eigen::Matrix<Scalar, 2, 9>& js = sole[static_cast<std::size_t>(stance)];
   // J^T λ on the base rows: rows 0, 1 carry f_x, f_z (∂sole/∂(x, z) = I); row 2 carries
   // (∂sole/∂pitch)·f + n_y.
   wrench(0) = b(0);
   wrench(1) = b(1);
-  wrench(2) = b(2) - fk.jacobian(4, 2) * wrench(0) - fk.jacobian(5, 2) * wrench(1);
+  wrench(2) = b(2) - js(0, 2) * wrench(0) - js(1, 2) * wrench(1);
   const auto j0 = static_cast<Eigen::Index>(3 * static_cast<int>(stance));
   for (Eigen::Index j = 0; j < 6; ++j) {
-    Scalar tj = b(3 + j) - fk.jacobian(4, 3 + j) * wrench(0) - fk.jacobian(5, 3 + j) * wrench(1);
+    Scalar tj = b(3 + j) - js(0, 3 + j) * wrench(0) - js(1, 3 + j) * wrench(1);
     if (j >= j0 && j < j0 + 3) tj -= wrench(2);  // the foot pitch row has ones on its leg
     tau(j) = tj;
   }
@@ -314,28 +392,65 @@ DynamicsStatus forward_dynamics(const FloatingBaseParameters<Scalar>& par,
     dynamics_terms(par, q, qd, t);  // no contact: skip the feet's kinematics
   else
     dynamics_terms_and_feet(par, q, qd, t, feet);
-  Vector9<Scalar> rhs = -t.cqd - t.G;
-  rhs.template tail<6>() += tau;
-  const Eigen::LLT<Matrix9<Scalar>> llt(t.H);
-  if (llt.info() != Eigen::Success) return DynamicsStatus::singular_mass_matrix;
-  out.qdd = llt.solve(rhs);
+  // H = Lᵀ D L with the tree's sparsity (no fill-in, straight-line generated code);
+  // y = L⁻ᵀ (S^T τ − C q̇ − G).
+  namespace fast = generated::floating_base::fast;
+  Vector9<Scalar> d_inv;
+  if (!fast::ltdl_factor<Scalar>(t.H, d_inv)) return DynamicsStatus::singular_mass_matrix;
+  Vector9<Scalar> y = -t.cqd - t.G;
+  y.template tail<6>() += tau;
+  fast::ltdl_solve_lt<Scalar>(t.H, y);
   out.lambda.resize(0);
-  if (flight) return DynamicsStatus::ok;
-  ContactConstraints<Scalar> cc;
-  contact_constraints(contacts, feet, cc);
-  out.lambda.resize(cc.rows);
-  using MaxMat = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
-  using MaxVec = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1>;
-  using HinvJt = Eigen::Matrix<Scalar, 9, Eigen::Dynamic, 0, 9, 6>;
-  const HinvJt Y = llt.solve(cc.jacobian.transpose());  // H⁻¹ J^T
-  MaxMat A = cc.jacobian * Y;                           // J H⁻¹ J^T
-  const Eigen::LLT<MaxMat> schur(A);
-  if (schur.info() != Eigen::Success) return DynamicsStatus::singular_constraints;
-  MaxVec viol = cc.jdot_qd;
-  viol.noalias() += cc.jacobian * out.qdd;  // J q̈_free + J̇ q̇
-  const MaxVec lam = schur.solve(-viol);
-  out.qdd.noalias() += Y * lam;
-  out.lambda = lam;
+  if (flight) {
+    out.qdd = d_inv.cwiseProduct(y);
+    fast::ltdl_solve_l<Scalar>(t.H, out.qdd);
+    return DynamicsStatus::ok;
+  }
+  // With Z = L⁻ᵀ Jᵀ: J H⁻¹ Jᵀ = Zᵀ D⁻¹ Z, J H⁻¹ (rhs) = Zᵀ D⁻¹ y, and
+  // q̈ = L⁻¹ D⁻¹ (y + Z λ) with λ = −(Zᵀ D⁻¹ Z)⁻¹ (Zᵀ D⁻¹ y + J̇ q̇).
+  Eigen::Matrix<Scalar, 9, 6> z;
+  Eigen::Matrix<Scalar, 6, 1> rhs;
+  int rows = 0;
+  for (Side side : {Side::left, Side::right}) {
+    const FootContact c = side == Side::left ? contacts.left : contacts.right;
+    if (c == FootContact::free) continue;
+    const FootKinematics<Scalar>& fk = feet[static_cast<std::size_t>(side)];
+    const int point = c == FootContact::heel ? 0 : (c == FootContact::toe ? 1 : 2);
+    for (int r = 0; r < 2; ++r) {
+      z.col(rows) = fk.jacobian.row(2 * point + r).transpose();
+      rhs(rows) = fk.jdot_qd(2 * point + r);
+      ++rows;
+    }
+    if (c == FootContact::flat) {
+      // The foot pitch is base_pitch + hip + knee + ankle of that leg: a constant row.
+      z.col(rows).setZero();
+      z(2, rows) = Scalar(1);
+      z.col(rows).template segment<3>(3 + 3 * static_cast<int>(side)).setOnes();
+      rhs(rows) = Scalar(0);
+      ++rows;
+    }
+  }
+  for (int r = 0; r < rows; ++r) fast::ltdl_solve_lt<Scalar>(t.H, z.col(r));
+  Eigen::Matrix<Scalar, 6, 6> a;
+  Eigen::Matrix<Scalar, 9, 1> dy = d_inv.cwiseProduct(y);
+  for (int r = 0; r < rows; ++r) {
+    const Eigen::Matrix<Scalar, 9, 1> dz = d_inv.cwiseProduct(z.col(r));
+    for (int c = r; c < rows; ++c) a(c, r) = dz.dot(z.col(c));
+    rhs(r) = -(rhs(r) + dz.dot(y));
+  }
+  Eigen::Matrix<Scalar, 6, 1> a_inv;
+  if (!dynamics_detail::ldlt_in_place<Scalar, 6>(a, a_inv, rows))
+    return DynamicsStatus::singular_constraints;
+  dynamics_detail::forward_substitute<Scalar, 6>(a, rhs, rows);
+  for (int r = 0; r < rows; ++r) rhs(r) *= a_inv(r);
+  dynamics_detail::back_substitute<Scalar, 6>(a, rhs, rows);
+  out.lambda.resize(rows);
+  for (int r = 0; r < rows; ++r) {
+    out.lambda(r) = rhs(r);
+    dy.noalias() += (d_inv.cwiseProduct(z.col(r))) * rhs(r);
+  }
+  out.qdd = dy;
+  fast::ltdl_solve_l<Scalar>(t.H, out.qdd);
   return DynamicsStatus::ok;
 }
 

@@ -880,6 +880,375 @@ def gen_stance_chain():
     return {"stance_chain_dynamics.hpp": fs, "stance_chain_regressor.hpp": fr}
 
 
+
+# --------------------------------------------------------------------------------------------
+# (e) floating base, fast path: robot constants hoisted out of the per-call code
+# --------------------------------------------------------------------------------------------
+#
+# The functions above are printed straight from H = B^T M_u B, etc.: every call re-multiplies
+# masses, lengths and centres of mass. The fast path instead
+#   1. writes every state-dependent quantity in the primitive coordinates u (M_u, the velocity
+#      terms c_u = Mdot_u u - dT/dth, g_u = dV/d(xb, zb, th), the point Jacobians in u), each
+#      expanded as a polynomial in the state atoms (sines, cosines, angle-difference terms,
+#      angular and base velocities, base position) whose coefficients depend on the robot
+#      only;
+#   2. replaces each distinct coefficient by an entry of a constant vector k, computed once per
+#      model by precompute(p, k) (FloatingBaseParameters::from_model);
+#   3. maps to q with the 0/1 matrix B (H = B^T M_u B, C q' = B^T c_u, G = B^T g_u,
+#      J = J_u B, H q'' + C q' + G = B^T (M_u B q'' + c_u + g_u)): additions only.
+
+class ConstantTable:
+    """Distinct robot-only coefficients, numbered in order of first use (deterministic)."""
+
+    def __init__(self):
+        self.exprs = []
+        self.index = {}
+
+    def symbol(self, coeff):
+        coeff = sp.expand(coeff)
+        if coeff.is_Number:
+            return coeff
+        sign = 1
+        if coeff.could_extract_minus_sign():
+            coeff, sign = sp.expand(-coeff), -1
+        key = sp.srepr(coeff)
+        if key not in self.index:
+            self.index[key] = sp.Symbol(f"K{len(self.exprs)}", real=True)
+            self.exprs.append(coeff)
+        return sign * self.index[key]
+
+
+def hoist(e, state, table):
+    """e (expanded) as sum k_i * monomial_i(state) with k_i entries of the constant table."""
+    e = sp.expand(e)
+    if e == 0:
+        return sp.Integer(0)
+    poly = sp.Poly(e, *state)
+    out = sp.Integer(0)
+    for monom, coeff in poly.terms():
+        m = sp.Integer(1)
+        for s, p_ in zip(state, monom):
+            if p_:
+                m *= s ** p_
+        out += table.symbol(coeff) * m
+    return out
+
+
+def emit_fast_function(name, doc, args, primitives, outputs, th_exprs, w_exprs, names,
+                       table, extra_defs=(), stage2=()):
+    """primitives: list of (symbol, expression in th, w, vb, xb, P); outputs: list of
+    (c++ name, c++ type, doc, Matrix in primitive symbols, symmetric). extra_defs: list of
+    (symbol, c++ text) printed before the primitives (e.g. primitive accelerations); stage2:
+    list of (symbol, expression in primitive symbols) computed between the primitives and the
+    outputs (e.g. the primitive forces M_u u'' + c_u + g_u, so that B^T maps them with partial
+    sums)."""
+    prim_syms = [s for s, _ in primitives]
+    raw = [e for _, e in primitives]
+    th_syms = [s for s in TH if any(x.has(s) for x in raw)]
+    raw, csym, ssym, trig_defs = replace_trig(raw, th_syms)
+    trig_syms = [k for k, _, _ in trig_defs]
+    state = (trig_syms + [csym[t] for t in th_syms] + [ssym[t] for t in th_syms] + W + VB +
+             XB + [s for s, _ in extra_defs])
+    hoisted = [hoist(e, state, table) for e in raw]
+    # constant primitives are inlined; state-dependent ones are computed once
+    sub = {}
+    prim_lines = []
+    kept = []
+    for s, e in zip(prim_syms, hoisted):
+        if e.is_Number or e.is_Symbol and e.name.startswith("K"):
+            sub[s] = e
+        elif e.is_Mul and len(e.args) == 2 and e.args[0] == -1 and e.args[1].is_Symbol \
+                and e.args[1].name.startswith("K"):
+            sub[s] = e
+        else:
+            kept.append((s, e))
+    st2_syms = [s for s, _ in stage2]
+    st2 = [sp.expand(e.xreplace(sub)) for _, e in stage2]
+    flat, slots = [], []
+    for oi, (oname, otype, odoc, mat, sym) in enumerate(outputs):
+        for i in range(mat.rows):
+            for j in range(mat.cols):
+                if sym and j < i:
+                    continue
+                flat.append(mat[i, j].xreplace(sub))
+                slots.append((oi, i, j))
+    repl1, red1 = sp.cse([e for _, e in kept], symbols=sp.numbered_symbols("y"),
+                         order="canonical")
+    repl3, red3 = sp.cse(st2, symbols=sp.numbered_symbols("z"), order="canonical")
+    repl2, red2 = sp.cse(flat, symbols=sp.numbered_symbols("x"), order="canonical")
+    used = set()
+    for _, e in repl1 + repl2 + repl3:
+        used |= e.free_symbols
+    for e in list(red1) + list(red2) + list(red3):
+        used |= e.free_symbols
+    trig_used = [(k, e, a) for (k, e, a) in trig_defs if k in used]
+    for _, e, _a in trig_used:
+        used |= e.free_symbols
+    printer = ScalarPrinter({**names, **{s: f"k({s.name[1:]})" for s in table.index.values()}})
+    lines = [f"/// {doc}"]
+    for oname, _, odoc, _, _ in outputs:
+        lines.append(f"/// \\param[out] {oname} {odoc}")
+    decl = ",\n    ".join(args)
+    out_decl = ",\n    ".join(f"{otype}& {oname}" for oname, otype, _, _, _ in outputs)
+    lines.append("template <class Scalar>")
+    lines.append(f"inline void {name}(\n    {decl},\n    {out_decl}) noexcept {{")
+    lines.append("  using std::cos;")
+    lines.append("  using std::sin;")
+    for a, s in enumerate(TH):
+        if s in used or csym.get(s) in used or ssym.get(s) in used:
+            lines.append(f"  const Scalar {s.name} = {printer.doprint(th_exprs[a])};")
+    for a, s in enumerate(TH):
+        if csym.get(s) in used:
+            lines.append(f"  const Scalar c{a} = cos({s.name});")
+        if ssym.get(s) in used:
+            lines.append(f"  const Scalar s{a} = sin({s.name});")
+    for a, s in enumerate(W):
+        if s in used:
+            lines.append(f"  const Scalar {s.name} = {printer.doprint(w_exprs[a])};")
+    for s, e in zip(VB, w_exprs[7:9]):
+        if s in used:
+            lines.append(f"  const Scalar {s.name} = {printer.doprint(e)};")
+    for s, txt in extra_defs:
+        if s in used:
+            lines.append(f"  const Scalar {s.name} = {txt};")
+    for k, e, atom in trig_used:
+        lines.append(f"  const Scalar {k.name} = {printer.doprint(e)};  // {atom}")
+    for s, e in repl1:
+        lines.append(f"  const Scalar {s.name} = {printer.doprint(e)};")
+    for (s, _), e in zip(kept, red1):
+        if s in used:
+            lines.append(f"  const Scalar {s.name} = {printer.doprint(e)};")
+    for s, e in repl3:
+        lines.append(f"  const Scalar {s.name} = {printer.doprint(e)};")
+    for s2, e in zip(st2_syms, red3):
+        lines.append(f"  const Scalar {s2.name} = {printer.doprint(e)};")
+    for s, e in repl2:
+        lines.append(f"  const Scalar {s.name} = {printer.doprint(e)};")
+    for (oi, i, j), e in zip(slots, red2):
+        oname, _, _, mat, sym = outputs[oi]
+        txt = printer.doprint(e)
+        if mat.cols == 1:
+            lines.append(f"  {oname}({i}) = {txt};")
+        else:
+            lines.append(f"  {oname}({i}, {j}) = {txt};")
+            if sym and i != j:
+                lines.append(f"  {oname}({j}, {i}) = {oname}({i}, {j});")
+    lines.append("}")
+    return "\n".join(lines)
+
+
+# The coordinates of the floating base as a tree, parents first: base x, z, pitch, then each
+# leg's hip, knee, ankle below the pitch.
+FLOATING_BASE_PARENT = [-1, 0, 1, 2, 3, 4, 2, 6, 7]
+
+
+def emit_ltdl(H):
+    """Straight-line H = L^T D L factorization and solves for the tree sparsity of H (RBDA,
+    Featherstone 2008, sec. 6.5): no fill-in, so only ancestor pairs are touched."""
+    parent = FLOATING_BASE_PARENT
+    n = len(parent)
+
+    def ancestors(i):
+        out = []
+        j = parent[i]
+        while j != -1:
+            out.append(j)
+            j = parent[j]
+        return out
+    for i in range(n):
+        for j in range(i):
+            if j not in ancestors(i) and H[i, j] != 0:
+                raise ValueError(f"H({i}, {j}) is not zero: the tree sparsity does not hold")
+    f = ["/// In-place factorization H = L^T D L for the tree sparsity of H (Featherstone, Rigid",
+         "/// Body Dynamics Algorithms, sec. 6.5): with the coordinates ordered parents first it has",
+         "/// no fill-in. On return the strict lower triangle of H holds the unit lower factor L",
+         "/// (ancestor entries only) and d_inv = D^-1. Returns false if a pivot is not positive",
+         "/// (H is not positive definite).",
+         "template <class Scalar>",
+         f"inline bool ltdl_factor(Eigen::Matrix<Scalar, {n}, {n}>& H, "
+         f"Eigen::Matrix<Scalar, {n}, 1>& d_inv) noexcept {{"]
+    for k in range(n - 1, -1, -1):
+        f.append(f"  if (!(H({k}, {k}) > Scalar(0))) return false;")
+        f.append(f"  d_inv({k}) = Scalar(1) / H({k}, {k});")
+        for i in ancestors(k):
+            f.append(f"  {{ const Scalar a = H({k}, {i}) * d_inv({k});")
+            for j in [i] + ancestors(i):
+                f.append(f"    H({i}, {j}) -= a * H({k}, {j});")
+            f.append(f"    H({k}, {i}) = a; }}")
+    f.append("  return true;")
+    f.append("}")
+    f.append("")
+    f += ["/// x <- L^-T x with L from ltdl_factor (x: a 9-vector or a column of a matrix).",
+          "template <class Scalar, class X>",
+          f"inline void ltdl_solve_lt(const Eigen::Matrix<Scalar, {n}, {n}>& L, X&& x) noexcept {{"]
+    for k in range(n - 1, -1, -1):
+        for i in ancestors(k):
+            f.append(f"  x({i}) -= L({k}, {i}) * x({k});")
+    f.append("}")
+    f.append("")
+    f += ["/// x <- L^-1 x with L from ltdl_factor.",
+          "template <class Scalar, class X>",
+          f"inline void ltdl_solve_l(const Eigen::Matrix<Scalar, {n}, {n}>& L, X&& x) noexcept {{"]
+    for i in range(n):
+        for j in ancestors(i):
+            f.append(f"  x({i}) -= L({i}, {j}) * x({j});")
+    f.append("}")
+    return "\n".join(f)
+
+
+def gen_floating_base_fast():
+    P, model, _, _, legs, origins = floating_base_model("standard")
+    d = derive(model)
+    nu = 9
+    u = d["u"]
+    uvec = sp.Matrix(u)
+    B = model.B
+    Mu, Mdot, T, V = d["Mu"], d["Mdot"], d["T"], d["V"]
+    dT = [sp.diff(T, TH[a]) for a in range(7)]
+    cu = Mdot * uvec - sp.Matrix([0, 0] + dT)
+    gu = [sp.diff(V, XB[0]), sp.diff(V, XB[1])] + [sp.diff(V, TH[a]) for a in range(7)]
+    # primitive symbols
+    prims_M, Msym = [], sp.zeros(nu, nu)
+    for i in range(nu):
+        for j in range(i, nu):
+            if Mu[i, j] != 0:
+                s = sp.Symbol(f"m{i}_{j}", real=True)
+                prims_M.append((s, Mu[i, j]))
+                Msym[i, j] = Msym[j, i] = s
+    prims_c = [(sp.Symbol(f"cu{i}", real=True), cu[i]) for i in range(nu)]
+    prims_g = [(sp.Symbol(f"gu{i}", real=True), gu[i]) for i in range(nu)]
+    csym = sp.Matrix([s for s, _ in prims_c])
+    gsym = sp.Matrix([s for s, _ in prims_g])
+    Hq = B.T * Msym * B
+    Cq = B.T * csym
+    Gq = B.T * gsym
+    # feet
+    foot_prims, foot_outs = [], []
+    sole_J = {}
+    for s, side in enumerate(("left", "right")):
+        leg = legs[s]
+        a = 3 + 3 * s
+        pos, Ju_rows, jdq = [], [], []
+        for pt in ("heel", "toe", "sole"):
+            pw = origins[3 + 3 * s] + WVec.rot(a, vec(leg, pt))
+            xz = pw.xz(TH)
+            vxz = pw.velocity(W, tuple(VB)).xz(TH)
+            for k in range(2):
+                pos.append(xz[k])
+                Ju_rows.append([sp.diff(vxz[k], ui) for ui in u])
+                jdq.append(sum(sp.diff(vxz[k], TH[b]) * W[b] for b in range(7)))
+        psyms = []
+        for r in range(6):
+            ps = sp.Symbol(f"{side}_p{r}", real=True)
+            foot_prims.append((ps, pos[r]))
+            psyms.append(ps)
+        Jsym = sp.zeros(6, nu)
+        for r in range(6):
+            for c in range(nu):
+                if Ju_rows[r][c] != 0:
+                    js = sp.Symbol(f"{side}_ju{r}_{c}", real=True)
+                    foot_prims.append((js, Ju_rows[r][c]))
+                    Jsym[r, c] = js
+        dsyms = []
+        for r in range(6):
+            ds = sp.Symbol(f"{side}_jd{r}", real=True)
+            foot_prims.append((ds, jdq[r]))
+            dsyms.append(ds)
+        Jq = Jsym * B
+        sole_J[side] = Jq[4:6, :]
+        foot_outs += [(f"{side}_pos", "Eigen::Matrix<Scalar, 6, 1>",
+                       f"6: {side} heel, toe, sole (x, z) [m]", sp.Matrix(psyms), False),
+                      (f"{side}_J", "Eigen::Matrix<Scalar, 6, 9>", "6x9: their Jacobian", Jq,
+                       False),
+                      (f"{side}_jdqd", "Eigen::Matrix<Scalar, 6, 1>", "6: their Jdot q'",
+                       sp.Matrix(dsyms), False)]
+    qs = make_symbols("q", 9)
+    qds = make_symbols("qd", 9)
+    names = {**{s: f"q({i})" for i, s in enumerate(qs)},
+             **{s: f"qd({i})" for i, s in enumerate(qds)}}
+    table = ConstantTable()
+    th_exprs = model.th_of_q
+    wq = model.A * sp.Matrix(qds)
+    w_exprs = [wq[a] for a in range(7)] + [qds[0], qds[1]]
+    names[XB[0]] = "q(0)"
+    names[XB[1]] = "q(1)"
+    K_ARG = "const Eigen::Matrix<Scalar, constant_count, 1>& k"
+    Q_ARG = "const Eigen::Matrix<Scalar, 9, 1>& q"
+    QD_ARG = "const Eigen::Matrix<Scalar, 9, 1>& qd"
+    M9 = "Eigen::Matrix<Scalar, 9, 9>"
+    V9 = "Eigen::Matrix<Scalar, 9, 1>"
+    out_H = ("H", M9, "9x9 inertia matrix [kg, kg m, kg m^2]", Hq, True)
+    out_C = ("cqd", V9, "9, C(q, q') q' [N, N m]", Cq, False)
+    out_G = ("G", V9, "9, gravity vector [N, N m]", Gq, False)
+    fns = []
+    fns.append(emit_fast_function(
+        "mass_matrix", "H(q) of the floating-base model from the precomputed constants k.",
+        [K_ARG, Q_ARG], prims_M, [out_H], th_exprs, w_exprs, names, table))
+    fns.append(emit_fast_function(
+        "dynamics_terms", "H(q), C(q, q') q' and G(q) from the precomputed constants k.",
+        [K_ARG, Q_ARG, QD_ARG], prims_M + prims_c + prims_g, [out_H, out_C, out_G],
+        th_exprs, w_exprs, names, table))
+    fns.append(emit_fast_function(
+        "dynamics_terms_and_feet",
+        "H, C q', G and the kinematics of both feet's contact points from the constants k.",
+        [K_ARG, Q_ARG, QD_ARG], prims_M + prims_c + prims_g + foot_prims,
+        [out_H, out_C, out_G] + foot_outs, th_exprs, w_exprs, names, table))
+    # inverse dynamics: b = B^T (M_u (B q'') + c_u + g_u), plus the two sole Jacobians
+    ud = [sp.Symbol(f"ud{i}", real=True) for i in range(nu)]
+    qdds = make_symbols("qdd", 9)
+    bq = B * sp.Matrix(qdds)
+    ud_defs = [(ud[i], ScalarPrinter({s: f"qdd({j})" for j, s in enumerate(qdds)})
+                .doprint(bq[i])) for i in range(nu)]
+    fu = [sp.Symbol(f"fu{i}", real=True) for i in range(nu)]
+    fu_exprs = Msym * sp.Matrix(ud) + csym + gsym
+    b = B.T * sp.Matrix(fu)
+    sole_prims = [(s, e) for s, e in foot_prims
+                  if any(s.name.startswith(f"{side}_ju{r}_") for side in ("left", "right")
+                         for r in (4, 5))]
+    fns.append(emit_fast_function(
+        "inverse_dynamics_terms",
+        "H(q) q'' + C(q, q') q' + G(q) and the Jacobians of both sole points, from the "
+        "constants k (without forming H).",
+        [K_ARG, Q_ARG, QD_ARG, "const Eigen::Matrix<Scalar, 9, 1>& qdd"],
+        prims_M + prims_c + prims_g + sole_prims,
+        [("b", V9, "9, H q'' + C q' + G [N, N m]", b, False),
+         ("left_sole_J", "Eigen::Matrix<Scalar, 2, 9>", "2x9: Jacobian of the left sole point",
+          sole_J["left"], False),
+         ("right_sole_J", "Eigen::Matrix<Scalar, 2, 9>",
+          "2x9: Jacobian of the right sole point", sole_J["right"], False)],
+        th_exprs, w_exprs, names, table, extra_defs=ud_defs,
+        stage2=[(fu[i], fu_exprs[i]) for i in range(nu)]))
+    fns.append(emit_ltdl(Hq))
+    # the constants
+    kexprs = table.exprs
+    repl, red = sp.cse(kexprs, symbols=sp.numbered_symbols("x"), order="canonical")
+    printer = ScalarPrinter(names_for(P))
+    pre = ["/// Number of entries of the constant vector k (precompute).",
+           f"inline constexpr int constant_count = {len(kexprs)};", "",
+           "/// The robot-only coefficients of the fast functions below, from the standard",
+           "/// parameters p (floating_base::param::Param); once per model.",
+           "/// \\param[out] k constant_count",
+           "template <class Scalar>",
+           "inline void precompute(\n    const Eigen::Matrix<Scalar, param_count, 1>& p,\n"
+           "    Eigen::Matrix<Scalar, constant_count, 1>& k) noexcept {"]
+    for s, e in repl:
+        pre.append(f"  const Scalar {s.name} = {printer.doprint(e)};")
+    for i, e in enumerate(red):
+        pre.append(f"  k({i}) = {printer.doprint(e)};")
+    pre.append("}")
+    body = pre + [""]
+    for f in fns:
+        body.append(f)
+        body.append("")
+    text = header("Fast closed-form dynamics of the floating-base model: the functions of "
+                  "floating_base_dynamics.hpp and floating_base_contacts.hpp with every "
+                  "robot-only subexpression precomputed once per model (precompute) and the "
+                  "per-call work written in the primitive coordinates (see derive_dynamics.py, "
+                  "section (e)).", "biped7::generated::floating_base::fast", body,
+                  includes=("biped7/generated/floating_base_dynamics.hpp",))
+    return {"floating_base_fast.hpp": text}
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     default_out = os.path.normpath(os.path.join(here, "..", "..", "include", "biped7",
@@ -891,6 +1260,7 @@ def main():
     files = {}
     if args.only in (None, "floating_base"):
         files.update(gen_floating_base())
+        files.update(gen_floating_base_fast())
     if args.only in (None, "stance_chain"):
         files.update(gen_stance_chain())
     os.makedirs(args.output_dir, exist_ok=True)
