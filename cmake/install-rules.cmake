@@ -18,8 +18,9 @@ install(FILES "${PROJECT_BINARY_DIR}/include/biped7/version.hpp"
 install(FILES urdf/biped7.urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/biped7/urdf)
 if(TARGET biped7-cli)
   install(TARGETS biped7-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  # The scripts that `biped7-cli plot` runs (apps/biped7-cli/bundled_tools.cpp finds them here).
-  install(DIRECTORY tools/plot DESTINATION ${CMAKE_INSTALL_DATADIR}/biped7/tools
+  # The scripts and assets of `biped7-cli plot` and `animate` (apps/biped7-cli/bundled_tools.cpp
+  # finds them here).
+  install(DIRECTORY tools/plot tools/animate DESTINATION ${CMAKE_INSTALL_DATADIR}/biped7/tools
     PATTERN "__pycache__" EXCLUDE)
 endif()
 

@@ -54,6 +54,13 @@ if(TARGET biped7-cli)
     add_test(NAME plot_panels COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot.py
       --cli $<TARGET_FILE:biped7-cli> --source ${PROJECT_SOURCE_DIR})
     set_tests_properties(plot_panels PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+    # The animated page: self-contained, the errors (standard library only); then in headless
+    # Chromium, skipped (exit 77) without it: no console error, the robot drawn and moving.
+    add_test(NAME animate_page COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_animate.py
+      page --cli $<TARGET_FILE:biped7-cli> --source ${PROJECT_SOURCE_DIR})
+    add_test(NAME animate_chromium COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_animate.py
+      chromium --cli $<TARGET_FILE:biped7-cli> --source ${PROJECT_SOURCE_DIR})
+    set_tests_properties(animate_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   endif()
 endif()
 

@@ -1,0 +1,219 @@
+// biped7-cli animate: one self-contained HTML page that plays a gait CSV: a 2D stick view over
+// the terrain with the ZMP and support polygon, and a 3D view with three.js, with play, pause, a
+// time slider and speed. The page works offline: the vendored three.js build
+// (tools/animate/vendor), the page script (tools/animate/page.js) and the gait, decimated, are
+// inlined into tools/animate/page.html. This file only reads the columns the page needs.
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "biped7/atomic_file.hpp"
+#include "biped7/error.hpp"
+#include "bundled_tools.hpp"
+#include "cli_common.hpp"
+
+namespace biped7::cli {
+namespace {
+
+struct AnimateOptions {
+  CommonOptions common;
+  std::string gait;
+  double rate = 100;  ///< frames per second of gait time kept in the page [Hz]
+};
+
+// The numeric columns the page draws from (CONVENTIONS.md names).
+const std::vector<std::string> numeric_columns = {
+    "t", "step", "base_x", "base_z", "base_pitch",
+    "q_left_hip", "q_left_knee", "q_left_ankle", "q_right_hip", "q_right_knee", "q_right_ankle",
+    "zmp_x", "zmp_z", "zmp_margin", "grf_left_z", "grf_right_z"};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = line.find(',', start);
+    fields.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (!fields.empty() && !fields.back().empty() && fields.back().back() == '\r') fields.back().pop_back();
+  return fields;
+}
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);  // 1e-6 relative: far below a pixel
+  return buf;
+}
+
+std::string point(const Vector2d& p) { return "[" + number(p.x()) + "," + number(p.y()) + "]"; }
+
+/// The gait's columns as JSON arrays, one frame per 1/rate s of gait time (and the last row).
+std::string gait_json(const std::string& path, double rate) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("GAIT.csv", path, "GAIT.csv = " + path + ": cannot open the file for reading");
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line);
+  if (header.empty() || header[0] != "t")
+    throw Error("GAIT.csv", path, "GAIT.csv = " + path + ": not a gait CSV: its header row must "
+                "start with t,step,phase,support (CONVENTIONS.md, the CSV of biped7-cli walk)");
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < header.size(); ++i) index[header[i]] = i;
+  std::vector<std::string> wanted = numeric_columns;
+  wanted.insert(wanted.end(), {"phase", "support"});
+  for (const std::string& name : wanted)
+    if (!index.count(name))
+      throw Error("GAIT.csv", path, "GAIT.csv = " + path + ": column " + name + " is missing: a "
+                  "gait CSV has the required columns of CONVENTIONS.md (biped7-cli walk)");
+
+  std::vector<std::string> arrays(numeric_columns.size());
+  std::string phase, support;
+  std::vector<std::string> last_fields;
+  double next = -INFINITY, previous_t = -INFINITY;
+  long line_number = 1;
+  std::size_t frames = 0;
+  auto keep = [&](const std::vector<std::string>& f) {
+    for (std::size_t c = 0; c < numeric_columns.size(); ++c) {
+      const std::string& cell = f[index[numeric_columns[c]]];
+      arrays[c] += (frames ? "," : "") + number(std::strtod(cell.c_str(), nullptr));
+    }
+    phase += f[index["phase"]] == "single" ? 's' : 'd';
+    support += f[index["support"]] == "left" ? 'l' : 'r';
+    ++frames;
+  };
+  bool last_kept = false;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.empty() || line == "\r") continue;
+    std::vector<std::string> f = split(line);
+    const std::string where = "GAIT.csv = " + path + ": line " + std::to_string(line_number);
+    if (f.size() != header.size())
+      throw Error("GAIT.csv", path, where + " has " + std::to_string(f.size()) + " fields: the "
+                  "header has " + std::to_string(header.size()));
+    for (const std::string& name : numeric_columns) {
+      const std::string& cell = f[index[name]];
+      double v = 0;
+      const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+      if (ec != std::errc() || end != cell.data() + cell.size() || !std::isfinite(v))
+        throw Error("GAIT.csv", path, where + ", column " + name + " = '" + cell + "' is not a finite number");
+    }
+    for (const char* name : {"phase", "support"}) {
+      const std::string& cell = f[index[name]];
+      const bool ok = std::string(name) == "phase" ? (cell == "single" || cell == "double")
+                                                   : (cell == "left" || cell == "right");
+      if (!ok)
+        throw Error("GAIT.csv", path, where + ", column " + name + " = '" + cell + "': valid values are " +
+                    (std::string(name) == "phase" ? "single and double" : "left and right"));
+    }
+    const double t = std::strtod(f[index["t"]].c_str(), nullptr);
+    if (!(t > previous_t))
+      throw Error("GAIT.csv", path, where + ": t = " + format_value(t) + " s does not increase: "
+                  "time must be strictly increasing");
+    previous_t = t;
+    // A millionth of a frame of slack, so that 0.06 s is not skipped for 0.060000000000000005.
+    last_kept = t >= next - 1e-6 / rate;
+    if (last_kept) {
+      keep(f);
+      next = (next == -INFINITY ? t : next) + 1 / rate;
+    }
+    last_fields = std::move(f);
+  }
+  if (frames < 2 && last_fields.empty())
+    throw Error("GAIT.csv", path, "GAIT.csv = " + path + ": no sample rows: at least 2 are needed");
+  if (!last_kept) keep(last_fields);  // the walk's last instant, standing still
+  if (frames < 2)
+    throw Error("GAIT.csv", path, "GAIT.csv = " + path + ": 1 sample row: at least 2 are needed");
+
+  std::string json;
+  for (std::size_t c = 0; c < numeric_columns.size(); ++c)
+    json += "\"" + numeric_columns[c] + "\":[" + arrays[c] + "],\n";
+  json += "\"phase\":\"" + phase + "\",\n\"support\":\"" + support + "\"";
+  return json;
+}
+
+std::string model_json(const Model& m) {
+  std::string legs;
+  for (Side side : {Side::left, Side::right}) {
+    const Leg& l = m.leg(side);
+    legs += std::string(legs.empty() ? "" : ",") + "\"" + side_name(side) + "\":{\"hip\":" +
+            point(l.hip_origin) + ",\"knee\":" + point(l.knee_origin) + ",\"ankle\":" +
+            point(l.ankle_origin) + ",\"heel\":" + point(l.heel) + ",\"toe\":" + point(l.toe) +
+            ",\"sole\":" + point(l.sole) + "}";
+  }
+  return "{\"torso_length\":" + number(m.torso_length) + ",\"legs\":{" + legs + "}}";
+}
+
+// Inlined code must not end its <script> element early: "</script" and "<!--" inside it are
+// written "<\/script" and "<\!--", which JavaScript reads back as the same text.
+std::string script_safe(std::string code) {
+  for (const std::string& bad : {std::string("</script"), std::string("<!--")}) {
+    for (std::size_t at = code.find(bad); at != std::string::npos; at = code.find(bad, at + 2))
+      code.insert(at + 1, "\\");
+  }
+  return code;
+}
+
+void replace_once(std::string& page, const std::string& marker, const std::string& text) {
+  const std::size_t at = page.find(marker);
+  if (at == std::string::npos || page.find(marker, at + 1) != std::string::npos)
+    throw Error("tools", "animate/page.html",
+                "bundled tool animate/page.html: marker " + marker + " must occur once (reinstall biped7)");
+  page.replace(at, marker.size(), text);
+}
+
+std::string html_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else if (c == '"') out += "&quot;";
+    else out += c;
+  }
+  return out;
+}
+
+void animate(const AnimateOptions& o) {
+  const Model model = load_robot(o.common);
+  const std::string data = "{\"source\":\"" + html_escape(o.gait) + "\",\"rate\":" + number(o.rate) +
+                           ",\n\"model\":" + model_json(model) + ",\n" + gait_json(o.gait, o.rate) + "}";
+  std::string page = read_bundled_tool("animate/page.html");
+  const std::size_t slash = o.gait.find_last_of('/');
+  const std::string title = html_escape(slash == std::string::npos ? o.gait : o.gait.substr(slash + 1));
+  for (std::size_t at = page.find("@TITLE@"); at != std::string::npos; at = page.find("@TITLE@", at))
+    page.replace(at, 7, title);
+  // Data first: the code inlined after it may contain anything, the markers included.
+  replace_once(page, "/*@DATA@*/", data);
+  replace_once(page, "/*@SCRIPT@*/", script_safe(read_bundled_tool("animate/page.js")));
+  replace_once(page, "/*@THREE@*/", script_safe(read_bundled_tool("animate/vendor/three.iife.min.js")));
+  write_file_atomically(o.common.output, page);
+}
+
+}  // namespace
+
+void register_animate_command(CLI::App& app) {
+  auto o = std::make_shared<AnimateOptions>();
+  CLI::App* command = app.add_subcommand(
+      "animate",
+      "Write one self-contained HTML page (no network) that plays a gait CSV: a 2D stick view "
+      "over the terrain with the ZMP and support polygon and a 3D view (three.js, inlined), with "
+      "play, pause, a time slider and speed; open it in any browser");
+  command->add_option("gait", o->gait, "GAIT.csv: the CSV of `biped7-cli walk`")->required();
+  command->add_option("--urdf", o->common.urdf, "Robot description (default: the bundled urdf/biped7.urdf)");
+  command->add_option("--output,-o", o->common.output, "The HTML file, '-' for standard output")
+      ->required();
+  command->add_option("--rate", o->rate, "Frames kept per second of gait time [Hz]")
+      ->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
+  command->callback([o] { animate(*o); });
+}
+
+}  // namespace biped7::cli
