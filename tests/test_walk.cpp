@@ -224,3 +224,28 @@ TEST(Walk, SamplesAreStrictlyIncreasingAndCoverTheWalk) {
 
 }  // namespace
 }  // namespace biped7
+
+namespace biped7 {
+namespace {
+
+TEST(Walk, AnInfeasibleWalkNamesTheParameterToBlame) {
+  GaitParams far;
+  far.step_length = 1.2;
+  far.ankle_peak_distance = 1.0;
+  GaitParams riser;
+  riser.terrain = {TerrainSegment{TerrainType::stairs, 2, 0, 0.5, 0.15}};
+  for (const auto& [params, message] : {std::pair{far, "step_length = 1.2 m is out of reach"},
+                                        std::pair{riser, "terrain[0].riser = 0.5 m is out of reach"}}) {
+    const WalkEvaluator<double> walk(robot(), params);  // the plan is built; the walk finds the failure
+    try {
+      run_walk(walk, [](const WalkSample<double>&) {});
+      ADD_FAILURE() << "walked: " << message;
+    } catch (const InfeasibleError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+      EXPECT_EQ(e.kind(), ErrorKind::infeasible);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace biped7

@@ -56,6 +56,7 @@ enum class WalkStatus : int {
   ik_failed = 1,           ///< a leg cannot reach (see WalkSample::joints.legs)
   no_contact = 2,          ///< neither foot touches the ground
   no_ground_reaction = 3,  ///< the ground would have to pull the robot down (no ZMP exists)
+  foot_below_ground = 4,   ///< a foot would cut into the ground (more than ground_tolerance)
 };
 
 /// How the ground holds one foot at one sample.
@@ -96,12 +97,15 @@ struct WalkSample {
 template <class Scalar>
 class WalkEvaluator {
  public:
-  /// Throws biped7::Error for invalid parameters and biped7::InfeasibleError for a walk the
-  /// legs cannot make.
+  /// Throws biped7::Error for invalid parameters. The plan's feasibility (every pose within
+  /// reach, no foot below the ground) is checked by evaluate() sample by sample, which does the
+  /// IK anyway, rather than by a second pass over the plan (GaitPlan's checked constructor):
+  /// run_walk turns the first failure into the checked plan's InfeasibleError, which names the
+  /// parameter to blame.
   WalkEvaluator(const Model& model, const GaitParams& params)
       : model_(model),
         params_(params),
-        plan_(model, params),
+        plan_(GaitPlan<Scalar>::unchecked(model, params)),
         dynamics_(FloatingBaseParameters<Scalar>::from_model(model, params.gravity)) {}
 
   const Model& model() const noexcept { return model_; }
@@ -113,6 +117,9 @@ class WalkEvaluator {
   WalkStatus evaluate(const Scalar& t, WalkSample<Scalar>& out) const noexcept {
     plan_.evaluate(t, out.plan);
     if (solve_ik(model_, out.plan, out.joints) != IkStatus::ok) return WalkStatus::ik_failed;
+    for (Side side : {Side::left, Side::right})
+      if (plan_.foot_clearance(model_, out.plan.foot(side), side) < -Scalar(ground_tolerance))
+        return WalkStatus::foot_below_ground;
     forward_kinematics(model_, out.plan.base, out.joints.q, out.joints.qd, out.joints.qdd, out.kinematics);
     const BaseState<Scalar>& b = out.plan.base;
     out.q << b.position.x(), b.position.y(), b.pitch, out.joints.q;
@@ -349,8 +356,13 @@ struct WalkTimes {
   }
 };
 
-/// Throws the InfeasibleError of a sample that could not be evaluated, naming the time and the leg.
-[[noreturn]] inline void throw_walk_failure(WalkStatus status, double t, const WalkSample<double>& sample) {
+/// Throws the InfeasibleError of a sample that could not be evaluated: the checked plan's, which
+/// names the parameter to blame and the legs' reach, or else one naming the time and the leg.
+[[noreturn]] inline void throw_walk_failure(const WalkEvaluator<double>& walk, WalkStatus status, double t,
+                                            const WalkSample<double>& sample) {
+  // An infeasible plan fails somewhere (out of reach, into the ground, or with motions so wild
+  // that no ground reaction can hold them): the checked plan then names the parameter to blame.
+  static_cast<void>(GaitPlan<double>(walk.model(), walk.params()));
   const std::string when = "t = " + format_value(t) + " s (step " + std::to_string(sample.plan.step) + ")";
   if (status == WalkStatus::ik_failed) {
     const LegIk<double>& leg = sample.joints.legs[0].status != IkStatus::ok ? sample.joints.legs[0] : sample.joints.legs[1];
@@ -360,9 +372,10 @@ struct WalkTimes {
                               format_value(leg.reach) + " m (" + to_string(leg.status) + ")");
   }
   throw InfeasibleError("walk", when,
-                        status == WalkStatus::no_contact
-                            ? "no foot touches the ground at " + when
-                            : "the ground would have to pull the robot down at " + when + " (no ZMP exists)");
+                        status == WalkStatus::no_contact          ? "no foot touches the ground at " + when
+                        : status == WalkStatus::foot_below_ground ? "a foot would go into the ground at " + when
+                                                                  : "the ground would have to pull the robot down at " +
+                                                                        when + " (no ZMP exists)");
 }
 
 /// Adds one sample to a summary (rms_tau holds sums of squares until finish_summary).
@@ -433,7 +446,7 @@ WalkSummary run_walk_samples(const WalkEvaluator<double>& walk, const WalkTimes&
   for (std::size_t i = begin; i < end; ++i) {
     const double t = times.at(i);
     const WalkStatus status = walk.evaluate(t, sample);
-    if (status != WalkStatus::ok) throw_walk_failure(status, t, sample);
+    if (status != WalkStatus::ok) throw_walk_failure(walk, status, t, sample);
     accumulate(summary, sample);
     sink(static_cast<const WalkSample<double>&>(sample));
   }
