@@ -123,7 +123,13 @@ class Terrain {
     if (x >= vertices_.back().x()) return extend(vertices_[n - 2], vertices_[n - 1], x);
     bool found = false;
     Scalar best(0);
-    for (std::size_t i = 0; i + 1 < n; ++i) {
+    // The profile runs forward (x never decreases; a riser is a vertical edge), so binary-search
+    // the first edge that reaches x and scan only the edges that start at or before it: a long
+    // walk's terrain costs log(vertices), not vertices, per query.
+    const auto reaches = std::lower_bound(vertices_.begin() + 1, vertices_.end(), x,
+                                          [](const Vector2<Scalar>& v, const Scalar& at) { return v.x() < at; });
+    for (auto i = static_cast<std::size_t>(reaches - vertices_.begin()) - 1; i + 1 < n && !(vertices_[i].x() > x);
+         ++i) {
       const Vector2<Scalar>& a = vertices_[i];
       const Vector2<Scalar>& b = vertices_[i + 1];
       if (x < a.x() || x > b.x()) continue;
@@ -144,10 +150,14 @@ class Terrain {
     const Scalar g2 = toe.y() - height(toe.x());
     if (g2 < gap) gap = g2;
     const Scalar dx = toe.x() - heel.x();
-    for (const Vector2<Scalar>& v : vertices_) {
-      if (!(v.x() > heel.x() && v.x() < toe.x()) || !(dx > Scalar(0))) continue;
-      const Scalar z = heel.y() + (toe.y() - heel.y()) * (v.x() - heel.x()) / dx;
-      if (z - v.y() < gap) gap = z - v.y();
+    if (!(dx > Scalar(0))) return gap;
+    // Only the vertices strictly between heel and toe matter: binary-search the first of them
+    // (the profile runs forward), so a long walk's terrain costs log(vertices) per query.
+    auto v = std::upper_bound(vertices_.begin(), vertices_.end(), heel.x(),
+                              [](const Scalar& at, const Vector2<Scalar>& p) { return at < p.x(); });
+    for (; v != vertices_.end() && v->x() < toe.x(); ++v) {
+      const Scalar z = heel.y() + (toe.y() - heel.y()) * (v->x() - heel.x()) / dx;
+      if (z - v->y() < gap) gap = z - v->y();
     }
     return gap;
   }
