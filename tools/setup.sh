@@ -1,6 +1,9 @@
 #!/bin/bash
 # Installs the Debian 12 packages biped7 needs to build and test (idempotent: nothing is
 # downloaded when they are all present). Works as root, or as a user with sudo.
+#   tools/setup.sh                 the build and the tests
+#   tools/setup.sh --with-figures  also matplotlib (biped7-cli plot) and Chromium (the test of
+#                                  the animation page); without them those tests are skipped
 set -euo pipefail
 
 packages=(
@@ -9,6 +12,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3
 )
+if [[ ${1:-} == --with-figures ]]; then
+  packages+=(python3-matplotlib fonts-dejavu-core chromium)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
