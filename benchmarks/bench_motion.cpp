@@ -34,7 +34,7 @@ void BM_MotionSample(benchmark::State& state) {
   for (auto _ : state) {
     f.plan.evaluate(f.times[i], s);
     solve_ik(f.model, s, j);
-    forward_kinematics(f.model, s.base, j.q, j.qd, j.qdd, k);
+    forward_kinematics(f.model, s, j, k);  // reuses the IK's sines and cosines
     benchmark::DoNotOptimize(k.com_acceleration);
     if (++i == f.times.size()) i = 0;
   }
@@ -81,5 +81,20 @@ void BM_LinkKinematics(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LinkKinematics);
+
+// The same from the sample and its IK (three sines and cosines instead of seven).
+void BM_LinkKinematicsFromIk(benchmark::State& state) {
+  static const MotionFixture f;
+  GaitSample<double> s;
+  JointMotion<double> j;
+  f.plan.evaluate(1.0, s);
+  solve_ik(f.model, s, j);
+  RobotKinematics<double> k;
+  for (auto _ : state) {
+    forward_kinematics(f.model, s, j, k);
+    benchmark::DoNotOptimize(k.com_acceleration);
+  }
+}
+BENCHMARK(BM_LinkKinematicsFromIk);
 
 }  // namespace

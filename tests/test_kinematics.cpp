@@ -2,6 +2,7 @@
 // central differences of positions, for double and long double; the geometry of the URDF at zero
 // angles; the F.C.S. transform; and no heap allocation in the per-sample path (trajectory
 // evaluation, both legs' IK and the link kinematics), counted by a replaced operator new.
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -153,6 +154,37 @@ TEST(Kinematics, PerSamplePathAllocatesNothing) {
   counting = false;
   EXPECT_EQ(allocations.load(), 0);
   EXPECT_TRUE(std::isfinite(sink));
+}
+
+// The overload that reuses the IK's sines and cosines gives the joint-angle overload's result.
+TEST(Kinematics, SampleOverloadMatchesTheJointAngleOverload) {
+  const Model& m = table1_model();
+  const GaitParams p = biped7::testing::walk_on({biped7::testing::level(2), biped7::testing::stairs(0.1, 2)});
+  const GaitPlan<double> plan(m, p);
+  GaitSample<double> s;
+  JointMotion<double> j;
+  RobotKinematics<double> a, b;
+  double worst = 0;
+  for (double t : plan.sample_times()) {
+    plan.evaluate(t, s);
+    ASSERT_EQ(solve_ik(m, s, j), IkStatus::ok);
+    forward_kinematics(m, s.base, j.q, j.qd, j.qdd, a);
+    forward_kinematics(m, s, j, b);
+    for (std::size_t i = 0; i < link_count; ++i) {
+      const LinkState<double>& x = a.links[i];
+      const LinkState<double>& y = b.links[i];
+      for (double d : {(x.origin - y.origin).norm(), (x.com - y.com).norm(),
+                       (x.com_velocity - y.com_velocity).norm(),
+                       (x.com_acceleration - y.com_acceleration).norm(), x.pitch - y.pitch,
+                       x.cos_pitch - y.cos_pitch, x.sin_pitch - y.sin_pitch, x.omega - y.omega,
+                       x.alpha - y.alpha})
+        worst = std::max(worst, std::abs(d));
+    }
+    for (std::size_t f = 0; f < 2; ++f)
+      worst = std::max({worst, (a.heel[f] - b.heel[f]).norm(), (a.toe[f] - b.toe[f]).norm(),
+                        (a.sole[f] - b.sole[f]).norm()});
+  }
+  EXPECT_LT(worst, 1e-11);
 }
 
 }  // namespace

@@ -141,20 +141,23 @@ LegIk<Scalar> solve_leg_position(const Leg& leg, Side side, const Scalar& time,
   // In the complex number w = z + i x, e(φ) is e^{iφ} and u = e^{iφ1'} (l1 + l2 e^{iκ}), so
   // e^{iφ1'} = (u/r) e^{−iβ} with e^{iβ} = (l1 + l2 e^{iκ})/r: sines and cosines by algebra,
   // one atan2 per angle. γ from the link vector v = R(γ)(0, −l): sin γ = −v_x/l, cos γ = −v_z/l.
+  // (Divisions by the same value are multiplications by its reciprocal: fewer divides.)
   Scalar c = (dist * dist - l1 * l1 - l2 * l2) / (Scalar(2) * l1 * l2);
   if (c > Scalar(1)) c = Scalar(1);
   if (c < Scalar(-1)) c = Scalar(-1);
   const Scalar sk = sqrt(Scalar(1) - c * c);  // sin κ ≥ 0: the knee-forward branch
-  const Scalar cb = (l1 + l2 * c) / dist;     // cos β
-  const Scalar sb = l2 * sk / dist;           // sin β
-  const Scalar ux = -d.x() / dist;
-  const Scalar uz = -d.y() / dist;
+  const Scalar inv_dist = Scalar(1) / dist;
+  const Scalar cb = (l1 + l2 * c) * inv_dist;  // cos β
+  const Scalar sb = l2 * sk * inv_dist;        // sin β
+  const Scalar ux = -d.x() * inv_dist;
+  const Scalar uz = -d.y() * inv_dist;
   const Scalar s1e = ux * cb - uz * sb;  // sin φ1'
   const Scalar c1e = uz * cb + ux * sb;  // cos φ1'
   const Scalar s2e = s1e * c + c1e * sk;  // sin(φ1' + κ)
   const Scalar c2e = c1e * c - s1e * sk;  // cos(φ1' + κ)
-  const Scalar sg1 = -k.x() / l1, cg1 = -k.y() / l1;
-  const Scalar sg2 = -a.x() / l2, cg2 = -a.y() / l2;
+  const Scalar inv_l1 = Scalar(1) / l1, inv_l2 = Scalar(1) / l2;
+  const Scalar sg1 = -k.x() * inv_l1, cg1 = -k.y() * inv_l1;
+  const Scalar sg2 = -a.x() * inv_l2, cg2 = -a.y() * inv_l2;
   // φ = φ' − γ.
   Scalar s1 = s1e * cg1 - c1e * sg1, c1 = c1e * cg1 + s1e * sg1;
   Scalar s2 = s2e * cg2 - c2e * sg2, c2 = c2e * cg2 + s2e * sg2;
@@ -243,10 +246,10 @@ IkStatus solve_ik(const Model& model, const GaitSample<Scalar>& sample, JointMot
     Eigen::Matrix<Scalar, 2, 2> j;
     j.col(0) = Vector2<Scalar>(-k.x() * s1 + k.y() * c1, -k.x() * c1 - k.y() * s1);
     j.col(1) = Vector2<Scalar>(-a.x() * s2 + a.y() * c2, -a.x() * c2 - a.y() * s2);
-    const Scalar det = j(0, 0) * j(1, 1) - j(0, 1) * j(1, 0);
+    const Scalar inv_det = Scalar(1) / (j(0, 0) * j(1, 1) - j(0, 1) * j(1, 0));
     const auto solve2 = [&](const Vector2<Scalar>& rhs) {
-      return Vector2<Scalar>((j(1, 1) * rhs.x() - j(0, 1) * rhs.y()) / det,
-                             (-j(1, 0) * rhs.x() + j(0, 0) * rhs.y()) / det);
+      return Vector2<Scalar>((j(1, 1) * rhs.x() - j(0, 1) * rhs.y()) * inv_det,
+                             (-j(1, 0) * rhs.x() + j(0, 0) * rhs.y()) * inv_det);
     };
     // J φ̇ = ṗ_ankle − ṗ_hip.
     const Vector2<Scalar> w = solve2(foot.ankle_d - hv);

@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 
 #include "biped7/gait_sample.hpp"
+#include "biped7/ik.hpp"
 #include "biped7/model.hpp"
 #include "biped7/planar.hpp"
 
@@ -45,35 +46,41 @@ struct LinkState {
   Scalar sin_pitch{0};  ///< sin(pitch)
 
   /// Sets the pitch [rad] and its cosine and sine.
-  void set_pitch(const Scalar& value) {
+  void set_pitch(const Scalar& value) noexcept {
     using std::cos;
     using std::sin;
     pitch = value;
     cos_pitch = cos(value);
     sin_pitch = sin(value);
   }
+  /// Sets the pitch [rad] with its cosine and sine already known (e.g. from the IK).
+  void set_pitch(const Scalar& value, const Scalar& cos_value, const Scalar& sin_value) noexcept {
+    pitch = value;
+    cos_pitch = cos_value;
+    sin_pitch = sin_value;
+  }
   /// R(pitch) v, dR/dθ v for a vector in the link frame (see planar.hpp).
   template <class Derived>
-  Vector2<Scalar> rotate(const Eigen::MatrixBase<Derived>& v) const {
+  Vector2<Scalar> rotate(const Eigen::MatrixBase<Derived>& v) const noexcept {
     return Vector2<Scalar>(v.x() * cos_pitch + v.y() * sin_pitch, -v.x() * sin_pitch + v.y() * cos_pitch);
   }
   template <class Derived>
-  Vector2<Scalar> rotate_derivative(const Eigen::MatrixBase<Derived>& v) const {
+  Vector2<Scalar> rotate_derivative(const Eigen::MatrixBase<Derived>& v) const noexcept {
     return Vector2<Scalar>(-v.x() * sin_pitch + v.y() * cos_pitch, -v.x() * cos_pitch - v.y() * sin_pitch);
   }
   /// World position of a point given in this link's frame, in [m].
   template <class Derived>
-  Vector2<Scalar> point(const Eigen::MatrixBase<Derived>& local) const {
+  Vector2<Scalar> point(const Eigen::MatrixBase<Derived>& local) const noexcept {
     return origin + rotate(local);
   }
   /// Its velocity in [m/s].
   template <class Derived>
-  Vector2<Scalar> point_velocity(const Eigen::MatrixBase<Derived>& local) const {
+  Vector2<Scalar> point_velocity(const Eigen::MatrixBase<Derived>& local) const noexcept {
     return origin_velocity + rotate_derivative(local) * omega;
   }
   /// Its acceleration in [m/s²].
   template <class Derived>
-  Vector2<Scalar> point_acceleration(const Eigen::MatrixBase<Derived>& local) const {
+  Vector2<Scalar> point_acceleration(const Eigen::MatrixBase<Derived>& local) const noexcept {
     return origin_acceleration + rotate_derivative(local) * alpha - rotate(local) * (omega * omega);
   }
 };
@@ -95,72 +102,148 @@ struct RobotKinematics {
 };
 
 namespace detail {
+/// Origin, velocity and acceleration of a point r (link frame) of `link`, written with
+/// R r = (r_x c + r_z s, −r_x s + r_z c) and R' r = ((R r)_z, −(R r)_x): one rotation per point.
 template <class Scalar>
-void attach(const LinkState<Scalar>& parent, const Vector2d& joint_origin, const Scalar& q,
-            const Scalar& qd, const Scalar& qdd, LinkState<Scalar>& child) noexcept {
-  const Vector2<Scalar> o = joint_origin.cast<Scalar>();
-  child.origin = parent.point(o);
-  child.origin_velocity = parent.point_velocity(o);
-  child.origin_acceleration = parent.point_acceleration(o);
-  child.set_pitch(parent.pitch + q);
-  child.omega = parent.omega + qd;
-  child.alpha = parent.alpha + qdd;
+inline void point_motion(const LinkState<Scalar>& link, const Vector2d& r, Vector2<Scalar>& p,
+                         Vector2<Scalar>& v, Vector2<Scalar>& a) noexcept {
+  const Scalar rx = Scalar(r.x()) * link.cos_pitch + Scalar(r.y()) * link.sin_pitch;
+  const Scalar rz = Scalar(r.y()) * link.cos_pitch - Scalar(r.x()) * link.sin_pitch;
+  const Scalar w2 = link.omega * link.omega;
+  p.x() = link.origin.x() + rx;
+  p.y() = link.origin.y() + rz;
+  v.x() = link.origin_velocity.x() + rz * link.omega;
+  v.y() = link.origin_velocity.y() - rx * link.omega;
+  a.x() = link.origin_acceleration.x() + rz * link.alpha - rx * w2;
+  a.y() = link.origin_acceleration.y() - rx * link.alpha - rz * w2;
+}
+/// The child link of a joint at `joint_origin` (parent frame), with the child's pitch, its
+/// cosine and sine, angular velocity and acceleration.
+template <class Scalar>
+inline void attach(const LinkState<Scalar>& parent, const Vector2d& joint_origin,
+                   const Scalar& pitch, const Scalar& c, const Scalar& s, const Scalar& omega,
+                   const Scalar& alpha, LinkState<Scalar>& child) noexcept {
+  point_motion(parent, joint_origin, child.origin, child.origin_velocity,
+               child.origin_acceleration);
+  child.set_pitch(pitch, c, s);
+  child.omega = omega;
+  child.alpha = alpha;
 }
 template <class Scalar>
-void fill_com(const LinkInertia& inertia, LinkState<Scalar>& link) noexcept {
-  const Vector2<Scalar> c = inertia.com.cast<Scalar>();
-  link.com = link.point(c);
-  link.com_velocity = link.point_velocity(c);
-  link.com_acceleration = link.point_acceleration(c);
+inline void fill_com(const LinkInertia& inertia, LinkState<Scalar>& link) noexcept {
+  point_motion(link, inertia.com, link.com, link.com_velocity, link.com_acceleration);
 }
-}  // namespace detail
+/// A point of a link, position only.
+template <class Scalar>
+inline Vector2<Scalar> point_position(const LinkState<Scalar>& link, const Vector2d& r) noexcept {
+  return Vector2<Scalar>(link.origin.x() + Scalar(r.x()) * link.cos_pitch + Scalar(r.y()) * link.sin_pitch,
+                         link.origin.y() + Scalar(r.y()) * link.cos_pitch - Scalar(r.x()) * link.sin_pitch);
+}
 
-/// Forward kinematics: base motion and joint q, q̇, q̈ (joint_names order, [rad], [rad/s],
-/// [rad/s²]) to every link's state. No allocation.
-template <class Scalar, class DQ, class DQd, class DQdd>
-void forward_kinematics(const Model& model, const BaseState<Scalar>& base,
-                        const Eigen::MatrixBase<DQ>& q, const Eigen::MatrixBase<DQd>& qd,
-                        const Eigen::MatrixBase<DQdd>& qdd, RobotKinematics<Scalar>& out) noexcept {
+/// Forward kinematics from the link pitches and their cosines and sines (LinkId order), the
+/// base motion and the joint rates. Both public overloads end here.
+template <class Scalar, class DQd, class DQdd>
+void forward_kinematics_from_pitches(const Model& model, const BaseState<Scalar>& base,
+                                     const Scalar (&pitch)[link_count],
+                                     const Scalar (&c)[link_count], const Scalar (&s)[link_count],
+                                     const Eigen::MatrixBase<DQd>& qd,
+                                     const Eigen::MatrixBase<DQdd>& qdd,
+                                     RobotKinematics<Scalar>& out) noexcept {
   LinkState<Scalar>& torso = out.links[0];
   torso.origin = base.position;
   torso.origin_velocity = base.velocity;
   torso.origin_acceleration = base.acceleration;
-  torso.set_pitch(base.pitch);
+  torso.set_pitch(pitch[0], c[0], s[0]);
   torso.omega = base.pitch_d;
   torso.alpha = base.pitch_dd;
-  detail::fill_com(model.torso, torso);
+  fill_com(model.torso, torso);
   Scalar mass = Scalar(model.torso.mass);
   Vector2<Scalar> mc = torso.com * mass;
   Vector2<Scalar> mv = torso.com_velocity * mass;
   Vector2<Scalar> ma = torso.com_acceleration * mass;
   for (Side side : {Side::left, Side::right}) {
     const Leg& leg = model.leg(side);
-    const auto s = static_cast<std::size_t>(side);
-    const auto ji = [&](std::size_t j) { return static_cast<Eigen::Index>(joint_index(side, j)); };
-    LinkState<Scalar>& thigh = out.links[static_cast<std::size_t>(leg_link(side, 0))];
-    LinkState<Scalar>& shank = out.links[static_cast<std::size_t>(leg_link(side, 1))];
-    LinkState<Scalar>& foot = out.links[static_cast<std::size_t>(leg_link(side, 2))];
-    detail::attach(torso, leg.hip_origin, Scalar(q[ji(0)]), Scalar(qd[ji(0)]), Scalar(qdd[ji(0)]), thigh);
-    detail::attach(thigh, leg.knee_origin, Scalar(q[ji(1)]), Scalar(qd[ji(1)]), Scalar(qdd[ji(1)]), shank);
-    detail::attach(shank, leg.ankle_origin, Scalar(q[ji(2)]), Scalar(qd[ji(2)]), Scalar(qdd[ji(2)]), foot);
-    detail::fill_com(leg.thigh, thigh);
-    detail::fill_com(leg.shank, shank);
-    detail::fill_com(leg.foot, foot);
-    out.heel[s] = foot.point(leg.heel.cast<Scalar>());
-    out.toe[s] = foot.point(leg.toe.cast<Scalar>());
-    out.sole[s] = foot.point(leg.sole.cast<Scalar>());
-    for (const auto* pair : {&leg.thigh, &leg.shank, &leg.foot}) {
-      const LinkState<Scalar>& l = pair == &leg.thigh ? thigh : pair == &leg.shank ? shank : foot;
-      const Scalar m = Scalar(pair->mass);
+    const auto si = static_cast<std::size_t>(side);
+    const LinkInertia* inertia[3] = {&leg.thigh, &leg.shank, &leg.foot};
+    const Vector2d* joint[3] = {&leg.hip_origin, &leg.knee_origin, &leg.ankle_origin};
+    const LinkState<Scalar>* parent = &torso;
+    for (int j = 0; j < 3; ++j) {
+      const auto li = static_cast<std::size_t>(leg_link(side, j));
+      const auto ji = static_cast<Eigen::Index>(joint_index(side, static_cast<std::size_t>(j)));
+      LinkState<Scalar>& link = out.links[li];
+      attach(*parent, *joint[j], pitch[li], c[li], s[li], parent->omega + Scalar(qd[ji]),
+             parent->alpha + Scalar(qdd[ji]), link);
+      fill_com(*inertia[j], link);
+      const Scalar m = Scalar(inertia[j]->mass);
       mass += m;
-      mc += l.com * m;
-      mv += l.com_velocity * m;
-      ma += l.com_acceleration * m;
+      mc += link.com * m;
+      mv += link.com_velocity * m;
+      ma += link.com_acceleration * m;
+      parent = &link;
+    }
+    out.heel[si] = point_position(*parent, leg.heel);
+    out.toe[si] = point_position(*parent, leg.toe);
+    out.sole[si] = point_position(*parent, leg.sole);
+  }
+  const Scalar inv_mass = Scalar(1) / mass;
+  out.com = mc * inv_mass;
+  out.com_velocity = mv * inv_mass;
+  out.com_acceleration = ma * inv_mass;
+}
+}  // namespace detail
+
+/// Forward kinematics: base motion and joint q, q̇, q̈ (joint_names order, [rad], [rad/s],
+/// [rad/s²]) to every link's state. No allocation; one sine and cosine per link.
+template <class Scalar, class DQ, class DQd, class DQdd>
+void forward_kinematics(const Model& model, const BaseState<Scalar>& base,
+                        const Eigen::MatrixBase<DQ>& q, const Eigen::MatrixBase<DQd>& qd,
+                        const Eigen::MatrixBase<DQdd>& qdd, RobotKinematics<Scalar>& out) noexcept {
+  using std::cos;
+  using std::sin;
+  Scalar pitch[link_count], c[link_count], s[link_count];
+  pitch[0] = base.pitch;
+  for (Side side : {Side::left, Side::right}) {
+    Scalar p = base.pitch;
+    for (std::size_t j = 0; j < 3; ++j) {
+      p += Scalar(q[static_cast<Eigen::Index>(joint_index(side, j))]);
+      pitch[static_cast<std::size_t>(leg_link(side, static_cast<int>(j)))] = p;
     }
   }
-  out.com = mc / mass;
-  out.com_velocity = mv / mass;
-  out.com_acceleration = ma / mass;
+  for (std::size_t i = 0; i < link_count; ++i) {
+    c[i] = cos(pitch[i]);
+    s[i] = sin(pitch[i]);
+  }
+  detail::forward_kinematics_from_pitches(model, base, pitch, c, s, qd, qdd, out);
+}
+
+/// Forward kinematics of a gait sample and its IK (solve_ik succeeded): the same result as the
+/// overload above, but the thigh and shank pitches and their cosines and sines are those the IK
+/// found (JointMotion::legs), and the foot pitches those of the sample, so that only the torso
+/// and the two feet need a sine and cosine (3 instead of 7). No allocation.
+template <class Scalar>
+void forward_kinematics(const Model& model, const GaitSample<Scalar>& sample,
+                        const JointMotion<Scalar>& joints, RobotKinematics<Scalar>& out) noexcept {
+  using std::cos;
+  using std::sin;
+  Scalar pitch[link_count], c[link_count], s[link_count];
+  pitch[0] = sample.base.pitch;
+  c[0] = cos(pitch[0]);
+  s[0] = sin(pitch[0]);
+  for (Side side : {Side::left, Side::right}) {
+    const LegIk<Scalar>& ik = joints.legs[static_cast<std::size_t>(side)];
+    const auto t = static_cast<std::size_t>(leg_link(side, 0));
+    pitch[t] = ik.thigh_pitch;
+    c[t] = ik.thigh_cos;
+    s[t] = ik.thigh_sin;
+    pitch[t + 1] = ik.shank_pitch;
+    c[t + 1] = ik.shank_cos;
+    s[t + 1] = ik.shank_sin;
+    pitch[t + 2] = sample.foot(side).pitch;
+    c[t + 2] = cos(pitch[t + 2]);
+    s[t + 2] = sin(pitch[t + 2]);
+  }
+  detail::forward_kinematics_from_pitches(model, sample.base, pitch, c, s, joints.qd, joints.qdd,
+                                          out);
 }
 
 /// A world point in the chapter's fixed coordinate system (F.C.S.) of a support foot: origin at
@@ -168,7 +251,8 @@ void forward_kinematics(const Model& model, const BaseState<Scalar>& base,
 /// K axis along its upward normal. Eqs. (16)-(22) are the link centres of mass in this frame.
 template <class Scalar, class DerivedP, class DerivedO>
 Vector2<Scalar> to_surface_frame(const Eigen::MatrixBase<DerivedP>& world,
-                                 const Eigen::MatrixBase<DerivedO>& origin, const Scalar& lambda) {
+                                 const Eigen::MatrixBase<DerivedO>& origin,
+                                 const Scalar& lambda) noexcept {
   const Vector2<Scalar> d = world - origin;
   return Vector2<Scalar>(d.dot(surface_tangent(lambda)), d.dot(surface_normal(lambda)));
 }

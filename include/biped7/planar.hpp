@@ -19,7 +19,7 @@ using Vector2 = Eigen::Matrix<Scalar, 2, 1>;
 
 /// R(θ) v: the vector `v` of a frame pitched by `theta` [rad], expressed in the parent frame.
 template <class Scalar, class Derived>
-Vector2<Scalar> rotate_pitch(const Scalar& theta, const Eigen::MatrixBase<Derived>& v) {
+Vector2<Scalar> rotate_pitch(const Scalar& theta, const Eigen::MatrixBase<Derived>& v) noexcept {
   using std::cos;
   using std::sin;
   const Scalar c = cos(theta);
@@ -29,7 +29,7 @@ Vector2<Scalar> rotate_pitch(const Scalar& theta, const Eigen::MatrixBase<Derive
 
 /// dR(θ)/dθ v. Its own derivative is −R(θ) v, which the acceleration terms use.
 template <class Scalar, class Derived>
-Vector2<Scalar> rotate_pitch_derivative(const Scalar& theta, const Eigen::MatrixBase<Derived>& v) {
+Vector2<Scalar> rotate_pitch_derivative(const Scalar& theta, const Eigen::MatrixBase<Derived>& v) noexcept {
   using std::cos;
   using std::sin;
   const Scalar c = cos(theta);
@@ -39,7 +39,7 @@ Vector2<Scalar> rotate_pitch_derivative(const Scalar& theta, const Eigen::Matrix
 
 /// The unit vector along a surface of angle `lambda` [rad] (positive uphill): (cos λ, sin λ).
 template <class Scalar>
-Vector2<Scalar> surface_tangent(const Scalar& lambda) {
+Vector2<Scalar> surface_tangent(const Scalar& lambda) noexcept {
   using std::cos;
   using std::sin;
   return Vector2<Scalar>(cos(lambda), sin(lambda));
@@ -47,7 +47,7 @@ Vector2<Scalar> surface_tangent(const Scalar& lambda) {
 
 /// The upward unit normal of a surface of angle `lambda` [rad]: (−sin λ, cos λ).
 template <class Scalar>
-Vector2<Scalar> surface_normal(const Scalar& lambda) {
+Vector2<Scalar> surface_normal(const Scalar& lambda) noexcept {
   using std::cos;
   using std::sin;
   return Vector2<Scalar>(-sin(lambda), cos(lambda));

@@ -24,7 +24,7 @@ struct SupportPolygon {
   Vector2<Scalar> front{Scalar(0), Scalar(0)};
 
   /// Length of the polygon along the surface in [m].
-  Scalar length() const { return (front - rear).norm(); }
+  Scalar length() const noexcept { return (front - rear).norm(); }
 };
 
 /// The hull of a set of contact points that lie on one line: the two extreme points along the
