@@ -15,6 +15,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -551,6 +552,46 @@ TEST(Dynamics, ChainCoordinatesFollowTheStanceLeg) {
   EXPECT_EQ(r, (biped7::Vector7<double>() << 0.5, 4, 5, 6, 1, 2, 3).finished());
   EXPECT_EQ(biped7::chain_to_joints<double>(Side::right, r), j);
   EXPECT_EQ(biped7::chain_to_joints<double>(Side::left, l), j);
+}
+
+// The fast path (generated/floating_base_fast.hpp: robot constants precomputed, primitive
+// coordinates) against the straight generated functions and the recursive witness.
+TEST(Dynamics, FastPathEqualsTheDirectFormAndTheWitness) {
+  std::mt19937 rng(16);
+  for (const Model* m : models()) {
+    const auto par = biped7::FloatingBaseParameters<double>::from_model(*m);
+    const biped7::PlanarTree<9> tree = biped7::make_floating_base_tree(*m);
+    for (int k = 0; k < 200; ++k) {
+      const auto q = random_vector<double, 9>(rng, -1.5, 1.5);
+      const auto qd = random_vector<double, 9>(rng, -3, 3);
+      const auto qdd = random_vector<double, 9>(rng, -10, 10);
+      biped7::Matrix9<double> H_fast, H_direct;
+      biped7::mass_matrix(par, q, H_fast);
+      biped7::generated::floating_base::mass_matrix<double>(par.p, q, H_direct);
+      EXPECT_LT((H_fast - H_direct).norm(), 1e-12 * H_direct.norm());
+      biped7::DynamicsTerms<double> t;
+      biped7::FootKinematics<double> feet[2], feet2[2];
+      biped7::dynamics_terms_and_feet(par, q, qd, t, feet);
+      biped7::Vector9<double> witness, gf, gf2;
+      biped7::rnea<double, 9>(tree, q, qd, qdd, witness);
+      biped7::generalized_forces(par, q, qd, qdd, gf);
+      biped7::generalized_forces_and_feet(par, q, qd, qdd, gf2, feet2);
+      const double scale = std::max(1.0, witness.norm());
+      EXPECT_LT((gf - witness).norm(), 1e-10 * scale);
+      EXPECT_LT((gf2 - witness).norm(), 1e-10 * scale);
+      EXPECT_LT((t.H * qdd + t.cqd + t.G - witness).norm(), 1e-10 * scale);
+      for (Side s : {Side::left, Side::right}) {
+        biped7::FootKinematics<double> ref;
+        biped7::foot_kinematics(par, s, q, qd, ref);
+        for (const biped7::FootKinematics<double>* fk :
+             {&feet[static_cast<int>(s)], &feet2[static_cast<int>(s)]}) {
+          EXPECT_LT((fk->position - ref.position).norm(), 1e-12);
+          EXPECT_LT((fk->jacobian - ref.jacobian).norm(), 1e-12);
+          EXPECT_LT((fk->jdot_qd - ref.jdot_qd).norm(), 1e-11 * std::max(1.0, ref.jdot_qd.norm()));
+        }
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -280,6 +280,21 @@ void dynamics_terms_and_feet(const FloatingBaseParameters<Scalar>& par,
       feet[1].jdot_qd);
 }
 
+/// The generalized forces b = H q̈ + C q̇ + G (9) and the contact-point kinematics of both feet
+/// (indexed by Side), in one generated call without forming H: what the walk's held-foot
+/// inverse dynamics needs per sample.
+template <class Scalar, class DQ, class DV, class DA>
+void generalized_forces_and_feet(const FloatingBaseParameters<Scalar>& par,
+                                 const Eigen::MatrixBase<DQ>& q, const Eigen::MatrixBase<DV>& qd,
+                                 const Eigen::MatrixBase<DA>& qdd, Vector9<Scalar>& b,
+                                 FootKinematics<Scalar> (&feet)[2]) noexcept {
+  generated::floating_base::fast::inverse_dynamics_terms_and_feet<Scalar>(
+      par.k, dynamics_detail::fixed_vector<Scalar, 9>(q),
+      dynamics_detail::fixed_vector<Scalar, 9>(qd), dynamics_detail::fixed_vector<Scalar, 9>(qdd),
+      b, feet[0].position, feet[0].jacobian, feet[0].jdot_qd, feet[1].position, feet[1].jacobian,
+      feet[1].jdot_qd);
+}
+
 /// The constraint rows of one foot's contact (appended to `out`), from its kinematics.
 template <class Scalar>
 void append_foot_constraint(Side side, FootContact contact, const FootKinematics<Scalar>& fk,

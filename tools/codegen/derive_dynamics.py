@@ -1218,6 +1218,15 @@ def gen_floating_base_fast():
           "2x9: Jacobian of the right sole point", sole_J["right"], False)],
         th_exprs, w_exprs, names, table, extra_defs=ud_defs,
         stage2=[(fu[i], fu_exprs[i]) for i in range(nu)]))
+    fns.append(emit_fast_function(
+        "inverse_dynamics_terms_and_feet",
+        "H(q) q'' + C(q, q') q' + G(q) (without forming H) and the kinematics of both feet's "
+        "contact points, from the constants k.",
+        [K_ARG, Q_ARG, QD_ARG, "const Eigen::Matrix<Scalar, 9, 1>& qdd"],
+        prims_M + prims_c + prims_g + foot_prims,
+        [("b", V9, "9, H q'' + C q' + G [N, N m]", b, False)] + foot_outs,
+        th_exprs, w_exprs, names, table, extra_defs=ud_defs,
+        stage2=[(fu[i], fu_exprs[i]) for i in range(nu)]))
     fns.append(emit_ltdl(Hq))
     # the constants
     kexprs = table.exprs
