@@ -39,6 +39,9 @@ biped7_add_test(test_kinematics)
 biped7_add_test(test_rnea)
 biped7_add_test(test_dynamics)
 biped7_add_test(test_dynamics_no_malloc)
+# Real time (issue 7): every per-sample API noexcept and allocation-free, under Eigen's malloc
+# guard and a counting operator new.
+biped7_add_test(test_realtime)
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME dynamics_codegen_regeneration
