@@ -76,6 +76,35 @@ void BM_inverse_dynamics_recursive_witness(benchmark::State& state) {
 }
 BENCHMARK(BM_inverse_dynamics_recursive_witness);
 
+// What the walk needs per sample: b = H q̈ + C q̇ + G and both feet's contact kinematics, two
+// ways: the terms and H q̈ (as walk.hpp does), and the one call that does not form H.
+void BM_walk_demand_terms_then_H_qdd(benchmark::State& state) {
+  const Fixture& f = fixture();
+  biped7::DynamicsTerms<double> t;
+  biped7::FootKinematics<double> feet[2];
+  biped7::Vector9<double> b;
+  for (auto _ : state) {
+    biped7::dynamics_terms_and_feet(f.fb, f.q, f.qd, t, feet);
+    b = t.cqd + t.G;
+    b.noalias() += t.H * f.qdd;
+    benchmark::DoNotOptimize(b);
+    benchmark::DoNotOptimize(feet);
+  }
+}
+BENCHMARK(BM_walk_demand_terms_then_H_qdd);
+
+void BM_walk_demand_generalized_forces_and_feet(benchmark::State& state) {
+  const Fixture& f = fixture();
+  biped7::FootKinematics<double> feet[2];
+  biped7::Vector9<double> b;
+  for (auto _ : state) {
+    biped7::generalized_forces_and_feet(f.fb, f.q, f.qd, f.qdd, b, feet);
+    benchmark::DoNotOptimize(b);
+    benchmark::DoNotOptimize(feet);
+  }
+}
+BENCHMARK(BM_walk_demand_generalized_forces_and_feet);
+
 void forward(benchmark::State& state, biped7::ContactState cs) {
   const Fixture& f = fixture();
   biped7::ForwardDynamicsResult<double> r;
