@@ -119,8 +119,11 @@ LegIk<Scalar> solve_leg_position(const Leg& leg, Side side, const Scalar& time,
   const Vector2<Scalar> a = leg.ankle_origin.cast<Scalar>();
   const Scalar l1 = k.norm();
   const Scalar l2 = a.norm();
-  const Vector2<Scalar> d = ankle - hip;
-  const Scalar dist = d.norm();
+  // Scalars rather than Vector2 temporaries throughout: a 16-byte load of a vector just
+  // written as two 8-byte halves stalls on store forwarding, which dominated this function.
+  const Scalar dx = Scalar(ankle.x()) - Scalar(hip.x());
+  const Scalar dz = Scalar(ankle.y()) - Scalar(hip.y());
+  const Scalar dist = sqrt(dx * dx + dz * dz);
   r.distance = dist;
   r.reach = l1 + l2;
   if (dist > l1 + l2) {
@@ -149,8 +152,8 @@ LegIk<Scalar> solve_leg_position(const Leg& leg, Side side, const Scalar& time,
   const Scalar inv_dist = Scalar(1) / dist;
   const Scalar cb = (l1 + l2 * c) * inv_dist;  // cos β
   const Scalar sb = l2 * sk * inv_dist;        // sin β
-  const Scalar ux = -d.x() * inv_dist;
-  const Scalar uz = -d.y() * inv_dist;
+  const Scalar ux = -dx * inv_dist;
+  const Scalar uz = -dz * inv_dist;
   const Scalar s1e = ux * cb - uz * sb;  // sin φ1'
   const Scalar c1e = uz * cb + ux * sb;  // cos φ1'
   const Scalar s2e = s1e * c + c1e * sk;  // sin(φ1' + κ)
@@ -165,21 +168,20 @@ LegIk<Scalar> solve_leg_position(const Leg& leg, Side side, const Scalar& time,
   Scalar phi2 = phi1 + atan2(s2 * c1 - c2 * s1, c2 * c1 + s2 * s1);  // φ2 − φ1 continuous with κ
   // Newton on eqs. (14)-(15): F(φ) = R(φ1) k + R(φ2) a − d, J = [R'(φ1) k, R'(φ2) a].
   for (int it = 0;; ++it) {
-    const Vector2<Scalar> f(k.x() * c1 + k.y() * s1 + a.x() * c2 + a.y() * s2 - d.x(),
-                            -k.x() * s1 + k.y() * c1 - a.x() * s2 + a.y() * c2 - d.y());
-    r.residual = f.norm();
+    const Scalar fx = k.x() * c1 + k.y() * s1 + a.x() * c2 + a.y() * s2 - dx;
+    const Scalar fz = -k.x() * s1 + k.y() * c1 - a.x() * s2 + a.y() * c2 - dz;
+    r.residual = sqrt(fx * fx + fz * fz);
     r.iterations = it;
     if (r.residual <= Scalar(settings.tolerance)) break;
     if (it >= settings.max_iterations) {
       r.status = IkStatus::not_converged;
       break;
     }
-    Eigen::Matrix<Scalar, 2, 2> j;
-    j.col(0) = Vector2<Scalar>(-k.x() * s1 + k.y() * c1, -k.x() * c1 - k.y() * s1);
-    j.col(1) = Vector2<Scalar>(-a.x() * s2 + a.y() * c2, -a.x() * c2 - a.y() * s2);
-    const Scalar det = j(0, 0) * j(1, 1) - j(0, 1) * j(1, 0);
-    phi1 -= (j(1, 1) * f.x() - j(0, 1) * f.y()) / det;
-    phi2 -= (-j(1, 0) * f.x() + j(0, 0) * f.y()) / det;
+    const Scalar j00 = -k.x() * s1 + k.y() * c1, j10 = -k.x() * c1 - k.y() * s1;
+    const Scalar j01 = -a.x() * s2 + a.y() * c2, j11 = -a.x() * c2 - a.y() * s2;
+    const Scalar det = j00 * j11 - j01 * j10;
+    phi1 -= (j11 * fx - j01 * fz) / det;
+    phi2 -= (-j10 * fx + j00 * fz) / det;
     c1 = cos(phi1);
     s1 = sin(phi1);
     c2 = cos(phi2);
@@ -240,32 +242,31 @@ IkStatus solve_ik(const Model& model, const GaitSample<Scalar>& sample, JointMot
     const Scalar p1 = ik.thigh_pitch;
     const Scalar p2 = ik.shank_pitch;
     const Scalar c1 = ik.thigh_cos, s1 = ik.thigh_sin, c2 = ik.shank_cos, s2 = ik.shank_sin;
-    // R(φ) v and dR/dφ v from one sincos per link (planar.hpp).
-    const Vector2<Scalar> rk(k.x() * c1 + k.y() * s1, -k.x() * s1 + k.y() * c1);
-    const Vector2<Scalar> ra(a.x() * c2 + a.y() * s2, -a.x() * s2 + a.y() * c2);
-    Eigen::Matrix<Scalar, 2, 2> j;
-    j.col(0) = Vector2<Scalar>(-k.x() * s1 + k.y() * c1, -k.x() * c1 - k.y() * s1);
-    j.col(1) = Vector2<Scalar>(-a.x() * s2 + a.y() * c2, -a.x() * c2 - a.y() * s2);
-    const Scalar inv_det = Scalar(1) / (j(0, 0) * j(1, 1) - j(0, 1) * j(1, 0));
-    const auto solve2 = [&](const Vector2<Scalar>& rhs) {
-      return Vector2<Scalar>((j(1, 1) * rhs.x() - j(0, 1) * rhs.y()) * inv_det,
-                             (-j(1, 0) * rhs.x() + j(0, 0) * rhs.y()) * inv_det);
-    };
+    // R(φ) v from one sincos per link (planar.hpp), and dR/dφ v = ((R v)_z, −(R v)_x): the
+    // columns of J. In scalars (see solve_leg_position).
+    const Scalar rkx = k.x() * c1 + k.y() * s1, rkz = -k.x() * s1 + k.y() * c1;
+    const Scalar rax = a.x() * c2 + a.y() * s2, raz = -a.x() * s2 + a.y() * c2;
+    const Scalar j00 = rkz, j10 = -rkx, j01 = raz, j11 = -rax;
+    const Scalar inv_det = Scalar(1) / (j00 * j11 - j01 * j10);
     // J φ̇ = ṗ_ankle − ṗ_hip.
-    const Vector2<Scalar> w = solve2(foot.ankle_d - hv);
+    const Scalar vx = foot.ankle_d.x() - hv.x(), vz = foot.ankle_d.y() - hv.y();
+    const Scalar w1 = (j11 * vx - j01 * vz) * inv_det;
+    const Scalar w2 = (-j10 * vx + j00 * vz) * inv_det;
     // J φ̈ + J̇ φ̇ = p̈, with J̇ φ̇ = −R(φ1) k φ̇1² − R(φ2) a φ̇2².
-    const Vector2<Scalar> rhs = foot.ankle_dd - ha + rk * (w.x() * w.x()) + ra * (w.y() * w.y());
-    const Vector2<Scalar> al = solve2(rhs);
+    const Scalar bx = foot.ankle_dd.x() - ha.x() + rkx * (w1 * w1) + rax * (w2 * w2);
+    const Scalar bz = foot.ankle_dd.y() - ha.y() + rkz * (w1 * w1) + raz * (w2 * w2);
+    const Scalar al1 = (j11 * bx - j01 * bz) * inv_det;
+    const Scalar al2 = (-j10 * bx + j00 * bz) * inv_det;
     const auto at = [&](std::size_t jn) { return static_cast<Eigen::Index>(i0 + jn); };
     out.q[at(0)] = p1 - sample.base.pitch;
     out.q[at(1)] = p2 - p1;
     out.q[at(2)] = foot.pitch - p2;
-    out.qd[at(0)] = w.x() - sample.base.pitch_d;
-    out.qd[at(1)] = w.y() - w.x();
-    out.qd[at(2)] = foot.pitch_d - w.y();
-    out.qdd[at(0)] = al.x() - sample.base.pitch_dd;
-    out.qdd[at(1)] = al.y() - al.x();
-    out.qdd[at(2)] = foot.pitch_dd - al.y();
+    out.qd[at(0)] = w1 - sample.base.pitch_d;
+    out.qd[at(1)] = w2 - w1;
+    out.qd[at(2)] = foot.pitch_d - w2;
+    out.qdd[at(0)] = al1 - sample.base.pitch_dd;
+    out.qdd[at(1)] = al2 - al1;
+    out.qdd[at(2)] = foot.pitch_dd - al2;
   }
   return out.status();
 }

@@ -157,10 +157,12 @@ void forward_kinematics_from_pitches(const Model& model, const BaseState<Scalar>
   torso.omega = base.pitch_d;
   torso.alpha = base.pitch_dd;
   fill_com(model.torso, torso);
+  // The mass-weighted sums in scalars: reading a just-written Vector2 back as one 16-byte load
+  // stalls on store forwarding (two 8-byte stores), which cost more than the arithmetic here.
   Scalar mass = Scalar(model.torso.mass);
-  Vector2<Scalar> mc = torso.com * mass;
-  Vector2<Scalar> mv = torso.com_velocity * mass;
-  Vector2<Scalar> ma = torso.com_acceleration * mass;
+  Scalar mc[2] = {torso.com.x() * mass, torso.com.y() * mass};
+  Scalar mv[2] = {torso.com_velocity.x() * mass, torso.com_velocity.y() * mass};
+  Scalar ma[2] = {torso.com_acceleration.x() * mass, torso.com_acceleration.y() * mass};
   for (Side side : {Side::left, Side::right}) {
     const Leg& leg = model.leg(side);
     const auto si = static_cast<std::size_t>(side);
@@ -176,9 +178,12 @@ void forward_kinematics_from_pitches(const Model& model, const BaseState<Scalar>
       fill_com(*inertia[j], link);
       const Scalar m = Scalar(inertia[j]->mass);
       mass += m;
-      mc += link.com * m;
-      mv += link.com_velocity * m;
-      ma += link.com_acceleration * m;
+      mc[0] += link.com.x() * m;
+      mc[1] += link.com.y() * m;
+      mv[0] += link.com_velocity.x() * m;
+      mv[1] += link.com_velocity.y() * m;
+      ma[0] += link.com_acceleration.x() * m;
+      ma[1] += link.com_acceleration.y() * m;
       parent = &link;
     }
     out.heel[si] = point_position(*parent, leg.heel);
@@ -186,9 +191,9 @@ void forward_kinematics_from_pitches(const Model& model, const BaseState<Scalar>
     out.sole[si] = point_position(*parent, leg.sole);
   }
   const Scalar inv_mass = Scalar(1) / mass;
-  out.com = mc * inv_mass;
-  out.com_velocity = mv * inv_mass;
-  out.com_acceleration = ma * inv_mass;
+  out.com = Vector2<Scalar>(mc[0] * inv_mass, mc[1] * inv_mass);
+  out.com_velocity = Vector2<Scalar>(mv[0] * inv_mass, mv[1] * inv_mass);
+  out.com_acceleration = Vector2<Scalar>(ma[0] * inv_mass, ma[1] * inv_mass);
 }
 }  // namespace detail
 
