@@ -120,7 +120,8 @@ class WalkEvaluator {
     for (Side side : {Side::left, Side::right})
       if (plan_.foot_clearance(model_, out.plan.foot(side), side) < -Scalar(ground_tolerance))
         return WalkStatus::foot_below_ground;
-    forward_kinematics(model_, out.plan.base, out.joints.q, out.joints.qd, out.joints.qdd, out.kinematics);
+    // The links' motion, reusing the IK's sines and cosines of the thigh and shank pitches.
+    forward_kinematics(model_, out.plan, out.joints, out.kinematics);
     const BaseState<Scalar>& b = out.plan.base;
     out.q << b.position.x(), b.position.y(), b.pitch, out.joints.q;
     out.qd << b.velocity.x(), b.velocity.y(), b.pitch_d, out.joints.qd;
@@ -138,13 +139,11 @@ class WalkEvaluator {
       return WalkStatus::no_ground_reaction;
     out.margin = stability_margin(out.polygon, out.zmp.point);
 
-    // b = H q̈ + C q̇ + G, the generalized force the ground and the motors must supply; one
-    // generated call for H, C q̇, G and both feet's contact kinematics (one set of sines).
-    DynamicsTerms<Scalar> terms;
+    // b = H q̈ + C q̇ + G, the generalized force the ground and the motors must supply, and both
+    // feet's contact kinematics, in one generated call that never forms H.
+    Vector9<Scalar> demand;
     FootKinematics<Scalar> feet[2];
-    dynamics_terms_and_feet(dynamics_, out.q, out.qd, terms, feet);
-    Vector9<Scalar> demand = terms.cqd + terms.G;
-    demand.noalias() += terms.H * out.qdd;
+    generalized_forces_and_feet(dynamics_, out.q, out.qd, out.qdd, demand, feet);
 
     const int touching = int(out.feet[0].in_contact) + int(out.feet[1].in_contact);
     const Side stance = out.feet[0].in_contact ? Side::left : Side::right;
