@@ -4,9 +4,8 @@
 // walking step, run_walk_samples over the T_c / sample_period samples of a steady step with a
 // sink that does nothing (what the optimizer pays per step).
 //
-// Not here yet: the optimizer's gait objective (BM_GaitObjective). The optimizer is not written;
-// its benchmark belongs beside these two once it is, timing one evaluation of the objective on
-// the default gait.
+// And the optimizer's gait objective (BM_GaitObjective, gait_objective.hpp): one evaluation of
+// every objective of the default gait, plan included, as the optimizer pays it per candidate.
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -14,6 +13,7 @@
 #include <benchmark/benchmark.h>
 
 #include "biped7/urdf_loader.hpp"
+#include "biped7/gait_objective.hpp"
 #include "biped7/walk.hpp"
 
 namespace {
@@ -63,5 +63,16 @@ void BM_WalkStep(benchmark::State& state) {
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_WalkStep)->Unit(benchmark::kMicrosecond);
+
+void BM_GaitObjective(benchmark::State& state) {
+  const biped7::Model model = biped7::load_model(BIPED7_BENCH_URDF);
+  const biped7::GaitParams params;  // Table 1: four steps on level ground, 3781 samples
+  for (auto _ : state) {
+    const biped7::WalkEvaluator<double> walk(model, params);
+    benchmark::DoNotOptimize(biped7::evaluate_objectives(walk).knee_peak);
+  }
+  state.counters["evaluations_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_GaitObjective)->Unit(benchmark::kMillisecond);
 
 }  // namespace

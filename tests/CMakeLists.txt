@@ -27,6 +27,7 @@ biped7_add_test(test_support_polygon)
 biped7_add_test(test_impact)
 biped7_add_test(test_walk)
 biped7_add_test(test_walk_csv)
+biped7_add_test(test_gait_objective)
 biped7_add_test(test_gait_csv)
 # Motion (issue 3): one test per header.
 biped7_add_test(test_spline)
@@ -37,7 +38,13 @@ biped7_add_test(test_kinematics)
 # Dynamics (issue 4): the recursive witness, the closed form, the allocation-free hot path and
 # the regeneration check of the generated headers (skipped, exit 77, without SymPy).
 biped7_add_test(test_rnea)
-biped7_add_test(test_dynamics)
+# Under the sanitizers test_dynamics (1000-state witness comparisons instantiated for double,
+# long double and AutoDiff over the generated closed forms) takes minutes and gigabytes to
+# compile; the same closed forms run under the sanitizers in test_walk, test_impact,
+# test_realtime and test_dynamics_no_malloc. The debug-asan preset sets BIPED7_SANITIZER_BUILD.
+if(NOT BIPED7_SANITIZER_BUILD)
+  biped7_add_test(test_dynamics)
+endif()
 biped7_add_test(test_dynamics_no_malloc)
 # Real time (issue 7): every per-sample API noexcept and allocation-free, under Eigen's malloc
 # guard and a counting operator new.
