@@ -54,8 +54,7 @@ struct GaitObjectives {
 /// InfeasibleError like run_walk.
 inline GaitObjectives evaluate_objectives(const WalkEvaluator<double>& walk) {
   GaitObjectives o;
-  double knee_squares = 0, last_time = 0, last_power = 0;
-  std::size_t knees = 0;
+  double last_time = 0, last_power = 0;
   bool first = true;
   o.summary = run_walk(walk, [&](const WalkSample<double>& s) {
     double power = 0;
@@ -64,11 +63,10 @@ inline GaitObjectives evaluate_objectives(const WalkEvaluator<double>& walk) {
     first = false;
     last_power = power;
     last_time = s.plan.time;
-    knee_squares += s.tau(1) * s.tau(1) + s.tau(4) * s.tau(4);
-    knees += 2;
   });
   o.knee_peak = o.summary.peak_knee_torque();
-  o.knee_rms = knees ? std::sqrt(knee_squares / static_cast<double>(knees)) : 0.0;
+  // Both knees over every sample, from the summary's per-joint RMS (joints 1 and 4 are the knees).
+  o.knee_rms = std::sqrt(0.5 * (o.summary.rms_tau[1] * o.summary.rms_tau[1] + o.summary.rms_tau[4] * o.summary.rms_tau[4]));
   o.min_margin = o.summary.min_margin;
   return o;
 }

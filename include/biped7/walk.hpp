@@ -151,7 +151,7 @@ class WalkEvaluator {
     if (touching == 1 && out.foot(stance).heel_down && out.foot(stance).toe_down) {
       single_support(stance, feet[static_cast<std::size_t>(stance)], demand, out, ground);
     } else {
-      distribute(feet, out, ground);
+      distribute(feet, demand, out, ground);
     }
     out.tau = demand.template tail<6>() - ground.template tail<6>();
     out.eom_residual = demand - ground;
@@ -248,13 +248,10 @@ class WalkEvaluator {
   }
 
   // Double support (and any other contact set): the distribution rule of the file comment.
-  void distribute(const FootKinematics<Scalar> (&feet)[2], WalkSample<Scalar>& out,
+  void distribute(const FootKinematics<Scalar> (&feet)[2], const Vector9<Scalar>& demand, WalkSample<Scalar>& out,
                   Vector9<Scalar>& ground) const noexcept {
-    Vector2<Scalar> total(Scalar(0), Scalar(0));
-    for (std::size_t i = 0; i < link_count; ++i) {
-      const Scalar m(link_inertia(model_, static_cast<LinkId>(i)).mass);
-      total += m * (out.kinematics.links[i].com_acceleration + Vector2<Scalar>(Scalar(0), Scalar(params_.gravity)));
-    }
+    // The total ground reaction R = Σ m (a − g⃗): the base x, z rows of H q̈ + C q̇ + G.
+    const Vector2<Scalar> total(demand(0), demand(1));
     const Scalar s = along_polygon(out.polygon, out.zmp.point);
     // Rear and front foot by their contact intervals.
     const bool left_rear = !out.feet[1].in_contact ||
