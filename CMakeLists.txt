@@ -25,6 +25,16 @@ find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+# NLopt (the optimizer, src/optimize.cpp). Debian 12 ships two package configs named NLopt:
+# lib/<arch>/cmake/nlopt (libnlopt-dev, target NLopt::nlopt) and .../cmake/nlopt_cxx
+# (libnlopt-cxx-dev, target NLopt::nlopt_cxx, which also holds the C++-only algorithms); either
+# may be found first. nlopt.hpp wraps the C API, and biped7 uses only C algorithms, so either will do.
+find_package(NLopt 2.7 CONFIG REQUIRED)
+if(TARGET NLopt::nlopt)
+  set(BIPED7_NLOPT_TARGET NLopt::nlopt)
+else()
+  set(BIPED7_NLOPT_TARGET NLopt::nlopt_cxx)
+endif()
 
 # ---- Library: headers in include/biped7, a small compiled part in src/ ----
 # The compiled part holds what touches urdfdom and yaml-cpp (URDF and YAML loading) and file
@@ -35,7 +45,8 @@ add_library(biped7
   src/atomic_file.cpp
   src/gait_params.cpp
   src/gait_csv.cpp
-  src/walk_csv.cpp)
+  src/walk_csv.cpp
+  src/optimize.cpp)
 add_library(biped7::biped7 ALIAS biped7)
 
 configure_file(cmake/version.hpp.in "${PROJECT_BINARY_DIR}/include/biped7/version.hpp" @ONLY)
@@ -52,7 +63,7 @@ target_include_directories(biped7 PUBLIC
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_link_libraries(biped7
   PUBLIC Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model yaml-cpp fmt::fmt Threads::Threads)
+  PRIVATE urdfdom::urdfdom_model yaml-cpp fmt::fmt Threads::Threads ${BIPED7_NLOPT_TARGET})
 # Where the bundled robot lives, for the default of --urdf (build tree and install tree).
 include(GNUInstallDirs)
 target_compile_definitions(biped7 PRIVATE
