@@ -35,7 +35,9 @@ add_library(biped7
   src/atomic_file.cpp
   src/gait_params.cpp
   src/gait_csv.cpp
-  src/walk_csv.cpp)
+  src/walk_csv.cpp
+  src/trajectory.cpp
+  src/walk.cpp)
 add_library(biped7::biped7 ALIAS biped7)
 
 configure_file(cmake/version.hpp.in "${PROJECT_BINARY_DIR}/include/biped7/version.hpp" @ONLY)

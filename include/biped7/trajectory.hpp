@@ -123,81 +123,14 @@ class GaitPlan {
   std::vector<Scalar> sample_times() const { return times_every(Scalar(params_.sample_period)); }
 
   /// The sample at `t` [s] (clamped to [0, duration()]). No allocation, never throws.
-  void evaluate(const Scalar& t_in, GaitSample<Scalar>& out) const noexcept {
-    using std::floor;
-    const Scalar t = t_in < Scalar(0) ? Scalar(0) : (t_in > bp_.t_end ? bp_.t_end : t_in);
-    out.time = t;
-    const int n = step_count();
-    const Scalar tc = Scalar(params_.cycle_time);
-    int k = static_cast<int>(floor(static_cast<double>(t / tc)));
-    if (k < 0) k = 0;
-    if (Scalar(k) * tc > t) --k;  // guard the rounding of t / T_c
-    if (k >= n) {
-      out.step = n;
-      out.phase = Phase::double_support;
-      out.support = bp_.swings.back().side;
-    } else {
-      out.step = k;
-      out.phase = t - Scalar(k) * tc < Scalar(params_.double_support_time) ? Phase::double_support
-                                                                          : Phase::single_support;
-      out.support = other(bp_.swings[static_cast<std::size_t>(k)].side);
-    }
-    const int k_now = k >= n ? n - 1 : k;
-    for (Side side : {Side::left, Side::right}) {
-      const int parity = side == Side::left ? 0 : 1;
-      const int ks = k_now % 2 == parity ? k_now : k_now - 1;
-      evaluate_foot(side, ks, t, out.foot(side));
-    }
-    const CurvePoint<Scalar> x = hip_x_.evaluate(t);
-    const CurvePoint<Scalar> z = hip_z_.evaluate(t);
-    out.base.position = Vector2<Scalar>(x.value, z.value);
-    out.base.velocity = Vector2<Scalar>(x.first, z.first);
-    out.base.acceleration = Vector2<Scalar>(x.second, z.second);
-    out.base.pitch = Scalar(params_.torso_pitch);
-    out.base.pitch_d = Scalar(0);
-    out.base.pitch_dd = Scalar(0);
-  }
+  void evaluate(const Scalar& t_in, GaitSample<Scalar>& out) const noexcept;
 
   /// Samples the plan (every `period`, and at every breakpoint) and returns the first sample
   /// whose IK fails or where a foot is more than ground_tolerance below the ground.
-  std::optional<PlanFailure<Scalar>> check(const Model& model, const Scalar& period) const {
-    std::vector<Scalar> times = times_every(period);
-    for (const auto& w : bp_.swings) times.insert(times.end(), w.time.begin(), w.time.end());
-    for (const auto& b : bp_.hip) times.push_back(b.t_mid);
-    std::sort(times.begin(), times.end());
-    GaitSample<Scalar> s;
-    JointMotion<Scalar> j;
-    for (const Scalar& t : times) {
-      evaluate(t, s);
-      if (solve_ik(model, s, j) != IkStatus::ok) {
-        PlanFailure<Scalar> f;
-        f.kind = PlanFailure<Scalar>::Kind::reach;
-        f.ik = j.legs[0].status != IkStatus::ok ? j.legs[0] : j.legs[1];
-        f.time = t;
-        return f;
-      }
-      for (Side side : {Side::left, Side::right}) {
-        const Scalar gap = foot_clearance(model, s.foot(side), side);
-        if (gap < -Scalar(ground_tolerance)) {
-          PlanFailure<Scalar> f;
-          f.kind = PlanFailure<Scalar>::Kind::ground;
-          f.side = side;
-          f.time = t;
-          f.depth = -gap;
-          return f;
-        }
-      }
-    }
-    return std::nullopt;
-  }
+  std::optional<PlanFailure<Scalar>> check(const Model& model, const Scalar& period) const;
 
   /// How far the sole (heel to toe) of a foot in state `foot` is above the ground, in [m].
-  Scalar foot_clearance(const Model& model, const FootState<Scalar>& foot, Side side) const noexcept {
-    const Leg& leg = model.leg(side);
-    const Vector2<Scalar> heel = foot.ankle + rotate_pitch(foot.pitch, Vector2<Scalar>(leg.heel.cast<Scalar>()));
-    const Vector2<Scalar> toe = foot.ankle + rotate_pitch(foot.pitch, Vector2<Scalar>(leg.toe.cast<Scalar>()));
-    return bp_.terrain.clearance(heel, toe);
-  }
+  Scalar foot_clearance(const Model& model, const FootState<Scalar>& foot, Side side) const noexcept;
 
  private:
   // The curves of one swing: the foot angle; the toe (x, z) from lift-off to the split time
@@ -208,31 +141,11 @@ class GaitPlan {
     std::vector<TimedValue<Scalar>> ankle_z_points;
   };
 
-  GaitPlan(const Model& model, const GaitParams& params, bool checked) : params_(params) {
-    validate(params);
-    bp_ = make_breakpoints<Scalar>(model, params);
-    build(model);
-    for (Side side : {Side::left, Side::right}) {
-      const Foothold<Scalar>& f = bp_.terrain.foothold(side == Side::left ? 0 : 1);
-      const Vector2<Scalar> sole = model.leg(side).sole.cast<Scalar>();
-      initial_[static_cast<std::size_t>(side)] = f.sole + rotate_pitch(Scalar(-f.angle), Vector2<Scalar>(-sole));
-      initial_pitch_[static_cast<std::size_t>(side)] = -f.angle;
-    }
-    if (checked) require_feasible(model);
-  }
+  GaitPlan(const Model& model, const GaitParams& params, bool checked);
 
   const SwingCurves& swing(int k) const noexcept { return swings_[static_cast<std::size_t>(k)]; }
 
-  std::vector<Scalar> times_every(const Scalar& period) const {
-    std::vector<Scalar> t;
-    for (long i = 0;; ++i) {
-      const Scalar ti = Scalar(i) * period;
-      if (ti > bp_.t_end - period * Scalar(1e-9)) break;
-      t.push_back(ti);
-    }
-    t.push_back(bp_.t_end);
-    return t;
-  }
+  std::vector<Scalar> times_every(const Scalar& period) const;
 
   // The ankle from a point of the foot: ankle = c + R(p) o with o the ankle's offset from that
   // point in the foot frame and p = −θ_a the foot pitch; c (with its rates) is the point's
@@ -263,221 +176,14 @@ class GaitPlan {
 
   // First time in [t0, t1] at which an increasing curve reaches `target` (bisection), if any.
   static std::optional<Scalar> reach_time(const PiecewisePolynomial<Scalar>& c, const Scalar& target,
-                                          Scalar t0, Scalar t1) {
-    if (c.evaluate(t0).value > target || c.evaluate(t1).value < target) return std::nullopt;
-    for (int i = 0; i < 80; ++i) {
-      const Scalar mid = (t0 + t1) / Scalar(2);
-      (c.evaluate(mid).value < target ? t0 : t1) = mid;
-    }
-    return (t0 + t1) / Scalar(2);
-  }
+                                          Scalar t0, Scalar t1);
 
-  void build(const Model& model) {
-    const Interpolation interp = params_.interpolation;
-    const CurvePoint<Scalar> rest{};
-    for (const SwingBreakpoints<Scalar>& w : bp_.swings) {
-      SwingCurves c;
-      const std::string name = std::string(side_name(w.side)) + " foot, step " + std::to_string(w.step);
-      c.theta = fit_with_ends<Scalar>(interp,
-                                      {{w.time[0], w.angle[0]}, {w.time[1], w.angle[1]},
-                                       {w.time[3], w.angle[2]}, {w.time[4], w.angle[3]}},
-                                      rest, rest, name + " angle");
-      const CurvePoint<Scalar> th_lift = c.theta.evaluate(w.time[1]);
-      const CurvePoint<Scalar> th_strike = c.theta.evaluate(w.time[3]);
-      const Vector2<Scalar> zero = Vector2<Scalar>::Zero();
-      // The ankle's motion at lift-off and strike: rigid rotation about toe and heel.
-      Vector2<Scalar> p_lift, v_lift, a_lift, p_strike, v_strike, a_strike;
-      ankle_from(th_lift, w.ankle_from_toe, w.toe_pivot, zero, zero, p_lift, v_lift, a_lift);
-      ankle_from(th_strike, w.ankle_from_heel, w.heel_pivot, zero, zero, p_strike, v_strike, a_strike);
-      const auto rate = [](const Vector2<Scalar>& v, const Vector2<Scalar>& a, int axis) {
-        return CurvePoint<Scalar>{Scalar(0), v[axis], a[axis]};
-      };
-      // A first ankle fit through lift-off, peak and strike (eqs. (3)-(7)).
-      const PiecewisePolynomial<Scalar> ankle_x = fit_with_ends<Scalar>(
-          interp, {{w.time[1], w.ankle[1].x()}, {w.time[2], w.ankle[2].x()}, {w.time[3], w.ankle[3].x()}},
-          rate(v_lift, a_lift, 0), rate(v_strike, a_strike, 0), name + " ankle x");
-      c.ankle_z_points = {{w.time[1], w.ankle[1].y()}, {w.time[2], w.ankle[2].y()}, {w.time[3], w.ankle[3].y()}};
-      // Stair nosings: H_st above each when the toe reaches it and when the heel leaves it.
-      const Leg& leg = model.leg(w.side);
-      for (std::size_t e = 0; e < w.nosings.size(); ++e) {
-        const Vector2<Scalar>& nose = w.nosings[e];
-        for (const Scalar& target : {nose.x() - Scalar(leg.toe.x()), nose.x() - Scalar(leg.heel.x())}) {
-          const std::optional<Scalar> t = reach_time(ankle_x, target, w.time[1], w.time[3]);
-          if (!t) continue;
-          bool near = false;
-          for (const auto& q : c.ankle_z_points) near = near || std::abs(static_cast<double>(q.time - *t)) < 0.02;
-          if (!near) c.ankle_z_points.push_back({*t, nose.y() + w.nosing_clearance[e]});
-        }
-      }
-      std::sort(c.ankle_z_points.begin(), c.ankle_z_points.end(),
-                [](const TimedValue<Scalar>& a, const TimedValue<Scalar>& b) { return a.time < b.time; });
-      const PiecewisePolynomial<Scalar> ankle_z = fit_with_ends<Scalar>(
-          interp, c.ankle_z_points, rate(v_lift, a_lift, 1), rate(v_strike, a_strike, 1), name + " ankle z");
-      // Refit as the toe before the split and the heel after it, so that the point leaving or
-      // joining the ground starts or ends as a pure cubic (zero velocity and acceleration) and
-      // rises from the ground rather than dipping into it; the ankle is unchanged at every
-      // breakpoint and C² at the split, where it takes the first fit's motion.
-      c.split = w.time[2];
-      const CurvePoint<Scalar> th_split = c.theta.evaluate(c.split);
-      const CurvePoint<Scalar> ax = ankle_x.evaluate(c.split);
-      const CurvePoint<Scalar> az = ankle_z.evaluate(c.split);
-      const Vector2<Scalar> ap(ax.value, az.value), av(ax.first, az.first), aa(ax.second, az.second);
-      for (int half = 0; half < 2; ++half) {
-        const Vector2<Scalar>& offset = half == 0 ? w.ankle_from_toe : w.ankle_from_heel;
-        const Vector2<Scalar>& pivot = half == 0 ? w.toe_pivot : w.heel_pivot;
-        Vector2<Scalar> cp, cv, ca;
-        point_from(th_split, offset, ap, av, aa, cp, cv, ca);
-        const Scalar t_ground = half == 0 ? w.time[1] : w.time[3];
-        const CurvePoint<Scalar> rest_point{};
-        for (int axis = 0; axis < 2; ++axis) {
-          std::vector<TimedValue<Scalar>> pts;
-          pts.push_back({t_ground, pivot[axis]});
-          if (axis == 1)
-            for (const auto& q : c.ankle_z_points) {
-              if (!(q.time > std::min(t_ground, c.split) && q.time < std::max(t_ground, c.split))) continue;
-              // The ankle breakpoint, carried to the toe or heel with the foot's pitch then.
-              const Scalar pitch = -c.theta.evaluate(q.time).value;
-              pts.push_back({q.time, q.value - rotate_pitch(pitch, offset).y()});
-            }
-          pts.push_back({c.split, cp[axis]});
-          if (half == 1) std::reverse(pts.begin(), pts.end());
-          std::sort(pts.begin(), pts.end(),
-                    [](const TimedValue<Scalar>& a, const TimedValue<Scalar>& b) { return a.time < b.time; });
-          const CurvePoint<Scalar> at_split{Scalar(0), cv[axis], ca[axis]};
-          PiecewisePolynomial<Scalar> curve =
-              half == 0 ? fit_with_ends<Scalar>(interp, pts, rest_point, at_split,
-                                                name + (axis == 0 ? " toe x" : " toe z"))
-                        : fit_with_ends<Scalar>(interp, pts, at_split, rest_point,
-                                                name + (axis == 0 ? " heel x" : " heel z"));
-          (half == 0 ? (axis == 0 ? c.toe_x : c.toe_z) : (axis == 0 ? c.heel_x : c.heel_z)) = std::move(curve);
-        }
-      }
-      swings_.push_back(std::move(c));
-    }
-    for (const HipBlock<Scalar>& b : bp_.hip) {
-      const std::string name = "hip, step " + std::to_string(b.step);
-      const PiecewisePolynomial<Scalar> x = fit_with_ends<Scalar>(interp, b.x, b.x_begin, b.x_end, name + " x");
-      hip_x_.append(x);
-      const Scalar z_mid = b.plane(x.evaluate(b.t_mid).value) + b.z_mid_height;
-      hip_z_.append(fit_with_ends<Scalar>(interp, {b.z_begin, {b.t_mid, z_mid}, b.z_end}, b.z_begin_rate,
-                                          b.z_end_rate, name + " z"));
-    }
-  }
+  void build(const Model& model);
 
-  void evaluate_foot(Side side, int k, const Scalar& t, FootState<Scalar>& f) const noexcept {
-    const auto s = static_cast<std::size_t>(side);
-    f.ankle_d.setZero();
-    f.ankle_dd.setZero();
-    f.pitch_d = Scalar(0);
-    f.pitch_dd = Scalar(0);
-    f.on_ground = true;
-    if (k < 0) {  // before its first swing: standing where it started
-      f.ankle = initial_[s];
-      f.pitch = initial_pitch_[s];
-      return;
-    }
-    const SwingBreakpoints<Scalar>& w = bp_.swings[static_cast<std::size_t>(k)];
-    const SwingCurves& c = swings_[static_cast<std::size_t>(k)];
-    if (t >= w.time[4]) {  // landed and flat
-      f.ankle = w.ankle[4];
-      f.pitch = -w.angle[3];
-      return;
-    }
-    const CurvePoint<Scalar> th = c.theta.evaluate(t);
-    f.pitch = -th.value;
-    f.pitch_d = -th.first;
-    f.pitch_dd = -th.second;
-    const Vector2<Scalar> zero = Vector2<Scalar>::Zero();
-    if (t <= w.time[1]) {  // on the toe: rigid rotation about it
-      ankle_from(th, w.ankle_from_toe, w.toe_pivot, zero, zero, f.ankle, f.ankle_d, f.ankle_dd);
-      return;
-    }
-    if (t >= w.time[3]) {  // on the heel
-      ankle_from(th, w.ankle_from_heel, w.heel_pivot, zero, zero, f.ankle, f.ankle_d, f.ankle_dd);
-      return;
-    }
-    f.on_ground = false;
-    const bool toe = t <= c.split;
-    const CurvePoint<Scalar> x = (toe ? c.toe_x : c.heel_x).evaluate(t);
-    const CurvePoint<Scalar> z = (toe ? c.toe_z : c.heel_z).evaluate(t);
-    ankle_from(th, toe ? w.ankle_from_toe : w.ankle_from_heel, Vector2<Scalar>(x.value, z.value),
-               Vector2<Scalar>(x.first, z.first), Vector2<Scalar>(x.second, z.second), f.ankle, f.ankle_d,
-               f.ankle_dd);
-  }
+  void evaluate_foot(Side side, int k, const Scalar& t, FootState<Scalar>& f) const noexcept;
 
   // Feasibility at configuration time (see the file comment).
-  void require_feasible(const Model& model) const {
-    const Scalar period = std::min(Scalar(params_.sample_period), Scalar(0.005));
-    const std::optional<PlanFailure<Scalar>> failure = check(model, period);
-    if (!failure) return;
-    const auto feasible = [&](const GaitParams& p) {
-      try {
-        validate(p);
-        return !GaitPlan::unchecked(model, p).check(model, period).has_value();
-      } catch (const Error&) {
-        return false;
-      }
-    };
-    // Largest value of a parameter in [lo, hi] that is feasible (lo feasible, hi not).
-    const auto largest = [&](double lo, double hi, auto&& with) {
-      for (int i = 0; i < 40 && hi - lo > 1e-4; ++i) {
-        const double mid = (lo + hi) / 2;
-        (feasible(with(mid)) ? lo : hi) = mid;
-      }
-      return lo;
-    };
-    const auto mm = [](double v) { return format_value(std::floor(v * 1000 + 1e-9) / 1000); };
-    const std::string at_hip = " at hip_height_min = " + format_value(params_.hip_height_min) + " m";
-    if (failure->kind == PlanFailure<Scalar>::Kind::reach) {
-      // A stair riser the legs cannot climb: blame it if the same walk on flat treads works.
-      for (std::size_t i = 0; i < params_.terrain.size(); ++i) {
-        const TerrainSegment& s = params_.terrain[i];
-        if (s.type != TerrainType::stairs || s.riser == 0) continue;
-        const auto with = [&](double h) {
-          GaitParams q = params_;
-          q.terrain[i].riser = s.riser > 0 ? h : -h;
-          return q;
-        };
-        if (!feasible(with(0))) continue;
-        const double best = largest(0, std::abs(s.riser), with);
-        const std::string key = "terrain[" + std::to_string(i) + "].riser";
-        throw InfeasibleError(key, format_value(s.riser) + " m",
-                              key + " = " + format_value(s.riser) +
-                                  " m is out of reach: the leg reaches at most " + mm(best) + " m" + at_hip);
-      }
-      // The step length, down to the shortest that validate() allows.
-      const double shortest = params_.x_ed + params_.x_sd + 1e-3;
-      const auto with_d = [&](double d) {
-        GaitParams q = params_;
-        q.step_length = d;
-        q.ankle_peak_distance = params_.ankle_peak_distance * d / params_.step_length;
-        return q;
-      };
-      if (shortest < params_.step_length && feasible(with_d(shortest))) {
-        const double best = largest(shortest, params_.step_length, with_d);
-        throw InfeasibleError("step_length", format_value(params_.step_length) + " m",
-                              "step_length = " + format_value(params_.step_length) +
-                                  " m is out of reach: the leg reaches at most " + mm(best) + " m" + at_hip);
-      }
-      const LegIk<Scalar>& ik = failure->ik;
-      throw InfeasibleError(
-          "hip_height_max", format_value(params_.hip_height_max) + " m",
-          "the gait is out of reach at t = " + format_value(static_cast<double>(failure->time)) + " s: the " +
-              side_name(ik.side) + " leg is asked to span " + mm(static_cast<double>(ik.distance)) + " m (" +
-              to_string(ik.status) + "), its reach is " + mm(static_cast<double>(ik.reach)) +
-              " m; check hip_height_min = " + format_value(params_.hip_height_min) + " m, hip_height_max = " +
-              format_value(params_.hip_height_max) + " m, x_ed and x_sd");
-    }
-    throw InfeasibleError(
-        "ankle_peak_height", format_value(params_.ankle_peak_height) + " m",
-        "ankle_peak_height = " + format_value(params_.ankle_peak_height) + " m: the " + side_name(failure->side) +
-            " foot would go " + format_value(static_cast<double>(failure->depth)) + " m into the ground at t = " +
-            format_value(static_cast<double>(failure->time)) +
-            " s; " +
-            (params_.interpolation == Interpolation::vandermonde
-                 ? std::string("the Vandermonde polynomials of this swing oscillate, use interpolation: spline")
-                 : std::string("raise ankle_peak_height (or the stairs' clearance)")));
-  }
+  void require_feasible(const Model& model) const;
 
   GaitParams params_;
   GaitBreakpoints<Scalar> bp_;
@@ -486,5 +192,332 @@ class GaitPlan {
   std::array<Vector2<Scalar>, 2> initial_{};
   std::array<Scalar, 2> initial_pitch_{};
 };
+
+template <class Scalar>
+void GaitPlan<Scalar>::evaluate(const Scalar& t_in, GaitSample<Scalar>& out) const noexcept {
+  using std::floor;
+  const Scalar t = t_in < Scalar(0) ? Scalar(0) : (t_in > bp_.t_end ? bp_.t_end : t_in);
+  out.time = t;
+  const int n = step_count();
+  const Scalar tc = Scalar(params_.cycle_time);
+  int k = static_cast<int>(floor(static_cast<double>(t / tc)));
+  if (k < 0) k = 0;
+  if (Scalar(k) * tc > t) --k;  // guard the rounding of t / T_c
+  if (k >= n) {
+    out.step = n;
+    out.phase = Phase::double_support;
+    out.support = bp_.swings.back().side;
+  } else {
+    out.step = k;
+    out.phase = t - Scalar(k) * tc < Scalar(params_.double_support_time) ? Phase::double_support
+                                                                        : Phase::single_support;
+    out.support = other(bp_.swings[static_cast<std::size_t>(k)].side);
+  }
+  const int k_now = k >= n ? n - 1 : k;
+  for (Side side : {Side::left, Side::right}) {
+    const int parity = side == Side::left ? 0 : 1;
+    const int ks = k_now % 2 == parity ? k_now : k_now - 1;
+    evaluate_foot(side, ks, t, out.foot(side));
+  }
+  const CurvePoint<Scalar> x = hip_x_.evaluate(t);
+  const CurvePoint<Scalar> z = hip_z_.evaluate(t);
+  out.base.position = Vector2<Scalar>(x.value, z.value);
+  out.base.velocity = Vector2<Scalar>(x.first, z.first);
+  out.base.acceleration = Vector2<Scalar>(x.second, z.second);
+  out.base.pitch = Scalar(params_.torso_pitch);
+  out.base.pitch_d = Scalar(0);
+  out.base.pitch_dd = Scalar(0);
+}
+
+template <class Scalar>
+std::optional<PlanFailure<Scalar>> GaitPlan<Scalar>::check(const Model& model, const Scalar& period) const {
+  std::vector<Scalar> times = times_every(period);
+  for (const auto& w : bp_.swings) times.insert(times.end(), w.time.begin(), w.time.end());
+  for (const auto& b : bp_.hip) times.push_back(b.t_mid);
+  std::sort(times.begin(), times.end());
+  GaitSample<Scalar> s;
+  JointMotion<Scalar> j;
+  for (const Scalar& t : times) {
+    evaluate(t, s);
+    if (solve_ik(model, s, j) != IkStatus::ok) {
+      PlanFailure<Scalar> f;
+      f.kind = PlanFailure<Scalar>::Kind::reach;
+      f.ik = j.legs[0].status != IkStatus::ok ? j.legs[0] : j.legs[1];
+      f.time = t;
+      return f;
+    }
+    for (Side side : {Side::left, Side::right}) {
+      const Scalar gap = foot_clearance(model, s.foot(side), side);
+      if (gap < -Scalar(ground_tolerance)) {
+        PlanFailure<Scalar> f;
+        f.kind = PlanFailure<Scalar>::Kind::ground;
+        f.side = side;
+        f.time = t;
+        f.depth = -gap;
+        return f;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+template <class Scalar>
+Scalar GaitPlan<Scalar>::foot_clearance(const Model& model, const FootState<Scalar>& foot, Side side) const noexcept {
+  const Leg& leg = model.leg(side);
+  const Vector2<Scalar> heel = foot.ankle + rotate_pitch(foot.pitch, Vector2<Scalar>(leg.heel.cast<Scalar>()));
+  const Vector2<Scalar> toe = foot.ankle + rotate_pitch(foot.pitch, Vector2<Scalar>(leg.toe.cast<Scalar>()));
+  return bp_.terrain.clearance(heel, toe);
+}
+
+template <class Scalar>
+GaitPlan<Scalar>::GaitPlan(const Model& model, const GaitParams& params, bool checked) : params_(params) {
+  validate(params);
+  bp_ = make_breakpoints<Scalar>(model, params);
+  build(model);
+  for (Side side : {Side::left, Side::right}) {
+    const Foothold<Scalar>& f = bp_.terrain.foothold(side == Side::left ? 0 : 1);
+    const Vector2<Scalar> sole = model.leg(side).sole.cast<Scalar>();
+    initial_[static_cast<std::size_t>(side)] = f.sole + rotate_pitch(Scalar(-f.angle), Vector2<Scalar>(-sole));
+    initial_pitch_[static_cast<std::size_t>(side)] = -f.angle;
+  }
+  if (checked) require_feasible(model);
+}
+
+template <class Scalar>
+std::vector<Scalar> GaitPlan<Scalar>::times_every(const Scalar& period) const {
+  std::vector<Scalar> t;
+  for (long i = 0;; ++i) {
+    const Scalar ti = Scalar(i) * period;
+    if (ti > bp_.t_end - period * Scalar(1e-9)) break;
+    t.push_back(ti);
+  }
+  t.push_back(bp_.t_end);
+  return t;
+}
+
+template <class Scalar>
+std::optional<Scalar> GaitPlan<Scalar>::reach_time(const PiecewisePolynomial<Scalar>& c, const Scalar& target,
+                                        Scalar t0, Scalar t1) {
+  if (c.evaluate(t0).value > target || c.evaluate(t1).value < target) return std::nullopt;
+  for (int i = 0; i < 80; ++i) {
+    const Scalar mid = (t0 + t1) / Scalar(2);
+    (c.evaluate(mid).value < target ? t0 : t1) = mid;
+  }
+  return (t0 + t1) / Scalar(2);
+}
+
+template <class Scalar>
+void GaitPlan<Scalar>::build(const Model& model) {
+  const Interpolation interp = params_.interpolation;
+  const CurvePoint<Scalar> rest{};
+  for (const SwingBreakpoints<Scalar>& w : bp_.swings) {
+    SwingCurves c;
+    const std::string name = std::string(side_name(w.side)) + " foot, step " + std::to_string(w.step);
+    c.theta = fit_with_ends<Scalar>(interp,
+                                    {{w.time[0], w.angle[0]}, {w.time[1], w.angle[1]},
+                                     {w.time[3], w.angle[2]}, {w.time[4], w.angle[3]}},
+                                    rest, rest, name + " angle");
+    const CurvePoint<Scalar> th_lift = c.theta.evaluate(w.time[1]);
+    const CurvePoint<Scalar> th_strike = c.theta.evaluate(w.time[3]);
+    const Vector2<Scalar> zero = Vector2<Scalar>::Zero();
+    // The ankle's motion at lift-off and strike: rigid rotation about toe and heel.
+    Vector2<Scalar> p_lift, v_lift, a_lift, p_strike, v_strike, a_strike;
+    ankle_from(th_lift, w.ankle_from_toe, w.toe_pivot, zero, zero, p_lift, v_lift, a_lift);
+    ankle_from(th_strike, w.ankle_from_heel, w.heel_pivot, zero, zero, p_strike, v_strike, a_strike);
+    const auto rate = [](const Vector2<Scalar>& v, const Vector2<Scalar>& a, int axis) {
+      return CurvePoint<Scalar>{Scalar(0), v[axis], a[axis]};
+    };
+    // A first ankle fit through lift-off, peak and strike (eqs. (3)-(7)).
+    const PiecewisePolynomial<Scalar> ankle_x = fit_with_ends<Scalar>(
+        interp, {{w.time[1], w.ankle[1].x()}, {w.time[2], w.ankle[2].x()}, {w.time[3], w.ankle[3].x()}},
+        rate(v_lift, a_lift, 0), rate(v_strike, a_strike, 0), name + " ankle x");
+    c.ankle_z_points = {{w.time[1], w.ankle[1].y()}, {w.time[2], w.ankle[2].y()}, {w.time[3], w.ankle[3].y()}};
+    // Stair nosings: H_st above each when the toe reaches it and when the heel leaves it.
+    const Leg& leg = model.leg(w.side);
+    for (std::size_t e = 0; e < w.nosings.size(); ++e) {
+      const Vector2<Scalar>& nose = w.nosings[e];
+      for (const Scalar& target : {nose.x() - Scalar(leg.toe.x()), nose.x() - Scalar(leg.heel.x())}) {
+        const std::optional<Scalar> t = reach_time(ankle_x, target, w.time[1], w.time[3]);
+        if (!t) continue;
+        bool near = false;
+        for (const auto& q : c.ankle_z_points) near = near || std::abs(static_cast<double>(q.time - *t)) < 0.02;
+        if (!near) c.ankle_z_points.push_back({*t, nose.y() + w.nosing_clearance[e]});
+      }
+    }
+    std::sort(c.ankle_z_points.begin(), c.ankle_z_points.end(),
+              [](const TimedValue<Scalar>& a, const TimedValue<Scalar>& b) { return a.time < b.time; });
+    const PiecewisePolynomial<Scalar> ankle_z = fit_with_ends<Scalar>(
+        interp, c.ankle_z_points, rate(v_lift, a_lift, 1), rate(v_strike, a_strike, 1), name + " ankle z");
+    // Refit as the toe before the split and the heel after it, so that the point leaving or
+    // joining the ground starts or ends as a pure cubic (zero velocity and acceleration) and
+    // rises from the ground rather than dipping into it; the ankle is unchanged at every
+    // breakpoint and C² at the split, where it takes the first fit's motion.
+    c.split = w.time[2];
+    const CurvePoint<Scalar> th_split = c.theta.evaluate(c.split);
+    const CurvePoint<Scalar> ax = ankle_x.evaluate(c.split);
+    const CurvePoint<Scalar> az = ankle_z.evaluate(c.split);
+    const Vector2<Scalar> ap(ax.value, az.value), av(ax.first, az.first), aa(ax.second, az.second);
+    for (int half = 0; half < 2; ++half) {
+      const Vector2<Scalar>& offset = half == 0 ? w.ankle_from_toe : w.ankle_from_heel;
+      const Vector2<Scalar>& pivot = half == 0 ? w.toe_pivot : w.heel_pivot;
+      Vector2<Scalar> cp, cv, ca;
+      point_from(th_split, offset, ap, av, aa, cp, cv, ca);
+      const Scalar t_ground = half == 0 ? w.time[1] : w.time[3];
+      const CurvePoint<Scalar> rest_point{};
+      for (int axis = 0; axis < 2; ++axis) {
+        std::vector<TimedValue<Scalar>> pts;
+        pts.push_back({t_ground, pivot[axis]});
+        if (axis == 1)
+          for (const auto& q : c.ankle_z_points) {
+            if (!(q.time > std::min(t_ground, c.split) && q.time < std::max(t_ground, c.split))) continue;
+            // The ankle breakpoint, carried to the toe or heel with the foot's pitch then.
+            const Scalar pitch = -c.theta.evaluate(q.time).value;
+            pts.push_back({q.time, q.value - rotate_pitch(pitch, offset).y()});
+          }
+        pts.push_back({c.split, cp[axis]});
+        if (half == 1) std::reverse(pts.begin(), pts.end());
+        std::sort(pts.begin(), pts.end(),
+                  [](const TimedValue<Scalar>& a, const TimedValue<Scalar>& b) { return a.time < b.time; });
+        const CurvePoint<Scalar> at_split{Scalar(0), cv[axis], ca[axis]};
+        PiecewisePolynomial<Scalar> curve =
+            half == 0 ? fit_with_ends<Scalar>(interp, pts, rest_point, at_split,
+                                              name + (axis == 0 ? " toe x" : " toe z"))
+                      : fit_with_ends<Scalar>(interp, pts, at_split, rest_point,
+                                              name + (axis == 0 ? " heel x" : " heel z"));
+        (half == 0 ? (axis == 0 ? c.toe_x : c.toe_z) : (axis == 0 ? c.heel_x : c.heel_z)) = std::move(curve);
+      }
+    }
+    swings_.push_back(std::move(c));
+  }
+  for (const HipBlock<Scalar>& b : bp_.hip) {
+    const std::string name = "hip, step " + std::to_string(b.step);
+    const PiecewisePolynomial<Scalar> x = fit_with_ends<Scalar>(interp, b.x, b.x_begin, b.x_end, name + " x");
+    hip_x_.append(x);
+    const Scalar z_mid = b.plane(x.evaluate(b.t_mid).value) + b.z_mid_height;
+    hip_z_.append(fit_with_ends<Scalar>(interp, {b.z_begin, {b.t_mid, z_mid}, b.z_end}, b.z_begin_rate,
+                                        b.z_end_rate, name + " z"));
+  }
+}
+
+template <class Scalar>
+void GaitPlan<Scalar>::evaluate_foot(Side side, int k, const Scalar& t, FootState<Scalar>& f) const noexcept {
+  const auto s = static_cast<std::size_t>(side);
+  f.ankle_d.setZero();
+  f.ankle_dd.setZero();
+  f.pitch_d = Scalar(0);
+  f.pitch_dd = Scalar(0);
+  f.on_ground = true;
+  if (k < 0) {  // before its first swing: standing where it started
+    f.ankle = initial_[s];
+    f.pitch = initial_pitch_[s];
+    return;
+  }
+  const SwingBreakpoints<Scalar>& w = bp_.swings[static_cast<std::size_t>(k)];
+  const SwingCurves& c = swings_[static_cast<std::size_t>(k)];
+  if (t >= w.time[4]) {  // landed and flat
+    f.ankle = w.ankle[4];
+    f.pitch = -w.angle[3];
+    return;
+  }
+  const CurvePoint<Scalar> th = c.theta.evaluate(t);
+  f.pitch = -th.value;
+  f.pitch_d = -th.first;
+  f.pitch_dd = -th.second;
+  const Vector2<Scalar> zero = Vector2<Scalar>::Zero();
+  if (t <= w.time[1]) {  // on the toe: rigid rotation about it
+    ankle_from(th, w.ankle_from_toe, w.toe_pivot, zero, zero, f.ankle, f.ankle_d, f.ankle_dd);
+    return;
+  }
+  if (t >= w.time[3]) {  // on the heel
+    ankle_from(th, w.ankle_from_heel, w.heel_pivot, zero, zero, f.ankle, f.ankle_d, f.ankle_dd);
+    return;
+  }
+  f.on_ground = false;
+  const bool toe = t <= c.split;
+  const CurvePoint<Scalar> x = (toe ? c.toe_x : c.heel_x).evaluate(t);
+  const CurvePoint<Scalar> z = (toe ? c.toe_z : c.heel_z).evaluate(t);
+  ankle_from(th, toe ? w.ankle_from_toe : w.ankle_from_heel, Vector2<Scalar>(x.value, z.value),
+             Vector2<Scalar>(x.first, z.first), Vector2<Scalar>(x.second, z.second), f.ankle, f.ankle_d,
+             f.ankle_dd);
+}
+
+template <class Scalar>
+void GaitPlan<Scalar>::require_feasible(const Model& model) const {
+  const Scalar period = std::min(Scalar(params_.sample_period), Scalar(0.005));
+  const std::optional<PlanFailure<Scalar>> failure = check(model, period);
+  if (!failure) return;
+  const auto feasible = [&](const GaitParams& p) {
+    try {
+      validate(p);
+      return !GaitPlan::unchecked(model, p).check(model, period).has_value();
+    } catch (const Error&) {
+      return false;
+    }
+  };
+  // Largest value of a parameter in [lo, hi] that is feasible (lo feasible, hi not).
+  const auto largest = [&](double lo, double hi, auto&& with) {
+    for (int i = 0; i < 40 && hi - lo > 1e-4; ++i) {
+      const double mid = (lo + hi) / 2;
+      (feasible(with(mid)) ? lo : hi) = mid;
+    }
+    return lo;
+  };
+  const auto mm = [](double v) { return format_value(std::floor(v * 1000 + 1e-9) / 1000); };
+  const std::string at_hip = " at hip_height_min = " + format_value(params_.hip_height_min) + " m";
+  if (failure->kind == PlanFailure<Scalar>::Kind::reach) {
+    // A stair riser the legs cannot climb: blame it if the same walk on flat treads works.
+    for (std::size_t i = 0; i < params_.terrain.size(); ++i) {
+      const TerrainSegment& s = params_.terrain[i];
+      if (s.type != TerrainType::stairs || s.riser == 0) continue;
+      const auto with = [&](double h) {
+        GaitParams q = params_;
+        q.terrain[i].riser = s.riser > 0 ? h : -h;
+        return q;
+      };
+      if (!feasible(with(0))) continue;
+      const double best = largest(0, std::abs(s.riser), with);
+      const std::string key = "terrain[" + std::to_string(i) + "].riser";
+      throw InfeasibleError(key, format_value(s.riser) + " m",
+                            key + " = " + format_value(s.riser) +
+                                " m is out of reach: the leg reaches at most " + mm(best) + " m" + at_hip);
+    }
+    // The step length, down to the shortest that validate() allows.
+    const double shortest = params_.x_ed + params_.x_sd + 1e-3;
+    const auto with_d = [&](double d) {
+      GaitParams q = params_;
+      q.step_length = d;
+      q.ankle_peak_distance = params_.ankle_peak_distance * d / params_.step_length;
+      return q;
+    };
+    if (shortest < params_.step_length && feasible(with_d(shortest))) {
+      const double best = largest(shortest, params_.step_length, with_d);
+      throw InfeasibleError("step_length", format_value(params_.step_length) + " m",
+                            "step_length = " + format_value(params_.step_length) +
+                                " m is out of reach: the leg reaches at most " + mm(best) + " m" + at_hip);
+    }
+    const LegIk<Scalar>& ik = failure->ik;
+    throw InfeasibleError(
+        "hip_height_max", format_value(params_.hip_height_max) + " m",
+        "the gait is out of reach at t = " + format_value(static_cast<double>(failure->time)) + " s: the " +
+            side_name(ik.side) + " leg is asked to span " + mm(static_cast<double>(ik.distance)) + " m (" +
+            to_string(ik.status) + "), its reach is " + mm(static_cast<double>(ik.reach)) +
+            " m; check hip_height_min = " + format_value(params_.hip_height_min) + " m, hip_height_max = " +
+            format_value(params_.hip_height_max) + " m, x_ed and x_sd");
+  }
+  throw InfeasibleError(
+      "ankle_peak_height", format_value(params_.ankle_peak_height) + " m",
+      "ankle_peak_height = " + format_value(params_.ankle_peak_height) + " m: the " + side_name(failure->side) +
+          " foot would go " + format_value(static_cast<double>(failure->depth)) + " m into the ground at t = " +
+          format_value(static_cast<double>(failure->time)) +
+          " s; " +
+          (params_.interpolation == Interpolation::vandermonde
+               ? std::string("the Vandermonde polynomials of this swing oscillate, use interpolation: spline")
+               : std::string("raise ankle_peak_height (or the stairs' clearance)")));
+}
+
+
+// The double-precision plan is compiled once, in the library (src/trajectory.cpp); other scalar
+// types (automatic differentiation) instantiate the definitions above.
+extern template class GaitPlan<double>;
 
 }  // namespace biped7

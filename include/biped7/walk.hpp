@@ -114,185 +114,25 @@ class WalkEvaluator {
   const FloatingBaseParameters<Scalar>& dynamics() const noexcept { return dynamics_; }
 
   /// Evaluates the walk at time `t` [s]. No allocation, never throws.
-  WalkStatus evaluate(const Scalar& t, WalkSample<Scalar>& out) const noexcept {
-    plan_.evaluate(t, out.plan);
-    if (solve_ik(model_, out.plan, out.joints) != IkStatus::ok) return WalkStatus::ik_failed;
-    for (Side side : {Side::left, Side::right})
-      if (plan_.foot_clearance(model_, out.plan.foot(side), side) < -Scalar(ground_tolerance))
-        return WalkStatus::foot_below_ground;
-    // The links' motion, reusing the IK's sines and cosines of the thigh and shank pitches.
-    forward_kinematics(model_, out.plan, out.joints, out.kinematics);
-    const BaseState<Scalar>& b = out.plan.base;
-    out.q << b.position.x(), b.position.y(), b.pitch, out.joints.q;
-    out.qd << b.velocity.x(), b.velocity.y(), b.pitch_d, out.joints.qd;
-    out.qdd << b.acceleration.x(), b.acceleration.y(), b.pitch_dd, out.joints.qdd;
-    if (!find_contacts(out)) return WalkStatus::no_contact;
-
-    // The ZMP of eq. (30) on the polygon line, from the links' motion alone.
-    LinkAccelerations<Scalar> links;
-    for (std::size_t i = 0; i < link_count; ++i) {
-      links.com[i] = out.kinematics.links[i].com;
-      links.com_acc[i] = out.kinematics.links[i].com_acceleration;
-      links.angular_acc[i] = out.kinematics.links[i].alpha;
-    }
-    if (!zmp_from_links(model_, links, Scalar(params_.gravity), out.polygon.rear, out.line_tangent, out.zmp))
-      return WalkStatus::no_ground_reaction;
-    out.margin = stability_margin(out.polygon, out.zmp.point);
-
-    // b = H q̈ + C q̇ + G, the generalized force the ground and the motors must supply, and both
-    // feet's contact kinematics, in one generated call that never forms H.
-    Vector9<Scalar> demand;
-    FootKinematics<Scalar> feet[2];
-    generalized_forces_and_feet(dynamics_, out.q, out.qd, out.qdd, demand, feet);
-
-    const int touching = int(out.feet[0].in_contact) + int(out.feet[1].in_contact);
-    const Side stance = out.feet[0].in_contact ? Side::left : Side::right;
-    Vector9<Scalar> ground = Vector9<Scalar>::Zero();  // Σ Jᵀλ
-    if (touching == 1 && out.foot(stance).heel_down && out.foot(stance).toe_down) {
-      single_support(stance, feet[static_cast<std::size_t>(stance)], demand, out, ground);
-    } else {
-      distribute(feet, demand, out, ground);
-    }
-    out.tau = demand.template tail<6>() - ground.template tail<6>();
-    out.eom_residual = demand - ground;
-    out.eom_residual.template tail<6>() -= out.tau;
-
-    // The ZMP again, now from the ground reaction forces.
-    Vector2<Scalar> forces[2], points[2];
-    int n = 0;
-    out.total_reaction.setZero();
-    for (std::size_t s = 0; s < 2; ++s)
-      if (out.feet[s].in_contact) {
-        forces[n] = out.feet[s].force;
-        points[n] = out.feet[s].cop;
-        out.total_reaction += forces[n];
-        ++n;
-      }
-    zmp_from_contact_forces(forces, points, n, out.polygon.rear, out.line_tangent, out.zmp_from_reaction);
-    const Vector2<Scalar> normal(-out.line_tangent.y(), out.line_tangent.x());
-    const Scalar rn = out.total_reaction.dot(normal);
-    using std::abs;
-    out.friction_ratio = rn > Scalar(0) ? abs(out.total_reaction.dot(out.line_tangent)) / rn : Scalar(0);
-    return WalkStatus::ok;
-  }
+  WalkStatus evaluate(const Scalar& t, WalkSample<Scalar>& out) const noexcept;
 
   /// The heel strike that begins step `step` (1 … step_count()), at t = step · T_c: the foot
   /// that swung in step − 1 lands on its heel while the other stays flat.
-  bool impact(int step, ImpactReport<Scalar>& out) const noexcept {
-    const Scalar t = Scalar(step) * Scalar(params_.cycle_time);
-    WalkSample<Scalar> s;
-    if (evaluate(t, s) != WalkStatus::ok) return false;
-    const Side striking = plan_.breakpoints().swings[static_cast<std::size_t>(step - 1)].side;
-    const Vector2<Scalar> n(-s.line_tangent.y(), s.line_tangent.x());
-    const bool ok = heel_strike(dynamics_, other(striking), s.q, s.qd, n, out);
-    out.time = t;
-    out.step = step;
-    return ok;
-  }
+  bool impact(int step, ImpactReport<Scalar>& out) const noexcept;
 
  private:
   // Which of each foot's heel and toe touch the terrain; the polygon and its line.
-  bool find_contacts(WalkSample<Scalar>& out) const noexcept {
-    using std::abs;
-    constexpr double tolerance = 1e-7;  // [m]: far above the IK's 1e-12, far below any lift
-    Vector2<Scalar> points[4];
-    int n = 0;
-    for (Side side : {Side::left, Side::right}) {
-      const auto s = static_cast<std::size_t>(side);
-      FootReaction<Scalar>& f = out.feet[s];
-      f = FootReaction<Scalar>{};
-      // In single support only the stance foot bears load, also at the lift-off instant itself,
-      // where the rear toe still touches the ground with zero force.
-      if (!out.plan.foot(side).on_ground) continue;
-      if (out.plan.phase == Phase::single_support && side != out.plan.support) continue;
-      const Vector2<Scalar>& heel = out.kinematics.heel[s];
-      const Vector2<Scalar>& toe = out.kinematics.toe[s];
-      f.heel_down = abs(heel.y() - plan_.terrain().height(heel.x())) < Scalar(tolerance);
-      f.toe_down = abs(toe.y() - plan_.terrain().height(toe.x())) < Scalar(tolerance);
-      f.in_contact = f.heel_down || f.toe_down;
-      if (f.heel_down) points[n++] = heel;
-      if (f.toe_down) points[n++] = toe;
-    }
-    if (n == 0) return false;
-    out.polygon = hull_along(points, n, Vector2<Scalar>(Scalar(1), Scalar(0)));
-    const Vector2<Scalar> d = out.polygon.front - out.polygon.rear;
-    const Scalar length = d.norm();
-    out.line_tangent = length > Scalar(0) ? Vector2<Scalar>(d / length) : Vector2<Scalar>(Scalar(1), Scalar(0));
-    for (Side side : {Side::left, Side::right}) {
-      const auto s = static_cast<std::size_t>(side);
-      FootReaction<Scalar>& f = out.feet[s];
-      if (!f.in_contact) continue;
-      const Scalar heel = along_polygon(out.polygon, out.kinematics.heel[s]);
-      const Scalar toe = along_polygon(out.polygon, out.kinematics.toe[s]);
-      f.rear = f.heel_down ? heel : toe;
-      f.front = f.toe_down ? toe : heel;
-    }
-    return true;
-  }
+  bool find_contacts(WalkSample<Scalar>& out) const noexcept;
 
   // Single support on a flat foot: the unique wrench of the held-foot dynamics. The base rows
   // of H q̈ + C q̇ + G = Sᵀτ + J_soleᵀ (f_x, f_z) + J_pitchᵀ n_y carry no torque, and their
   // Jacobian block is unit lower triangular (∂sole/∂(x, z) = I, ∂pitch/∂pitch = 1): solve down.
   void single_support(Side stance, const FootKinematics<Scalar>& fk, const Vector9<Scalar>& demand,
-                      WalkSample<Scalar>& out, Vector9<Scalar>& ground) const noexcept {
-    FootReaction<Scalar>& f = out.foot(stance);
-    f.force = Vector2<Scalar>(demand(0), demand(1));
-    const Scalar n_y = demand(2) - fk.jacobian(4, 2) * f.force.x() - fk.jacobian(5, 2) * f.force.y();
-    // Centre of pressure: where the wrench (force at the sole point plus moment n_y) has no
-    // moment, on the sole line.
-    const Vector2<Scalar>& sole = out.kinematics.sole[static_cast<std::size_t>(stance)];
-    const Scalar moment = n_y + sole.y() * f.force.x() - sole.x() * f.force.y();
-    ZmpPoint<Scalar> cop;
-    f.cop = zero_moment_point_on_line(f.force, moment, out.polygon.rear, out.line_tangent, cop) ? cop.point : sole;
-    add_foot_force(stance, f.force, n_y, fk, ground);
-  }
+                      WalkSample<Scalar>& out, Vector9<Scalar>& ground) const noexcept;
 
   // Double support (and any other contact set): the distribution rule of the file comment.
   void distribute(const FootKinematics<Scalar> (&feet)[2], const Vector9<Scalar>& demand, WalkSample<Scalar>& out,
-                  Vector9<Scalar>& ground) const noexcept {
-    // The total ground reaction R = Σ m (a − g⃗): the base x, z rows of H q̈ + C q̇ + G.
-    const Vector2<Scalar> total(demand(0), demand(1));
-    const Scalar s = along_polygon(out.polygon, out.zmp.point);
-    // Rear and front foot by their contact intervals.
-    const bool left_rear = !out.feet[1].in_contact ||
-                           (out.feet[0].in_contact && out.feet[0].rear <= out.feet[1].rear);
-    const Side rear = left_rear ? Side::left : Side::right;
-    const Side front = other(rear);
-    FootReaction<Scalar>& r = out.foot(rear);
-    FootReaction<Scalar>& f = out.foot(front);
-    Scalar w_rear(1), rear_at = s, front_at = s;
-    if (!f.in_contact) {
-      w_rear = Scalar(1);
-    } else if (!r.in_contact) {
-      w_rear = Scalar(0);
-    } else if (s <= r.front) {
-      w_rear = Scalar(1);
-    } else if (s >= f.rear) {
-      w_rear = Scalar(0);
-    } else {
-      w_rear = (f.rear - s) / (f.rear - r.front);
-      rear_at = r.front;
-      front_at = f.rear;
-    }
-    const Vector2<Scalar> origin = out.polygon.rear;
-    r.force = w_rear * total;
-    f.force = (Scalar(1) - w_rear) * total;
-    r.cop = origin + rear_at * out.line_tangent;
-    f.cop = origin + front_at * out.line_tangent;
-    // Each foot is held by the ground (CONVENTIONS.md): its force at its centre of pressure is
-    // the force at its sole point plus the moment n_y that puts it there. For a foot turning on
-    // its heel or toe with the ZMP inside the polygon that centre is the pivot itself; with the
-    // ZMP outside, the foot carrying R has its centre of pressure off its contact (at the ZMP):
-    // the moment that a held foot must then supply is exactly what the negative margin reports.
-    for (Side side : {rear, front}) {
-      FootReaction<Scalar>& foot = out.foot(side);
-      if (!foot.in_contact) continue;
-      const auto k = static_cast<std::size_t>(side);
-      const Vector2<Scalar> arm = foot.cop - out.kinematics.sole[k];
-      const Scalar n_y = arm.y() * foot.force.x() - arm.x() * foot.force.y();
-      add_foot_force(side, foot.force, n_y, feet[k], ground);
-    }
-  }
+                  Vector9<Scalar>& ground) const noexcept;
 
   // ground += Jᵀ λ for a foot held by the ground: force `force` at its sole point and moment n_y
   // about +y (the flat-foot constraint rows of dynamics.hpp: sole x, z and the foot pitch).
@@ -309,6 +149,188 @@ class WalkEvaluator {
   GaitPlan<Scalar> plan_;
   FloatingBaseParameters<Scalar> dynamics_;
 };
+
+template <class Scalar>
+WalkStatus WalkEvaluator<Scalar>::evaluate(const Scalar& t, WalkSample<Scalar>& out) const noexcept {
+  plan_.evaluate(t, out.plan);
+  if (solve_ik(model_, out.plan, out.joints) != IkStatus::ok) return WalkStatus::ik_failed;
+  for (Side side : {Side::left, Side::right})
+    if (plan_.foot_clearance(model_, out.plan.foot(side), side) < -Scalar(ground_tolerance))
+      return WalkStatus::foot_below_ground;
+  // The links' motion, reusing the IK's sines and cosines of the thigh and shank pitches.
+  forward_kinematics(model_, out.plan, out.joints, out.kinematics);
+  const BaseState<Scalar>& b = out.plan.base;
+  out.q << b.position.x(), b.position.y(), b.pitch, out.joints.q;
+  out.qd << b.velocity.x(), b.velocity.y(), b.pitch_d, out.joints.qd;
+  out.qdd << b.acceleration.x(), b.acceleration.y(), b.pitch_dd, out.joints.qdd;
+  if (!find_contacts(out)) return WalkStatus::no_contact;
+
+  // The ZMP of eq. (30) on the polygon line, from the links' motion alone.
+  LinkAccelerations<Scalar> links;
+  for (std::size_t i = 0; i < link_count; ++i) {
+    links.com[i] = out.kinematics.links[i].com;
+    links.com_acc[i] = out.kinematics.links[i].com_acceleration;
+    links.angular_acc[i] = out.kinematics.links[i].alpha;
+  }
+  if (!zmp_from_links(model_, links, Scalar(params_.gravity), out.polygon.rear, out.line_tangent, out.zmp))
+    return WalkStatus::no_ground_reaction;
+  out.margin = stability_margin(out.polygon, out.zmp.point);
+
+  // b = H q̈ + C q̇ + G, the generalized force the ground and the motors must supply, and both
+  // feet's contact kinematics, in one generated call that never forms H.
+  Vector9<Scalar> demand;
+  FootKinematics<Scalar> feet[2];
+  generalized_forces_and_feet(dynamics_, out.q, out.qd, out.qdd, demand, feet);
+
+  const int touching = int(out.feet[0].in_contact) + int(out.feet[1].in_contact);
+  const Side stance = out.feet[0].in_contact ? Side::left : Side::right;
+  Vector9<Scalar> ground = Vector9<Scalar>::Zero();  // Σ Jᵀλ
+  if (touching == 1 && out.foot(stance).heel_down && out.foot(stance).toe_down) {
+    single_support(stance, feet[static_cast<std::size_t>(stance)], demand, out, ground);
+  } else {
+    distribute(feet, demand, out, ground);
+  }
+  out.tau = demand.template tail<6>() - ground.template tail<6>();
+  out.eom_residual = demand - ground;
+  out.eom_residual.template tail<6>() -= out.tau;
+
+  // The ZMP again, now from the ground reaction forces.
+  Vector2<Scalar> forces[2], points[2];
+  int n = 0;
+  out.total_reaction.setZero();
+  for (std::size_t s = 0; s < 2; ++s)
+    if (out.feet[s].in_contact) {
+      forces[n] = out.feet[s].force;
+      points[n] = out.feet[s].cop;
+      out.total_reaction += forces[n];
+      ++n;
+    }
+  zmp_from_contact_forces(forces, points, n, out.polygon.rear, out.line_tangent, out.zmp_from_reaction);
+  const Vector2<Scalar> normal(-out.line_tangent.y(), out.line_tangent.x());
+  const Scalar rn = out.total_reaction.dot(normal);
+  using std::abs;
+  out.friction_ratio = rn > Scalar(0) ? abs(out.total_reaction.dot(out.line_tangent)) / rn : Scalar(0);
+  return WalkStatus::ok;
+}
+
+template <class Scalar>
+bool WalkEvaluator<Scalar>::impact(int step, ImpactReport<Scalar>& out) const noexcept {
+  const Scalar t = Scalar(step) * Scalar(params_.cycle_time);
+  WalkSample<Scalar> s;
+  if (evaluate(t, s) != WalkStatus::ok) return false;
+  const Side striking = plan_.breakpoints().swings[static_cast<std::size_t>(step - 1)].side;
+  const Vector2<Scalar> n(-s.line_tangent.y(), s.line_tangent.x());
+  const bool ok = heel_strike(dynamics_, other(striking), s.q, s.qd, n, out);
+  out.time = t;
+  out.step = step;
+  return ok;
+}
+
+template <class Scalar>
+bool WalkEvaluator<Scalar>::find_contacts(WalkSample<Scalar>& out) const noexcept {
+  using std::abs;
+  constexpr double tolerance = 1e-7;  // [m]: far above the IK's 1e-12, far below any lift
+  Vector2<Scalar> points[4];
+  int n = 0;
+  for (Side side : {Side::left, Side::right}) {
+    const auto s = static_cast<std::size_t>(side);
+    FootReaction<Scalar>& f = out.feet[s];
+    f = FootReaction<Scalar>{};
+    // In single support only the stance foot bears load, also at the lift-off instant itself,
+    // where the rear toe still touches the ground with zero force.
+    if (!out.plan.foot(side).on_ground) continue;
+    if (out.plan.phase == Phase::single_support && side != out.plan.support) continue;
+    const Vector2<Scalar>& heel = out.kinematics.heel[s];
+    const Vector2<Scalar>& toe = out.kinematics.toe[s];
+    f.heel_down = abs(heel.y() - plan_.terrain().height(heel.x())) < Scalar(tolerance);
+    f.toe_down = abs(toe.y() - plan_.terrain().height(toe.x())) < Scalar(tolerance);
+    f.in_contact = f.heel_down || f.toe_down;
+    if (f.heel_down) points[n++] = heel;
+    if (f.toe_down) points[n++] = toe;
+  }
+  if (n == 0) return false;
+  out.polygon = hull_along(points, n, Vector2<Scalar>(Scalar(1), Scalar(0)));
+  const Vector2<Scalar> d = out.polygon.front - out.polygon.rear;
+  const Scalar length = d.norm();
+  out.line_tangent = length > Scalar(0) ? Vector2<Scalar>(d / length) : Vector2<Scalar>(Scalar(1), Scalar(0));
+  for (Side side : {Side::left, Side::right}) {
+    const auto s = static_cast<std::size_t>(side);
+    FootReaction<Scalar>& f = out.feet[s];
+    if (!f.in_contact) continue;
+    const Scalar heel = along_polygon(out.polygon, out.kinematics.heel[s]);
+    const Scalar toe = along_polygon(out.polygon, out.kinematics.toe[s]);
+    f.rear = f.heel_down ? heel : toe;
+    f.front = f.toe_down ? toe : heel;
+  }
+  return true;
+}
+
+template <class Scalar>
+void WalkEvaluator<Scalar>::single_support(Side stance, const FootKinematics<Scalar>& fk, const Vector9<Scalar>& demand,
+                    WalkSample<Scalar>& out, Vector9<Scalar>& ground) const noexcept {
+  FootReaction<Scalar>& f = out.foot(stance);
+  f.force = Vector2<Scalar>(demand(0), demand(1));
+  const Scalar n_y = demand(2) - fk.jacobian(4, 2) * f.force.x() - fk.jacobian(5, 2) * f.force.y();
+  // Centre of pressure: where the wrench (force at the sole point plus moment n_y) has no
+  // moment, on the sole line.
+  const Vector2<Scalar>& sole = out.kinematics.sole[static_cast<std::size_t>(stance)];
+  const Scalar moment = n_y + sole.y() * f.force.x() - sole.x() * f.force.y();
+  ZmpPoint<Scalar> cop;
+  f.cop = zero_moment_point_on_line(f.force, moment, out.polygon.rear, out.line_tangent, cop) ? cop.point : sole;
+  add_foot_force(stance, f.force, n_y, fk, ground);
+}
+
+template <class Scalar>
+void WalkEvaluator<Scalar>::distribute(const FootKinematics<Scalar> (&feet)[2], const Vector9<Scalar>& demand, WalkSample<Scalar>& out,
+                Vector9<Scalar>& ground) const noexcept {
+  // The total ground reaction R = Σ m (a − g⃗): the base x, z rows of H q̈ + C q̇ + G.
+  const Vector2<Scalar> total(demand(0), demand(1));
+  const Scalar s = along_polygon(out.polygon, out.zmp.point);
+  // Rear and front foot by their contact intervals.
+  const bool left_rear = !out.feet[1].in_contact ||
+                         (out.feet[0].in_contact && out.feet[0].rear <= out.feet[1].rear);
+  const Side rear = left_rear ? Side::left : Side::right;
+  const Side front = other(rear);
+  FootReaction<Scalar>& r = out.foot(rear);
+  FootReaction<Scalar>& f = out.foot(front);
+  Scalar w_rear(1), rear_at = s, front_at = s;
+  if (!f.in_contact) {
+    w_rear = Scalar(1);
+  } else if (!r.in_contact) {
+    w_rear = Scalar(0);
+  } else if (s <= r.front) {
+    w_rear = Scalar(1);
+  } else if (s >= f.rear) {
+    w_rear = Scalar(0);
+  } else {
+    w_rear = (f.rear - s) / (f.rear - r.front);
+    rear_at = r.front;
+    front_at = f.rear;
+  }
+  const Vector2<Scalar> origin = out.polygon.rear;
+  r.force = w_rear * total;
+  f.force = (Scalar(1) - w_rear) * total;
+  r.cop = origin + rear_at * out.line_tangent;
+  f.cop = origin + front_at * out.line_tangent;
+  // Each foot is held by the ground (CONVENTIONS.md): its force at its centre of pressure is
+  // the force at its sole point plus the moment n_y that puts it there. For a foot turning on
+  // its heel or toe with the ZMP inside the polygon that centre is the pivot itself; with the
+  // ZMP outside, the foot carrying R has its centre of pressure off its contact (at the ZMP):
+  // the moment that a held foot must then supply is exactly what the negative margin reports.
+  for (Side side : {rear, front}) {
+    FootReaction<Scalar>& foot = out.foot(side);
+    if (!foot.in_contact) continue;
+    const auto k = static_cast<std::size_t>(side);
+    const Vector2<Scalar> arm = foot.cop - out.kinematics.sole[k];
+    const Scalar n_y = arm.y() * foot.force.x() - arm.x() * foot.force.y();
+    add_foot_force(side, foot.force, n_y, feet[k], ground);
+  }
+}
+
+
+// The double-precision walk is compiled once, in the library (src/walk.cpp); other scalar
+// types (automatic differentiation) instantiate the definitions above.
+extern template class WalkEvaluator<double>;
 
 /// What a whole walk comes to (the CLI prints it on standard error).
 struct WalkSummary {
@@ -354,82 +376,17 @@ struct WalkTimes {
 
 /// Throws the InfeasibleError of a sample that could not be evaluated: the checked plan's, which
 /// names the parameter to blame and the legs' reach, or else one naming the time and the leg.
-[[noreturn]] inline void throw_walk_failure(const WalkEvaluator<double>& walk, WalkStatus status, double t,
-                                            const WalkSample<double>& sample) {
-  // An infeasible plan fails somewhere (out of reach, into the ground, or with motions so wild
-  // that no ground reaction can hold them): the checked plan then names the parameter to blame.
-  static_cast<void>(GaitPlan<double>(walk.model(), walk.params()));
-  const std::string when = "t = " + format_value(t) + " s (step " + std::to_string(sample.plan.step) + ")";
-  if (status == WalkStatus::ik_failed) {
-    const LegIk<double>& leg = sample.joints.legs[0].status != IkStatus::ok ? sample.joints.legs[0] : sample.joints.legs[1];
-    throw InfeasibleError("walk", when,
-                          "the " + std::string(side_name(leg.side)) + " leg cannot reach at " + when +
-                              ": hip to ankle " + format_value(leg.distance) + " m against a reach of " +
-                              format_value(leg.reach) + " m (" + to_string(leg.status) + ")");
-  }
-  throw InfeasibleError("walk", when,
-                        status == WalkStatus::no_contact          ? "no foot touches the ground at " + when
-                        : status == WalkStatus::foot_below_ground ? "a foot would go into the ground at " + when
-                                                                  : "the ground would have to pull the robot down at " +
-                                                                        when + " (no ZMP exists)");
-}
+[[noreturn]] void throw_walk_failure(const WalkEvaluator<double>& walk, WalkStatus status, double t,
+                                            const WalkSample<double>& sample);
 
 /// Adds one sample to a summary (rms_tau holds sums of squares until finish_summary).
-inline void accumulate(WalkSummary& summary, const WalkSample<double>& sample) noexcept {
-  const double t = sample.plan.time;
-  ++summary.samples;
-  if (sample.margin < summary.min_margin) {
-    summary.min_margin = sample.margin;
-    summary.min_margin_time = t;
-    summary.min_margin_step = sample.plan.step;
-    summary.min_margin_phase = sample.plan.phase;
-  }
-  for (std::size_t j = 0; j < joint_count; ++j) {
-    const double a = std::abs(sample.tau[static_cast<Eigen::Index>(j)]);
-    summary.rms_tau[j] += a * a;
-    if (a > summary.peak_tau[j]) {
-      summary.peak_tau[j] = a;
-      summary.peak_tau_time[j] = t;
-    }
-  }
-  if (sample.friction_ratio > summary.peak_friction_ratio) summary.peak_friction_ratio = sample.friction_ratio;
-  const double residual = sample.eom_residual.cwiseAbs().maxCoeff();
-  if (residual > summary.max_eom_residual) summary.max_eom_residual = residual;
-}
+void accumulate(WalkSummary& summary, const WalkSample<double>& sample) noexcept;
 
 /// Merges the summary of a later stretch of samples into `summary` (ties keep the earlier).
-inline void merge(WalkSummary& summary, const WalkSummary& later) noexcept {
-  summary.samples += later.samples;
-  if (later.min_margin < summary.min_margin) {
-    summary.min_margin = later.min_margin;
-    summary.min_margin_time = later.min_margin_time;
-    summary.min_margin_step = later.min_margin_step;
-    summary.min_margin_phase = later.min_margin_phase;
-  }
-  for (std::size_t j = 0; j < joint_count; ++j) {
-    summary.rms_tau[j] += later.rms_tau[j];
-    if (later.peak_tau[j] > summary.peak_tau[j]) {
-      summary.peak_tau[j] = later.peak_tau[j];
-      summary.peak_tau_time[j] = later.peak_tau_time[j];
-    }
-  }
-  summary.peak_friction_ratio = std::max(summary.peak_friction_ratio, later.peak_friction_ratio);
-  summary.max_eom_residual = std::max(summary.max_eom_residual, later.max_eom_residual);
-}
+void merge(WalkSummary& summary, const WalkSummary& later) noexcept;
 
 /// Completes a summary: the RMS torques, the walk's steps and duration, and its heel strikes.
-inline void finish_summary(const WalkEvaluator<double>& walk, WalkSummary& summary) {
-  summary.steps = walk.plan().step_count();
-  summary.duration = walk.plan().duration();
-  for (double& r : summary.rms_tau) r = std::sqrt(r / static_cast<double>(summary.samples));
-  for (int step = 1; step <= summary.steps; ++step) {
-    ImpactReport<double> impact;
-    if (walk.impact(step, impact)) {
-      summary.impact_energy_lost += impact.energy_lost;
-      summary.impacts.push_back(impact);
-    }
-  }
-}
+void finish_summary(const WalkEvaluator<double>& walk, WalkSummary& summary);
 
 /// Evaluates samples [begin, end) of the walk, calling `sink(const WalkSample<double>&)` for each
 /// in time order, and returns their (unfinished) summary. Throws InfeasibleError on a sample that
