@@ -46,6 +46,8 @@ add_library(biped7
   src/gait_params.cpp
   src/gait_csv.cpp
   src/walk_csv.cpp
+  src/trajectory.cpp
+  src/walk.cpp
   src/optimize.cpp)
 add_library(biped7::biped7 ALIAS biped7)
 
