@@ -11,7 +11,8 @@ add_executable(biped7-cli
   biped7-cli/cmd_dynamics.cpp
   biped7-cli/bundled_tools.cpp
   biped7-cli/cmd_plot.cpp
-  biped7-cli/cmd_animate.cpp)
+  biped7-cli/cmd_animate.cpp
+  biped7-cli/cmd_optimize.cpp)
 target_link_libraries(biped7-cli PRIVATE biped7::biped7 CLI11::CLI11)
 # Where plot and animate find their bundled scripts (tools/plot, tools/animate): the source tree,
 # else the install, as for the bundled URDF.

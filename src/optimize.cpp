@@ -98,7 +98,8 @@ void validate(const OptimizeSettings& s) {
   const std::pair<const char*, int> budgets[] = {{"global_evaluations", s.global_evaluations},
                                                  {"local_evaluations", s.local_evaluations},
                                                  {"polish_evaluations", s.polish_evaluations},
-                                                 {"starts", s.starts}};
+                                                 {"starts", s.starts},
+                                                 {"global_starts", s.global_starts}};
   for (const auto& [name, value] : budgets)
     if (value < 1)
       throw Error(name, std::to_string(value), std::string(name) + " = " + std::to_string(value) + " must be at least 1");
@@ -158,7 +159,11 @@ DesignEvaluation evaluate_design(const Model& model, const GaitParams& params) {
         const JointLimits& lim = model.legs[side].limits[j];
         const auto k = static_cast<Eigen::Index>(3 * side + j);
         const double q = s.joints.q(k);
-        d.joint_excess = std::max({d.joint_excess, q - lim.upper, lim.lower - q});
+        const double excess = std::max(q - lim.upper, lim.lower - q);
+        if (excess > d.joint_excess) {
+          d.joint_excess = excess;
+          d.joint_excess_joint = 3 * side + j;
+        }
         d.velocity_excess = std::max(d.velocity_excess, std::abs(s.joints.qd(k)) / lim.velocity - 1);
         d.effort_excess = std::max(d.effort_excess, std::abs(s.tau(k)) / lim.effort - 1);
       }
@@ -194,7 +199,9 @@ class Problem {
     budget_ = settings.polish_evaluations;
     switch (settings.algorithm) {
       case OptimizeAlgorithm::direct_cobyla:
-      case OptimizeAlgorithm::isres: budget_ += settings.global_evaluations + settings.local_evaluations; break;
+      case OptimizeAlgorithm::isres:
+        budget_ += settings.global_evaluations + (settings.global_starts + 1) * settings.local_evaluations;
+        break;
       case OptimizeAlgorithm::multistart: budget_ += (settings.starts + 1) * settings.local_evaluations; break;
       case OptimizeAlgorithm::cobyla: budget_ += settings.local_evaluations; break;
     }
@@ -235,6 +242,11 @@ class Problem {
     std::array<double, 7> c{};
     bool feasible = false;
     double margin = -1e300;   // [m]
+    double violation = 0;     // Σ max(0, c) over every constraint but the margin's
+    double reach_deficit = 0;       // [m]
+    double joint_excess = 0;        // [rad]
+    std::size_t joint_excess_joint = 0;
+    std::string failure;
   };
 
   // The penalty of the global stage: objective plus ten scale units per unit of violation.
@@ -262,7 +274,11 @@ class Problem {
     r.objective = d.failed_samples == 0 && d.objectives.summary.samples == 0 ? 1e3
                                                                                : d.objectives.value(objective) / scale;
     // Constraints in units of 1 cm (lengths) or 0.01 rad (angles) or 1 % (limit ratios).
-    r.c[0] = margin_constraint ? (settings_.min_margin - d.objectives.min_margin) / 0.01 : -1;
+    // On the coarse search sampling the margin constraint asks for search_margin_allowance more,
+    // since samples 10 ms apart can miss the worst instant by a few mm; the polish at the
+    // configured sampling then asks for exactly min_margin.
+    const double allowance = period == fine_period_ ? 0.0 : settings_.search_margin_allowance;
+    r.c[0] = margin_constraint ? (settings_.min_margin + allowance - d.objectives.min_margin) / 0.01 : -1;
     r.c[1] = d.objectives.summary.samples == 0 && d.failed_samples == 0 ? 1 : (d.reach_deficit + 1e-6) / 0.01;
     r.c[2] = d.objectives.summary.samples == 0 ? 1 : settings_.joint_limits ? d.joint_excess / 0.01 : -1;
     r.c[3] = d.objectives.summary.samples == 0 ? 1 : d.velocity_excess / 0.01;
@@ -274,6 +290,19 @@ class Problem {
     if (d.failed_samples > 0 && d.reach_deficit < 0) r.c[1] = std::max(r.c[1], 1.0);
     r.feasible = d.valid;
     for (double c : r.c) r.feasible = r.feasible && c <= 0;
+    r.violation = 0;
+    for (std::size_t i = 1; i < r.c.size(); ++i) r.violation += std::max(0.0, r.c[i]);
+    r.reach_deficit = d.reach_deficit;
+    r.joint_excess = d.joint_excess;
+    r.joint_excess_joint = d.joint_excess_joint;
+    r.failure = d.failure;
+    // A point the plan refused measures nothing about reach or joints: never the least violation.
+    if (d.objectives.summary.samples == 0) r.violation = 1e300;
+    if (!have_least_violation_ || r.violation < least_violation_.violation) {
+      have_least_violation_ = true;
+      least_violation_ = r;
+    }
+    if (recording_) recorded_.push_back({u, merit(r)});
     cached_ = true;
     cache_period_ = period;
     cache_objective_ = objective;
@@ -313,6 +342,30 @@ class Problem {
     best_coarse_ = Best{};
   }
   const Point& best_margin() const noexcept { return best_margin_; }
+  const Point& least_violation() const noexcept { return least_violation_; }
+  // The global stage records every point and its merit, to start local searches from the best.
+  void record(bool on) {
+    recording_ = on;
+    if (on) recorded_.clear();
+  }
+  // Up to `count` points of least merit, each at least `spacing` (scaled units, max norm) from
+  // the others chosen.
+  std::vector<std::vector<double>> best_recorded(int count, double spacing) const {
+    std::vector<std::pair<std::vector<double>, double>> sorted = recorded_;
+    std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    std::vector<std::vector<double>> chosen;
+    for (const auto& [u, m] : sorted) {
+      if (static_cast<int>(chosen.size()) >= count) break;
+      bool apart = true;
+      for (const std::vector<double>& c : chosen) {
+        double d = 0;
+        for (std::size_t i = 0; i < u.size(); ++i) d = std::max(d, std::abs(u[i] - c[i]));
+        apart = apart && d >= spacing;
+      }
+      if (apart) chosen.push_back(u);
+    }
+    return chosen;
+  }
 
  private:
   const Model& model_;
@@ -330,6 +383,10 @@ class Problem {
   bool cache_margin_constraint_ = true;
   Best best_fine_, best_coarse_;
   Point best_margin_;
+  bool have_least_violation_ = false;
+  Point least_violation_;
+  bool recording_ = false;
+  std::vector<std::pair<std::vector<double>, double>> recorded_;
 };
 
 struct Run {
@@ -416,6 +473,7 @@ OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const 
   validate(settings);
   validate(start);
   OptimizeResult result;
+  result.start = start;
   result.before = evaluate_objectives(WalkEvaluator<double>(model, start));
   Problem problem(model, start, settings);
   const double fine = start.sample_period;
@@ -424,20 +482,25 @@ OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const 
   problem.set_scale(std::max(std::abs(result.before.value(settings.objective)), 1e-9));
 
   // Global and local stages on the coarse sampling, then the polish on the configured one.
-  const auto run_pipeline = [&](GaitObjective objective, bool margin_constraint) {
+  // `from`: local searches from this point only, without a global stage.
+  const auto run_pipeline = [&](GaitObjective objective, bool margin_constraint, const std::vector<double>& from_point) {
     problem.forget_best();
     Run run{problem, coarse, objective, margin_constraint, "global"};
     std::vector<double> u = problem.scaled(start);
     std::vector<std::vector<double>> locals;
-    switch (settings.algorithm) {
+    if (!from_point.empty()) locals.push_back(from_point);
+    else switch (settings.algorithm) {
       case OptimizeAlgorithm::direct_cobyla:
       case OptimizeAlgorithm::isres: {
         if (settings.algorithm == OptimizeAlgorithm::isres) nlopt::srand(20070101);  // reproducible
-        const std::vector<double> g =
-            search(settings.algorithm == OptimizeAlgorithm::isres ? nlopt::GN_ISRES : nlopt::GN_DIRECT_L, run, u,
-                   settings.global_evaluations, settings.x_tolerance, 0, true);
-        // DIRECT's best merit point (NLopt returns it); start the local stage there.
-        locals.push_back(g);
+        problem.record(true);
+        search(settings.algorithm == OptimizeAlgorithm::isres ? nlopt::GN_ISRES : nlopt::GN_DIRECT_L, run, u,
+               settings.global_evaluations, settings.x_tolerance, 0, true);
+        problem.record(false);
+        // Local searches from the global stage's best basins (its best points, 0.15 of the range
+        // apart), and from the start configuration.
+        locals = problem.best_recorded(settings.global_starts, 0.15);
+        locals.push_back(u);
         break;
       }
       case OptimizeAlgorithm::multistart:
@@ -447,11 +510,15 @@ OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const 
       case OptimizeAlgorithm::cobyla: locals.push_back(u); break;
     }
     run.stage = "local";
+    // COBYLA's first step, 5 % of each range: the global stage's points already lie in their
+    // basins, and a larger first step jumps out of the narrow valleys of a peak-torque objective
+    // (measured on the level scenario: 0.05 beat 0.1 and 0.2 at every margin bound tried).
+    const double local_step = 0.05;
     Problem::Point best_local;
     bool have_local = false;
     for (const std::vector<double>& from : locals) {
       const std::vector<double> end =
-          search(nlopt::LN_COBYLA, run, from, settings.local_evaluations, settings.x_tolerance, 0.1, false);
+          search(nlopt::LN_COBYLA, run, from, settings.local_evaluations, settings.x_tolerance, local_step, false);
       const Problem::Point p = problem.evaluate(end, coarse, objective, margin_constraint, "local");
       if (settings.algorithm == OptimizeAlgorithm::multistart && objective == settings.objective &&
           margin_constraint) {
@@ -481,13 +548,20 @@ OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const 
     search(nlopt::LN_COBYLA, run, best_local.u, settings.polish_evaluations, settings.x_tolerance, 0.02, false);
   };
 
-  run_pipeline(settings.objective, true);
+  run_pipeline(settings.objective, true, {});
+  if (!problem.best(true).found && settings.objective != GaitObjective::margin) {
+    // Nothing feasible: how large can the margin be at all (subject to the other constraints)?
+    // If that meets the constraint, the objective's search starts again from there, inside the
+    // (then small) feasible region.
+    run_pipeline(GaitObjective::margin, false, {});
+    const Problem::Point m = problem.best_margin();
+    problem.forget_best();  // the margin search's "feasible" points lacked the margin constraint
+    if (!m.u.empty() && m.margin >= settings.min_margin) run_pipeline(settings.objective, true, m.u);
+  }
   if (problem.best(true).found) {
     result.feasible = true;
     result.params = problem.params(problem.best(true).point.u, fine);
   } else {
-    // Nothing feasible: how large can the margin be at all (subject to the other constraints)?
-    if (settings.objective != GaitObjective::margin) run_pipeline(GaitObjective::margin, false);
     result.feasible = false;
     const Problem::Point& m = problem.best_margin();
     result.best_margin = m.margin;
@@ -498,22 +572,35 @@ OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const 
   if (result.after_design.valid) result.after = evaluate_objectives(WalkEvaluator<double>(model, result.params));
   result.evaluations = problem.evaluations();
 
-  char line[512];
+  char line[1024];
   if (result.feasible) {
     std::snprintf(line, sizeof line, "%s %.6g -> %.6g with min margin %.4f m >= %.4f m (%d walks)",
                   to_string(settings.objective), result.before.value(settings.objective),
                   result.after.value(settings.objective), result.after.min_margin, settings.min_margin,
                   result.evaluations);
   } else if (problem.best_margin().u.empty()) {
+    // Nothing meets even the reach and joint constraints: say what the least violation is.
+    const Problem::Point& v = problem.least_violation();
+    const GaitParams at = v.u.empty() ? start : problem.params(v.u, fine);
+    std::string why;
+    if (v.reach_deficit >= 0) why = "a leg is " + format_value(v.reach_deficit) + " m out of reach";
+    if (settings.joint_limits && v.joint_excess > 0)
+      why += (why.empty() ? "" : " and ") + std::string(joint_names[v.joint_excess_joint]) + " is " +
+             format_value(std::round(v.joint_excess * 1e4) / 1e4) + " rad beyond its URDF limit";
+    if (why.empty()) why = v.failure;
     std::snprintf(line, sizeof line,
-                  "no feasible point: no configuration within the bounds keeps every pose within reach and "
-                  "every joint within its URDF limits (%d walks)",
+                  "no feasible point within the bounds: at the least violation found (x_ed = %.4g m, x_sd = %.4g m, "
+                  "hip_height_min = %.4g m, hip_height_max = %.4g m, torso_pitch = %.4g rad) %s (%d walks)",
+                  at.x_ed, at.x_sd, at.hip_height_min, at.hip_height_max, at.torso_pitch, why.c_str(),
                   result.evaluations);
   } else {
+    const GaitParams& at = result.params;
     std::snprintf(line, sizeof line,
-                  "min_margin = %.4g m is infeasible: the largest minimum stability margin found within the "
-                  "bounds is %.4f m (%d walks)",
-                  settings.min_margin, result.best_margin, result.evaluations);
+                  "min_margin = %.4g m is infeasible: the largest minimum stability margin found within the bounds "
+                  "is %.4f m (x_ed = %.4g m, x_sd = %.4g m, hip_height_min = %.4g m, hip_height_max = %.4g m, "
+                  "torso_pitch = %.4g rad; %d walks)",
+                  settings.min_margin, result.best_margin, at.x_ed, at.x_sd, at.hip_height_min, at.hip_height_max,
+                  at.torso_pitch, result.evaluations);
   }
   result.message = line;
   return result;

@@ -37,5 +37,6 @@ void register_trajectory_command(CLI::App& app);
 void register_dynamics_command(CLI::App& app);
 void register_plot_command(CLI::App& app);
 void register_animate_command(CLI::App& app);
+void register_optimize_command(CLI::App& app);
 
 }  // namespace biped7::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   register_dynamics_command(app);
   register_plot_command(app);
   register_animate_command(app);
+  register_optimize_command(app);
 
   biped7::AtomicFile::remove_temporaries_on_signal();
   try {

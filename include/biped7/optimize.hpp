@@ -15,8 +15,8 @@
 ///
 /// The solver is NLopt (its C++ API, kept in src/optimize.cpp so that nlopt.hpp stays out of
 /// the public headers). The default algorithm is a global stage (DIRECT-L over the bounds on a
-/// penalized objective, deterministic) followed by a local one (COBYLA with the constraints as
-/// such), both on a walk sampled every `search_sample_period` (coarser than the configured
+/// penalized objective, deterministic) followed by local ones (COBYLA with the constraints as
+/// such, from the global stage's best few basins and from the start), both on a walk sampled every `search_sample_period` (coarser than the configured
 /// sampling, for speed), and a last local polish at the configured sample_period; the values
 /// reported (before and after) are always evaluated at the configured sample_period.
 ///
@@ -96,10 +96,14 @@ struct OptimizeSettings {
   OptimizeAlgorithm algorithm = OptimizeAlgorithm::direct_cobyla;
   /// Sampling of the walk during the search [s] (the configured sample_period if larger or 0).
   double search_sample_period = 0.01;
-  int global_evaluations = 400;   ///< budget of the global stage (walks)
-  int local_evaluations = 300;    ///< budget of each local search (walks)
+  /// During the search the margin constraint asks for this much more [m], since the coarse
+  /// sampling can miss the worst instant; the polish then asks for exactly min_margin.
+  double search_margin_allowance = 0.005;
+  int global_evaluations = 1000;  ///< budget of the global stage (walks)
+  int local_evaluations = 200;    ///< budget of each local search (walks)
   int polish_evaluations = 60;    ///< budget of the final search at the configured sampling
   int starts = 8;                 ///< low-discrepancy starting points of `multistart`
+  int global_starts = 6;          ///< local searches from the global stage's best basins
   double x_tolerance = 1e-4;      ///< local stop: step in the variables below this [m, rad]
   /// Called after every walk evaluated (may be empty).
   std::function<void(const OptimizeProgress&)> progress;
@@ -117,7 +121,8 @@ struct DesignEvaluation {
   GaitObjectives objectives;   ///< over the samples evaluated (summary without heel strikes)
   std::size_t failed_samples = 0;  ///< samples that could not be evaluated
   double reach_deficit = 0;    ///< max (hip–ankle distance − reach) over samples and legs [m]
-  double joint_excess = 0;     ///< max angle beyond the URDF limits [rad] (≤ 0 inside)
+  double joint_excess = 0;     ///< max angle beyond the URDF limits [rad] (≤ 0 inside) ...
+  std::size_t joint_excess_joint = 0;  ///< ... of this joint (joint_names order)
   double velocity_excess = 0;  ///< max |q̇| / velocity limit − 1 (≤ 0 inside)
   double effort_excess = 0;    ///< max |τ| / effort limit − 1 (≤ 0 inside)
 
@@ -137,6 +142,7 @@ DesignEvaluation evaluate_design(const Model& model, const GaitParams& params);
 /// The result of an optimization.
 struct OptimizeResult {
   bool feasible = false;      ///< a point meeting every constraint was found
+  GaitParams start;           ///< the start configuration
   GaitParams params;          ///< the optimum (or, if !feasible, the point of largest margin found)
   GaitObjectives before;      ///< the start configuration, at the configured sampling
   GaitObjectives after;       ///< `params`, at the configured sampling (evaluate_objectives)
