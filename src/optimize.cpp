@@ -474,12 +474,21 @@ OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const 
   validate(start);
   OptimizeResult result;
   result.start = start;
-  result.before = evaluate_objectives(WalkEvaluator<double>(model, start));
+  // The start may itself be infeasible (out of reach, say): the search still runs from it.
+  const DesignEvaluation start_design = evaluate_design(model, start);
+  result.before_valid = start_design.valid;
+  if (result.before_valid) result.before = evaluate_objectives(WalkEvaluator<double>(model, start));
+  // NLopt's random numbers (ISRES; COBYLA and DIRECT may draw too) come from one process-wide
+  // generator, seeded from the clock unless set: seed it here, so that every run is
+  // reproducible whatever ran before it. (Two optimizations in parallel threads share it.)
+  nlopt::srand(20070101);
   Problem problem(model, start, settings);
   const double fine = start.sample_period;
   const double coarse = std::max(fine, settings.search_sample_period);
   problem.set_fine_period(fine);
-  problem.set_scale(std::max(std::abs(result.before.value(settings.objective)), 1e-9));
+  // Objectives are scaled by the start's value (by its partial walk's if it is infeasible).
+  const double scale = std::max(std::abs(start_design.objectives.value(settings.objective)), 1e-6);
+  problem.set_scale(scale);
 
   // Global and local stages on the coarse sampling, then the polish on the configured one.
   // `from`: local searches from this point only, without a global stage.
@@ -492,7 +501,6 @@ OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const 
     else switch (settings.algorithm) {
       case OptimizeAlgorithm::direct_cobyla:
       case OptimizeAlgorithm::isres: {
-        if (settings.algorithm == OptimizeAlgorithm::isres) nlopt::srand(20070101);  // reproducible
         problem.record(true);
         search(settings.algorithm == OptimizeAlgorithm::isres ? nlopt::GN_ISRES : nlopt::GN_DIRECT_L, run, u,
                settings.global_evaluations, settings.x_tolerance, 0, true);
@@ -505,7 +513,18 @@ OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const 
       }
       case OptimizeAlgorithm::multistart:
         locals.push_back(u);
-        for (int i = 1; i <= settings.starts; ++i) locals.push_back(halton(i, problem.size()));
+        for (int i = 1; i <= settings.starts; ++i) {
+          // A Halton point made valid: H_min ≤ H_max, and x_ed + x_sd within the step.
+          GaitParams q = problem.params(halton(i, problem.size()), coarse);
+          if (q.hip_height_min > q.hip_height_max) std::swap(q.hip_height_min, q.hip_height_max);
+          const double room = q.step_length - 2e-3;
+          if (q.x_ed + q.x_sd > room) {
+            const double f = room / (q.x_ed + q.x_sd);
+            q.x_ed *= f;
+            q.x_sd *= f;
+          }
+          locals.push_back(problem.scaled(q));
+        }
         break;
       case OptimizeAlgorithm::cobyla: locals.push_back(u); break;
     }
@@ -527,7 +546,7 @@ OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const 
         for (std::size_t i = 0; i < design_variable_count; ++i) x[i] = get(q, static_cast<DesignVariable>(i));
         result.local_optima.push_back(x);
         result.local_values.push_back(
-            p.objective * (objective == GaitObjective::margin ? 0.01 : std::abs(result.before.value(objective))));
+            p.objective * (objective == GaitObjective::margin ? 0.01 : scale));
         result.local_feasible.push_back(p.feasible);
       }
       const bool better = !have_local || (p.feasible && !best_local.feasible) ||
@@ -575,7 +594,8 @@ OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const 
   char line[1024];
   if (result.feasible) {
     std::snprintf(line, sizeof line, "%s %.6g -> %.6g with min margin %.4f m >= %.4f m (%d walks)",
-                  to_string(settings.objective), result.before.value(settings.objective),
+                  to_string(settings.objective),
+                  result.before_valid ? result.before.value(settings.objective) : std::nan(""),
                   result.after.value(settings.objective), result.after.min_margin, settings.min_margin,
                   result.evaluations);
   } else if (problem.best_margin().u.empty()) {

@@ -28,6 +28,8 @@ biped7_add_test(test_impact)
 biped7_add_test(test_walk)
 biped7_add_test(test_walk_csv)
 biped7_add_test(test_gait_objective)
+# The hip optimization (issue 6).
+biped7_add_test(test_optimize)
 biped7_add_test(test_gait_csv)
 # Motion (issue 3): one test per header.
 biped7_add_test(test_spline)

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -68,6 +69,9 @@ std::string table(const OptimizeResult& r, const OptimizeSettings& settings) {
   const auto row = [&](const char* name, double before, double after, const char* format) {
     char b[64], a[64];
     std::snprintf(b, sizeof b, format, before);
+    if (!r.before_valid && std::strstr(name, "[m]") == nullptr && std::strstr(name, "[rad]") == nullptr)
+      std::snprintf(b, sizeof b, "n/a");
+    if (!r.before_valid && std::strcmp(name, "min margin [m]") == 0) std::snprintf(b, sizeof b, "n/a");
     std::snprintf(a, sizeof a, format, after);
     std::snprintf(line, sizeof line, "%-26s %14s %14s\n", name, b, a);
     out += line;

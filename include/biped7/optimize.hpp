@@ -144,6 +144,7 @@ struct OptimizeResult {
   bool feasible = false;      ///< a point meeting every constraint was found
   GaitParams start;           ///< the start configuration
   GaitParams params;          ///< the optimum (or, if !feasible, the point of largest margin found)
+  bool before_valid = false;  ///< the start configuration could be walked (else `before` is empty)
   GaitObjectives before;      ///< the start configuration, at the configured sampling
   GaitObjectives after;       ///< `params`, at the configured sampling (evaluate_objectives)
   DesignEvaluation after_design;  ///< `params`' constraints at the configured sampling
