@@ -60,6 +60,7 @@ endif()
 if(TARGET biped7-cli)
   biped7_add_test(test_cli)
   biped7_add_test(test_cli_trajectory)
+  biped7_add_test(test_cli_optimize)
   # Figures (issue 8): every panel of every scenario, a reference image, the errors; skipped
   # (exit 77) when no Python 3 here has matplotlib.
   if(Python3_Interpreter_FOUND)

@@ -153,4 +153,30 @@ inline const std::vector<BadYaml>& bad_yamls() {
   return cases;
 }
 
+// Bad options of `biped7-cli optimize` (exit status 3): the arguments after the subcommand and
+// the text its one-line error must hold.
+struct BadOptimizeArgs {
+  const char* args;
+  const char* message;
+};
+
+inline void PrintTo(const BadOptimizeArgs& bad, std::ostream* os) { *os << bad.args; }
+
+inline const std::vector<BadOptimizeArgs>& bad_optimize_args() {
+  static const std::vector<BadOptimizeArgs> cases = {
+      {"--objective speed", "objective = speed is not one of knee-peak (default), knee-rms, energy, margin"},
+      {"--algorithm newton", "algorithm = newton is not one of direct-cobyla (default), multistart, cobyla, isres"},
+      {"--bounds x_ed=0.3:0.1", "bounds of x_ed = 0.3..0.1 must be finite with lower < upper"},
+      {"--bounds x_ed=0.1", "--bounds = 'x_ed=0.1' must be VARIABLE=LOWER:UPPER"},
+      {"--bounds step_length=0.4:0.6", "bounds: unknown variable 'step_length', must be one of x_ed, x_sd"},
+      {"--bounds x_sd=a:0.2", "--bounds = 'x_sd=a:0.2': 'a' is not a number"},
+      {"--bounds hip_height_min=0:0.6", "bounds of hip_height_min = 0..0.6 m must be positive"},
+      {"--bounds x_ed=-0.1:0.2", "bounds of x_ed = -0.1..0.2 m must not be negative"},
+      {"--bounds torso_pitch=-2:0.3", "bounds of torso_pitch = -2..0.3 rad must lie strictly between -1.5708 and 1.5708 rad"},
+      {"--min-margin nan", "min_margin = nan m must be a finite number"},
+      {"--search-period -0.01", "--search-period = -0.01 s must be zero or positive"},
+  };
+  return cases;
+}
+
 }  // namespace biped7::testing
