@@ -1,9 +1,10 @@
 # Google Benchmark target `bench` (preset `bench`): long measurements live here, not in tests.
 find_package(benchmark REQUIRED)
 
-add_executable(bench bench_dynamics.cpp bench_motion.cpp bench_walk.cpp bench_pipeline.cpp)
+add_executable(bench bench_dynamics.cpp bench_motion.cpp bench_walk.cpp bench_pipeline.cpp bench_optimize.cpp)
 target_link_libraries(bench PRIVATE biped7::biped7 benchmark::benchmark benchmark::benchmark_main)
-target_compile_definitions(bench PRIVATE BIPED7_BENCH_URDF="${PROJECT_SOURCE_DIR}/urdf/biped7.urdf")
+target_compile_definitions(bench PRIVATE BIPED7_BENCH_URDF="${PROJECT_SOURCE_DIR}/urdf/biped7.urdf"
+  BIPED7_BENCH_SOURCE="${PROJECT_SOURCE_DIR}")
 
 # Optional: the side-by-side comparison with Pinocchio (BENCHMARKS.md). The PyPI package `pin`
 # (pip install pin) ships the headers, and the Boost headers they need, under

@@ -603,7 +603,7 @@ OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const 
     const Problem::Point& v = problem.least_violation();
     const GaitParams at = v.u.empty() ? start : problem.params(v.u, fine);
     std::string why;
-    if (v.reach_deficit >= 0) why = "a leg is " + format_value(v.reach_deficit) + " m out of reach";
+    if (v.reach_deficit >= 0) why = "a leg is " + format_value(std::round(v.reach_deficit * 1e4) / 1e4) + " m out of reach";
     if (settings.joint_limits && v.joint_excess > 0)
       why += (why.empty() ? "" : " and ") + std::string(joint_names[v.joint_excess_joint]) + " is " +
              format_value(std::round(v.joint_excess * 1e4) / 1e4) + " rad beyond its URDF limit";

@@ -92,8 +92,8 @@ std::string table(const OptimizeResult& r, const OptimizeSettings& settings) {
     const std::string name = std::string("peak |tau| ") + joint_names[j] + " [N m]";
     row(name.c_str(), r.before.summary.peak_tau[j], r.after.summary.peak_tau[j], "%.2f");
   }
-  std::snprintf(line, sizeof line, "optimize: %s (objective %s, sampled every %g s; %d walks)\n", r.message.c_str(),
-                to_string(settings.objective), r.params.sample_period, r.evaluations);
+  std::snprintf(line, sizeof line, "optimize: %s; before and after evaluated every %g s\n", r.message.c_str(),
+                r.params.sample_period);
   out += line;
   return out;
 }
