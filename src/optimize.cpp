@@ -11,7 +11,9 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
 #include <nlopt.hpp>
+#include <unsupported/Eigen/AutoDiff>
 
 #include "biped7/error.hpp"
 #include "biped7/walk.hpp"
@@ -22,7 +24,8 @@ namespace {
 
 constexpr const char* variable_keys[design_variable_count] = {"x_ed", "x_sd", "hip_height_min", "hip_height_max",
                                                               "torso_pitch"};
-constexpr const char* algorithm_names[] = {"direct-cobyla", "multistart", "cobyla", "isres"};
+constexpr const char* algorithm_names[] = {"direct-cobyla", "multistart", "cobyla", "isres",
+                                           "direct-slsqp", "slsqp", "mma"};
 constexpr const char* objective_names[] = {"knee-peak", "knee-rms", "energy", "margin"};
 
 }  // namespace
@@ -61,10 +64,11 @@ void set(GaitParams& p, DesignVariable v, double value) noexcept {
 const char* to_string(OptimizeAlgorithm algorithm) noexcept { return algorithm_names[static_cast<int>(algorithm)]; }
 
 OptimizeAlgorithm parse_algorithm(const std::string& name) {
-  for (int i = 0; i < 4; ++i)
+  for (int i = 0; i < 7; ++i)
     if (name == algorithm_names[i]) return static_cast<OptimizeAlgorithm>(i);
   throw Error("algorithm", name,
-              "algorithm = " + name + " is not one of direct-cobyla (default), multistart, cobyla, isres");
+              "algorithm = " + name +
+                  " is not one of direct-cobyla (default), multistart, cobyla, isres, direct-slsqp, slsqp, mma");
 }
 
 GaitObjective parse_objective(const std::string& name) {
@@ -139,7 +143,11 @@ DesignEvaluation evaluate_design(const Model& model, const GaitParams& params) {
         status == WalkStatus::no_contact || status == WalkStatus::no_ground_reaction) {
       for (const LegIk<double>& leg : s.joints.legs) {
         const double deficit = leg.status == IkStatus::too_close ? leg.reach - leg.distance : leg.distance - leg.reach;
-        d.reach_deficit = std::max(d.reach_deficit, deficit);
+        if (deficit > d.reach_deficit) {
+          d.reach_deficit = deficit;
+          d.reach_time = t;
+          d.reach_leg = static_cast<std::size_t>(leg.side);
+        }
       }
     }
     if (status != WalkStatus::ok) {
@@ -163,9 +171,20 @@ DesignEvaluation evaluate_design(const Model& model, const GaitParams& params) {
         if (excess > d.joint_excess) {
           d.joint_excess = excess;
           d.joint_excess_joint = 3 * side + j;
+          d.joint_time = t;
         }
-        d.velocity_excess = std::max(d.velocity_excess, std::abs(s.joints.qd(k)) / lim.velocity - 1);
-        d.effort_excess = std::max(d.effort_excess, std::abs(s.tau(k)) / lim.effort - 1);
+        const double velocity = std::abs(s.joints.qd(k)) / lim.velocity - 1;
+        if (velocity > d.velocity_excess) {
+          d.velocity_excess = velocity;
+          d.velocity_time = t;
+          d.velocity_joint = 3 * side + j;
+        }
+        const double effort = std::abs(s.tau(k)) / lim.effort - 1;
+        if (effort > d.effort_excess) {
+          d.effort_excess = effort;
+          d.effort_time = t;
+          d.effort_joint = 3 * side + j;
+        }
       }
   }
   if (summary.samples > 0) {
@@ -186,6 +205,96 @@ DesignEvaluation evaluate_design(const Model& model, const GaitParams& params) {
 
 namespace {
 
+using Ad = Eigen::AutoDiffScalar<Eigen::Matrix<double, static_cast<int>(design_variable_count), 1>>;
+
+DesignGradient::Vector derivatives(const Ad& x) {
+  DesignGradient::Vector v{};
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = x.derivatives()(static_cast<Eigen::Index>(i));
+  return v;
+}
+
+double sign(double x) noexcept { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); }
+
+}  // namespace
+
+DesignGradient design_gradient(const Model& model, const GaitParams& params, const DesignEvaluation& at, bool sums) {
+  DesignGradient g;
+  g.valid = at.valid;
+  if (!at.valid) return g;
+  // Seed the five design variables: the walk then carries d/d(x_ed, x_sd, H_min, H_max, pitch).
+  HipDesign<Ad> design;
+  Ad* seeded[design_variable_count] = {&design.x_ed, &design.x_sd, &design.hip_height_min, &design.hip_height_max,
+                                       &design.torso_pitch};
+  for (std::size_t i = 0; i < design_variable_count; ++i)
+    *seeded[i] = Ad(get(params, static_cast<DesignVariable>(i)), static_cast<int>(design_variable_count),
+                    static_cast<int>(i));
+  const WalkEvaluator<Ad> walk(model, params, design);
+  WalkSample<Ad> s;
+  const auto at_time = [&](double t) { return walk.evaluate(Ad(t), s) == WalkStatus::ok; };
+  const WalkSummary& summary = at.objectives.summary;
+  // Peak knee: the knee (1 left, 4 right) and the sample where the summary found it.
+  const Eigen::Index knee = summary.peak_tau[1] >= summary.peak_tau[4] ? 1 : 4;
+  if (at_time(summary.peak_tau_time[static_cast<std::size_t>(knee)])) {
+    g.knee_peak = derivatives(s.tau(knee));
+    for (double& v : g.knee_peak) v *= sign(s.tau(knee).value());
+  }
+  if (at_time(summary.min_margin_time)) g.min_margin = derivatives(s.margin);
+  if (at_time(at.reach_time)) {
+    const LegIk<Ad>& leg = s.joints.legs[at.reach_leg];
+    g.reach_deficit = derivatives(leg.status == IkStatus::too_close ? Ad(-leg.distance) : leg.distance);
+  }
+  const auto limit_gradient = [&](double t, std::size_t j, int kind) {
+    DesignGradient::Vector v{};
+    if (!at_time(t)) return v;
+    const auto k = static_cast<Eigen::Index>(j);
+    const JointLimits& lim = model.legs[j / 3].limits[j % 3];
+    if (kind == 0) {
+      const double q = s.joints.q(k).value();
+      v = derivatives(s.joints.q(k));
+      if (lim.lower - q > q - lim.upper)
+        for (double& x : v) x = -x;
+    } else {
+      const Ad& x = kind == 1 ? s.joints.qd(k) : s.tau(k);
+      v = derivatives(x);
+      const double scale = sign(x.value()) / (kind == 1 ? lim.velocity : lim.effort);
+      for (double& e : v) e *= scale;
+    }
+    return v;
+  };
+  g.joint_excess = limit_gradient(at.joint_time, at.joint_excess_joint, 0);
+  g.velocity_excess = limit_gradient(at.velocity_time, at.velocity_joint, 1);
+  g.effort_excess = limit_gradient(at.effort_time, at.effort_joint, 2);
+  if (!sums) return g;
+  // knee_rms = sqrt((Σ τ_lk² + Σ τ_rk²) / 2N) and energy = trapezoidal ∫ Σ |τ q̇| dt, term by term.
+  const WalkEvaluator<double> plain(model, params);
+  const WalkTimes times(plain);
+  Eigen::Matrix<double, static_cast<int>(design_variable_count), 1> squares = decltype(squares)::Zero();
+  Eigen::Matrix<double, static_cast<int>(design_variable_count), 1> energy = decltype(energy)::Zero(), last = energy;
+  double last_time = 0;
+  for (std::size_t i = 0; i < times.count; ++i) {
+    const double t = times.at(i);
+    if (!at_time(t)) continue;
+    squares += s.tau(1).value() * s.tau(1).derivatives() + s.tau(4).value() * s.tau(4).derivatives();
+    Eigen::Matrix<double, static_cast<int>(design_variable_count), 1> power = decltype(power)::Zero();
+    for (Eigen::Index j = 0; j < 6; ++j) {
+      const Ad p = s.tau(j) * s.joints.qd(j);
+      power += sign(p.value()) * p.derivatives();
+    }
+    if (i > 0) energy += 0.5 * (power + last) * (t - last_time);
+    last = power;
+    last_time = t;
+  }
+  const double n = static_cast<double>(summary.samples);
+  if (at.objectives.knee_rms > 0) {
+    const Eigen::Matrix<double, static_cast<int>(design_variable_count), 1> rms = squares / (2 * n * at.objectives.knee_rms);
+    for (std::size_t i = 0; i < design_variable_count; ++i) g.knee_rms[i] = rms(static_cast<Eigen::Index>(i));
+  }
+  for (std::size_t i = 0; i < design_variable_count; ++i) g.energy[i] = energy(static_cast<Eigen::Index>(i));
+  return g;
+}
+
+namespace {
+
 // The problem in NLopt's terms: the active variables scaled to [0, 1] by their bounds.
 class Problem {
  public:
@@ -199,11 +308,14 @@ class Problem {
     budget_ = settings.polish_evaluations;
     switch (settings.algorithm) {
       case OptimizeAlgorithm::direct_cobyla:
+      case OptimizeAlgorithm::direct_slsqp:
       case OptimizeAlgorithm::isres:
         budget_ += settings.global_evaluations + (settings.global_starts + 1) * settings.local_evaluations;
         break;
       case OptimizeAlgorithm::multistart: budget_ += (settings.starts + 1) * settings.local_evaluations; break;
-      case OptimizeAlgorithm::cobyla: budget_ += settings.local_evaluations; break;
+      case OptimizeAlgorithm::cobyla:
+      case OptimizeAlgorithm::slsqp:
+      case OptimizeAlgorithm::mma: budget_ += settings.local_evaluations; break;
     }
   }
 
@@ -247,6 +359,14 @@ class Problem {
     double joint_excess = 0;        // [rad]
     std::size_t joint_excess_joint = 0;
     std::string failure;
+    // For the gradient-based algorithms (computed on demand): the point and its evaluation,
+    // and the derivatives of `objective` and `c` with respect to u.
+    GaitParams params;
+    DesignEvaluation design;
+    double scale = 1;
+    bool has_gradient = false;
+    std::vector<double> objective_gradient;
+    std::array<std::vector<double>, 7> c_gradient;
   };
 
   // The penalty of the global stage: objective plus ten scale units per unit of violation.
@@ -257,8 +377,8 @@ class Problem {
   }
 
   // `objective` may differ from the settings' (the margin fallback); `min_margin` too (none).
-  const Point& evaluate(const std::vector<double>& u, double period, GaitObjective objective, bool margin_constraint,
-                        const char* stage) {
+  Point& evaluate(const std::vector<double>& u, double period, GaitObjective objective, bool margin_constraint,
+                  const char* stage) {
     if (cached_ && cache_.u == u && cache_period_ == period && cache_objective_ == objective &&
         cache_margin_constraint_ == margin_constraint)
       return cache_;
@@ -296,6 +416,10 @@ class Problem {
     r.joint_excess = d.joint_excess;
     r.joint_excess_joint = d.joint_excess_joint;
     r.failure = d.failure;
+    r.params = p;
+    r.design = d;
+    r.scale = scale;
+    r.has_gradient = false;
     // A point the plan refused measures nothing about reach or joints: never the least violation.
     if (d.objectives.summary.samples == 0) r.violation = 1e300;
     if (!have_least_violation_ || r.violation < least_violation_.violation) {
@@ -327,6 +451,35 @@ class Problem {
       settings_.progress(progress);
     }
     return r;
+  }
+
+  // The derivatives of the point's scaled objective and constraints with respect to u
+  // (design_gradient, by automatic differentiation), once per point.
+  void gradient(Point& r, GaitObjective objective, bool margin_constraint) const {
+    if (r.has_gradient) return;
+    const std::size_t n = size();
+    r.objective_gradient.assign(n, 0.0);
+    for (auto& g : r.c_gradient) g.assign(n, 0.0);
+    r.has_gradient = true;
+    if (!r.design.valid) return;  // a refused point: no slope to follow
+    const bool sums = objective == GaitObjective::knee_rms || objective == GaitObjective::energy;
+    const DesignGradient g = design_gradient(model_, r.params, r.design, sums);
+    const DesignGradient::Vector f = g.objective(objective);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto v = static_cast<std::size_t>(variables_[i]);
+      const double range = bounds(i).upper - bounds(i).lower;  // d p / d u
+      r.objective_gradient[i] = f[v] * range / r.scale;
+      r.c_gradient[0][i] = margin_constraint ? -g.min_margin[v] * range / 0.01 : 0;
+      r.c_gradient[1][i] = g.reach_deficit[v] * range / 0.01;
+      r.c_gradient[2][i] = settings_.joint_limits ? g.joint_excess[v] * range / 0.01 : 0;
+      r.c_gradient[3][i] = g.velocity_excess[v] * range / 0.01;
+      r.c_gradient[4][i] = g.effort_excess[v] * range / 0.01;
+      const auto var = variables_[i];
+      r.c_gradient[5][i] = var == DesignVariable::hip_height_min   ? range / 0.01
+                           : var == DesignVariable::hip_height_max ? -range / 0.01
+                                                                   : 0;
+      r.c_gradient[6][i] = var == DesignVariable::x_ed || var == DesignVariable::x_sd ? range / 0.01 : 0;
+    }
   }
 
   struct Best {
@@ -398,10 +551,14 @@ struct Run {
 };
 
 double objective_callback(unsigned n, const double* x, double* gradient, void* data) {
-  static_cast<void>(gradient);  // derivative-free algorithms only
   Run& run = *static_cast<Run*>(data);
-  return run.problem.evaluate(std::vector<double>(x, x + n), run.period, run.objective, run.margin_constraint, run.stage)
-      .objective;
+  Problem::Point& p =
+      run.problem.evaluate(std::vector<double>(x, x + n), run.period, run.objective, run.margin_constraint, run.stage);
+  if (gradient != nullptr) {  // a gradient-based algorithm
+    run.problem.gradient(p, run.objective, run.margin_constraint);
+    std::copy(p.objective_gradient.begin(), p.objective_gradient.end(), gradient);
+  }
+  return p.objective;
 }
 
 double merit_callback(unsigned n, const double* x, double* gradient, void* data) {
@@ -412,11 +569,15 @@ double merit_callback(unsigned n, const double* x, double* gradient, void* data)
 }
 
 void constraints_callback(unsigned m, double* result, unsigned n, const double* x, double* gradient, void* data) {
-  static_cast<void>(gradient);
   Run& run = *static_cast<Run*>(data);
-  const Problem::Point& p =
+  Problem::Point& p =
       run.problem.evaluate(std::vector<double>(x, x + n), run.period, run.objective, run.margin_constraint, run.stage);
   for (unsigned i = 0; i < m; ++i) result[i] = p.c[i];
+  if (gradient != nullptr) {  // row i: d c_i / d u, row-major as NLopt wants
+    run.problem.gradient(p, run.objective, run.margin_constraint);
+    for (unsigned i = 0; i < m; ++i)
+      for (unsigned j = 0; j < n; ++j) gradient[i * n + j] = p.c_gradient[i][j];
+  }
 }
 
 // Runs one NLopt search; returns its end point (NLopt's own best).
@@ -491,6 +652,12 @@ OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const 
   problem.set_scale(scale);
 
   // Global and local stages on the coarse sampling, then the polish on the configured one.
+  // The local algorithm: COBYLA, or with gradients SLSQP or MMA.
+  const nlopt::algorithm local = settings.algorithm == OptimizeAlgorithm::direct_slsqp ||
+                                         settings.algorithm == OptimizeAlgorithm::slsqp
+                                     ? nlopt::LD_SLSQP
+                                 : settings.algorithm == OptimizeAlgorithm::mma ? nlopt::LD_MMA
+                                                                                : nlopt::LN_COBYLA;
   // `from`: local searches from this point only, without a global stage.
   const auto run_pipeline = [&](GaitObjective objective, bool margin_constraint, const std::vector<double>& from_point) {
     problem.forget_best();
@@ -500,6 +667,7 @@ OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const 
     if (!from_point.empty()) locals.push_back(from_point);
     else switch (settings.algorithm) {
       case OptimizeAlgorithm::direct_cobyla:
+      case OptimizeAlgorithm::direct_slsqp:
       case OptimizeAlgorithm::isres: {
         problem.record(true);
         search(settings.algorithm == OptimizeAlgorithm::isres ? nlopt::GN_ISRES : nlopt::GN_DIRECT_L, run, u,
@@ -526,7 +694,9 @@ OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const 
           locals.push_back(problem.scaled(q));
         }
         break;
-      case OptimizeAlgorithm::cobyla: locals.push_back(u); break;
+      case OptimizeAlgorithm::cobyla:
+      case OptimizeAlgorithm::slsqp:
+      case OptimizeAlgorithm::mma: locals.push_back(u); break;
     }
     run.stage = "local";
     // COBYLA's first step, 5 % of each range: the global stage's points already lie in their
@@ -537,7 +707,7 @@ OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const 
     bool have_local = false;
     for (const std::vector<double>& from : locals) {
       const std::vector<double> end =
-          search(nlopt::LN_COBYLA, run, from, settings.local_evaluations, settings.x_tolerance, local_step, false);
+          search(local, run, from, settings.local_evaluations, settings.x_tolerance, local_step, false);
       const Problem::Point p = problem.evaluate(end, coarse, objective, margin_constraint, "local");
       if (settings.algorithm == OptimizeAlgorithm::multistart && objective == settings.objective &&
           margin_constraint) {
@@ -564,7 +734,7 @@ OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const 
     run.period = fine;
     run.stage = "polish";
     problem.evaluate(best_local.u, fine, objective, margin_constraint, "polish");
-    search(nlopt::LN_COBYLA, run, best_local.u, settings.polish_evaluations, settings.x_tolerance, 0.02, false);
+    search(local, run, best_local.u, settings.polish_evaluations, settings.x_tolerance, 0.02, false);
   };
 
   run_pipeline(settings.objective, true, {});

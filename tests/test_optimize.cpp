@@ -255,6 +255,80 @@ TEST(Optimize, WithTheBundledJointLimitsNothingIsFeasibleAndTheMessageSaysWhy) {
   EXPECT_THAT(r.message, HasSubstr("rad beyond its URDF limit"));
 }
 
+// The gradients of the gradient-based algorithms (automatic differentiation through the whole
+// walk) against central differences of evaluate_design, for every objective and constraint and
+// every design variable, at points where no two samples tie for a peak (Table 1's x_ed = x_sd
+// on level ground is such a tie: there a peak is a kink and only a subgradient exists).
+TEST(DesignGradient, MatchesCentralDifferences) {
+  struct At {
+    const char* scenario;
+    double x_ed, x_sd, h_min, h_max, pitch;
+  };
+  for (const At& at : {At{"level", 0.21, 0.23, 0.60, 0.62, 0.05}, At{"slope-down-8", 0.19, 0.20, 0.58, 0.60, 0.05},
+                       At{"slope-up-10", 0.23, 0.23, 0.60, 0.62, -0.05}}) {
+    SCOPED_TRACE(at.scenario);
+    GaitParams p = scenario(at.scenario, 0.01);
+    p.x_ed = at.x_ed;
+    p.x_sd = at.x_sd;
+    p.hip_height_min = at.h_min;
+    p.hip_height_max = at.h_max;
+    p.torso_pitch = at.pitch;
+    const DesignEvaluation d = evaluate_design(robot(), p);
+    ASSERT_TRUE(d.valid) << d.failure;
+    const DesignGradient g = design_gradient(robot(), p, d);
+    ASSERT_TRUE(g.valid);
+    const double h = 1e-6;
+    for (std::size_t i = 0; i < design_variable_count; ++i) {
+      const auto v = static_cast<DesignVariable>(i);
+      SCOPED_TRACE(to_string(v));
+      GaitParams plus = p, minus = p;
+      set(plus, v, get(p, v) + h);
+      set(minus, v, get(p, v) - h);
+      const DesignEvaluation a = evaluate_design(robot(), plus), b = evaluate_design(robot(), minus);
+      const auto expect = [&](double analytic, double fa, double fb, const char* what) {
+        const double central = (fa - fb) / (2 * h);
+        EXPECT_NEAR(analytic, central, 1e-5 * std::max(1.0, std::abs(central))) << what;
+      };
+      expect(g.knee_peak[i], a.objectives.knee_peak, b.objectives.knee_peak, "knee_peak");
+      expect(g.knee_rms[i], a.objectives.knee_rms, b.objectives.knee_rms, "knee_rms");
+      expect(g.energy[i], a.objectives.energy, b.objectives.energy, "energy");
+      expect(g.min_margin[i], a.objectives.min_margin, b.objectives.min_margin, "min_margin");
+      expect(g.reach_deficit[i], a.reach_deficit, b.reach_deficit, "reach_deficit");
+      expect(g.joint_excess[i], a.joint_excess, b.joint_excess, "joint_excess");
+      expect(g.velocity_excess[i], a.velocity_excess, b.velocity_excess, "velocity_excess");
+      expect(g.effort_excess[i], a.effort_excess, b.effort_excess, "effort_excess");
+      expect(g.objective(GaitObjective::margin)[i], -a.objectives.min_margin, -b.objectives.min_margin, "-margin");
+    }
+    // Not all zero: the torso pitch moves the knee torque and the margin.
+    EXPECT_GT(std::abs(g.knee_peak[4]), 1.0);
+    EXPECT_GT(std::abs(g.min_margin[4]), 0.01);
+  }
+}
+
+// The gradient-based local algorithms from Table 1 beat it by far in a few dozen walks; MMA
+// reaches the derivative-free default's optimum within 2 %, SLSQP (whose quasi-Newton model
+// suits the kinks of a peak less) only within 15 % (measured at 10 ms: default 137.4, MMA within
+// 2 %, SLSQP 151.8 N m; at 1 ms: default 140.6, direct-slsqp 141.1, slsqp 142.3, mma 139.7).
+TEST(Optimize, GradientBasedAlgorithmsReachTheSameOptimum) {
+  const GaitParams start = scenario("level", 0.01);
+  OptimizeSettings s;
+  s.min_margin = -0.2967;
+  s.joint_limits = false;
+  const OptimizeResult reference = optimize_gait(robot(), start, s);
+  ASSERT_TRUE(reference.feasible) << reference.message;
+  for (OptimizeAlgorithm a : {OptimizeAlgorithm::mma, OptimizeAlgorithm::slsqp}) {
+    SCOPED_TRACE(to_string(a));
+    s.algorithm = a;
+    const OptimizeResult r = optimize_gait(robot(), start, s);
+    ASSERT_TRUE(r.feasible) << r.message;
+    EXPECT_GE(r.after.min_margin, -0.2967);
+    EXPECT_LT(r.after.knee_peak, 0.9 * r.before.knee_peak);
+    const double tolerance = a == OptimizeAlgorithm::mma ? 0.02 : 0.15;
+    EXPECT_NEAR(r.after.knee_peak, reference.after.knee_peak, tolerance * reference.after.knee_peak);
+    EXPECT_LT(r.evaluations, reference.evaluations / 5);  // a local search with slopes: far fewer walks
+  }
+}
+
 TEST(OptimizeSettings, BadSettingsNameTheSettingAndTheRange) {
   const GaitParams start = scenario("level", 0.01);
   OptimizeSettings s;
@@ -282,7 +356,8 @@ TEST(OptimizeSettings, BadSettingsNameTheSettingAndTheRange) {
   for (GaitObjective o : {GaitObjective::knee_peak, GaitObjective::knee_rms, GaitObjective::energy, GaitObjective::margin})
     EXPECT_EQ(parse_objective(to_string(o)), o);
   for (OptimizeAlgorithm a : {OptimizeAlgorithm::direct_cobyla, OptimizeAlgorithm::multistart, OptimizeAlgorithm::cobyla,
-                              OptimizeAlgorithm::isres})
+                              OptimizeAlgorithm::isres, OptimizeAlgorithm::direct_slsqp, OptimizeAlgorithm::slsqp,
+                              OptimizeAlgorithm::mma})
     EXPECT_EQ(parse_algorithm(to_string(a)), a);
 }
 

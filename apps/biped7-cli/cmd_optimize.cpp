@@ -115,8 +115,10 @@ void register_optimize_command(CLI::App& app) {
   command->add_option("--min-margin", o->min_margin, "Constraint: minimum stability margin over the whole walk [m]")
       ->capture_default_str();
   command->add_option("--algorithm", o->algorithm,
-                      "direct-cobyla (global DIRECT-L then local COBYLA), multistart (COBYLA from 9 points), "
-                      "cobyla (local, from the configuration), isres (global ISRES then COBYLA)")
+                      "Derivative-free: direct-cobyla (global DIRECT-L then local COBYLA), multistart (COBYLA "
+                      "from 9 points), cobyla (local, from the configuration), isres (global ISRES then COBYLA); "
+                      "with gradients by automatic differentiation: direct-slsqp (DIRECT-L then SLSQP), slsqp, "
+                      "mma (local, from the configuration)")
       ->capture_default_str();
   command->add_option("--bounds", o->bounds,
                       "VARIABLE=LOWER:UPPER[,...] (m or rad); defaults x_ed, x_sd 0:0.3, hip_height_min, "

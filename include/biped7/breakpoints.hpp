@@ -158,9 +158,23 @@ struct GaitBreakpoints {
   Scalar t_end{0};                               ///< end of the walk, N T_c + T_d, in [s]
 };
 
+/// The hip design variables of the optimizer (optimize.hpp) in the plan's scalar type: x_ed,
+/// x_sd, H_min, H_max [m] and the torso pitch [rad]. By default the configuration's values; with
+/// an automatic-differentiation Scalar they can be seeded, so that the whole walk carries its
+/// derivatives with respect to them (the gradients of the optimizer).
+template <class Scalar>
+struct HipDesign {
+  Scalar x_ed{0}, x_sd{0}, hip_height_min{0}, hip_height_max{0}, torso_pitch{0};
+
+  static HipDesign of(const GaitParams& p) {
+    return {Scalar(p.x_ed), Scalar(p.x_sd), Scalar(p.hip_height_min), Scalar(p.hip_height_max), Scalar(p.torso_pitch)};
+  }
+};
+
 /// Huang's periodic hip state of the steady step of `segment` (see the file comment).
 template <class Scalar>
-SteadyHip<Scalar> steady_hip(const GaitParams& p, const TerrainSegment& segment) {
+SteadyHip<Scalar> steady_hip(const GaitParams& p, const TerrainSegment& segment,
+                             const HipDesign<Scalar>& design) {
   using std::cos;
   using std::sin;
   using std::tan;
@@ -169,14 +183,14 @@ SteadyHip<Scalar> steady_hip(const GaitParams& p, const TerrainSegment& segment)
   const Scalar d = Scalar(p.step_length);
   const Scalar tc = Scalar(p.cycle_time);
   const Scalar td = Scalar(p.double_support_time);
-  const Scalar xed = Scalar(p.x_ed);
-  const Scalar xsd = Scalar(p.x_sd);
+  const Scalar xed = design.x_ed;
+  const Scalar xsd = design.x_sd;
   // Eq. (9)/(10) for a rear sole at the origin, the support sole D_s further along the surface.
   const auto x = CubicSpline<Scalar>::periodic({Scalar(0), td, tc}, {xed * c, (d - xsd) * c, (d + xed) * c});
   const Scalar tmid = (tc + td) / Scalar(2);  // mid single support, see make_breakpoints
   const Scalar rise = segment.type == TerrainType::stairs ? Scalar(segment.riser) : Scalar(0);
-  const Scalar hmin = Scalar(p.hip_height_min) * c;
-  const Scalar hmax = Scalar(p.hip_height_max) * c;
+  const Scalar hmin = design.hip_height_min * c;
+  const Scalar hmax = design.hip_height_max * c;
   // Eqs. (11)-(13): H cos λ above the plane under the hip (the plane through both soles), on
   // stairs above the lower of the rear and front treads at k T_c (see make_breakpoints).
   const Scalar low = rise < Scalar(0) ? rise : Scalar(0);
@@ -195,8 +209,9 @@ SteadyHip<Scalar> steady_hip(const GaitParams& p, const TerrainSegment& segment)
 /// Computes every breakpoint of the walk described by `params` for `model` (foot geometry from
 /// the URDF's heel, toe and sole points; the legs may differ). Throws biped7::Error on a
 /// parameter the breakpoints cannot be built from.
+/// `design` replaces the hip variables of `p` (the overload below takes them from `p`).
 template <class Scalar>
-GaitBreakpoints<Scalar> make_breakpoints(const Model& model, const GaitParams& p) {
+GaitBreakpoints<Scalar> make_breakpoints(const Model& model, const GaitParams& p, const HipDesign<Scalar>& design) {
   using std::cos;
   using std::sin;
   GaitBreakpoints<Scalar> g;
@@ -210,7 +225,7 @@ GaitBreakpoints<Scalar> make_breakpoints(const Model& model, const GaitParams& p
   const Scalar qb = Scalar(p.lift_off_angle);
   const Scalar qf = Scalar(p.strike_angle);
   g.t_end = Scalar(n) * tc + td;
-  for (const TerrainSegment& s : p.terrain) g.steady.push_back(steady_hip<Scalar>(p, s));
+  for (const TerrainSegment& s : p.terrain) g.steady.push_back(steady_hip<Scalar>(p, s, design));
 
   for (int k = 0; k < n; ++k) {
     SwingBreakpoints<Scalar> w;
@@ -248,7 +263,7 @@ GaitBreakpoints<Scalar> make_breakpoints(const Model& model, const GaitParams& p
       if (j < 0 || j >= n || terrain.riser_of_step(j) == Scalar(0)) continue;
       const TerrainSegment& stairs = p.terrain[static_cast<std::size_t>(terrain.segment_of_step(j))];
       const Scalar top = std::max({w.start.sole.y(), support.sole.y(), w.end.sole.y()});
-      peak_z = std::max(peak_z, top + Scalar(stairs.clearance));
+      peak_z = std::max(peak_z, Scalar(top + Scalar(stairs.clearance)));
       w.clearance = std::max(w.clearance, Scalar(stairs.clearance));
     }
     // Corners the stride passes over: a stair nosing (H_st above it) or a crest (H_ao).
@@ -272,10 +287,10 @@ GaitBreakpoints<Scalar> make_breakpoints(const Model& model, const GaitParams& p
     const Foothold<Scalar>& f = terrain.foothold(j);
     return f.sole.y() + along * sin(f.angle) + height * cos(f.angle);
   };
-  const Scalar xed = Scalar(p.x_ed);
-  const Scalar xsd = Scalar(p.x_sd);
-  const Scalar hmin = Scalar(p.hip_height_min);
-  const Scalar hmax = Scalar(p.hip_height_max);
+  const Scalar xed = design.x_ed;
+  const Scalar xsd = design.x_sd;
+  const Scalar hmin = design.hip_height_min;
+  const Scalar hmax = design.hip_height_max;
   // Hip z at k T_c (k ≥ 1): H_min cos λ above the lower of the rear (f_k) and front (f_(k+1))
   // surfaces under the hip. Going up that is the rear one, as eq. (13) has it; going down it is
   // the front one: eq. (13) read literally for a descent keeps the hip a riser too high for the
@@ -332,6 +347,12 @@ GaitBreakpoints<Scalar> make_breakpoints(const Model& model, const GaitParams& p
     g.hip.push_back(b);
   }
   return g;
+}
+
+/// The breakpoints with the hip variables of `p`.
+template <class Scalar>
+GaitBreakpoints<Scalar> make_breakpoints(const Model& model, const GaitParams& p) {
+  return make_breakpoints<Scalar>(model, p, HipDesign<Scalar>::of(p));
 }
 
 }  // namespace biped7

@@ -173,8 +173,8 @@ void forward_kinematics_from_pitches(const Model& model, const BaseState<Scalar>
       const auto li = static_cast<std::size_t>(leg_link(side, j));
       const auto ji = static_cast<Eigen::Index>(joint_index(side, static_cast<std::size_t>(j)));
       LinkState<Scalar>& link = out.links[li];
-      attach(*parent, *joint[j], pitch[li], c[li], s[li], parent->omega + Scalar(qd[ji]),
-             parent->alpha + Scalar(qdd[ji]), link);
+      attach(*parent, *joint[j], pitch[li], c[li], s[li], Scalar(parent->omega + Scalar(qd[ji])),
+             Scalar(parent->alpha + Scalar(qdd[ji])), link);
       fill_com(*inertia[j], link);
       const Scalar m = Scalar(inertia[j]->mass);
       mass += m;

@@ -62,9 +62,13 @@ enum class OptimizeAlgorithm {
   multistart,     ///< local COBYLA from `starts` low-discrepancy points and the start; derivative-free
   cobyla,         ///< local COBYLA from the start configuration only; derivative-free
   isres,          ///< global ISRES (stochastic, fixed seed), then local COBYLA; derivative-free
+  direct_slsqp,   ///< global DIRECT-L, then local SLSQP with automatic-differentiation gradients
+  slsqp,          ///< local SLSQP from the start configuration, gradients as above
+  mma,            ///< local MMA (Svanberg) from the start configuration, gradients as above
 };
 
-/// "direct-cobyla", "multistart", "cobyla", "isres", as on the command line.
+/// "direct-cobyla", "multistart", "cobyla", "isres", "direct-slsqp", "slsqp", "mma", as on the
+/// command line.
 const char* to_string(OptimizeAlgorithm algorithm) noexcept;
 /// The algorithm of a command-line name; throws biped7::Error naming the valid names.
 OptimizeAlgorithm parse_algorithm(const std::string& name);
@@ -125,6 +129,9 @@ struct DesignEvaluation {
   std::size_t joint_excess_joint = 0;  ///< ... of this joint (joint_names order)
   double velocity_excess = 0;  ///< max |q̇| / velocity limit − 1 (≤ 0 inside)
   double effort_excess = 0;    ///< max |τ| / effort limit − 1 (≤ 0 inside)
+  /// Where each maximum is attained (for design_gradient): time [s] and joint or leg index.
+  double reach_time = 0, joint_time = 0, velocity_time = 0, effort_time = 0;
+  std::size_t reach_leg = 0, velocity_joint = 0, effort_joint = 0;
 
   /// Every constraint met, with a minimum margin of at least `min_margin` [m] (and the joint
   /// angle limits unless `joint_limits` is false).
@@ -138,6 +145,38 @@ struct DesignEvaluation {
 /// invalid configuration: `valid` and the constraint values say why). For a valid configuration
 /// the objectives equal evaluate_objectives' (tested).
 DesignEvaluation evaluate_design(const Model& model, const GaitParams& params);
+
+/// Derivatives of evaluate_design's objectives and constraints with respect to the five design
+/// variables (DesignVariable order: x_ed, x_sd, H_min, H_max [per m], torso pitch [per rad]),
+/// by automatic differentiation: the whole walk (plan, IK, kinematics, dynamics, ZMP) on
+/// Eigen's AutoDiffScalar seeded in HipDesign. A peak or minimum is differentiated at the sample
+/// where `at` found it (a subgradient where samples tie); knee_rms and energy sum every sample.
+struct DesignGradient {
+  using Vector = std::array<double, design_variable_count>;
+  bool valid = false;  ///< `at` was valid (every sample evaluated)
+  Vector knee_peak{}, knee_rms{}, energy{}, min_margin{};
+  Vector reach_deficit{}, joint_excess{}, velocity_excess{}, effort_excess{};
+
+  /// The derivative of GaitObjectives::value(objective) (margin: of −min_margin).
+  Vector objective(GaitObjective objective) const noexcept {
+    switch (objective) {
+      case GaitObjective::knee_rms: return knee_rms;
+      case GaitObjective::energy: return energy;
+      case GaitObjective::margin: {
+        Vector v{};
+        for (std::size_t i = 0; i < v.size(); ++i) v[i] = -min_margin[i];
+        return v;
+      }
+      case GaitObjective::knee_peak: break;
+    }
+    return knee_peak;
+  }
+};
+
+/// The gradient of evaluate_design(model, params) = `at`; `sums`: also knee_rms and energy (an
+/// automatic-differentiation pass over every sample, the costly part).
+DesignGradient design_gradient(const Model& model, const GaitParams& params, const DesignEvaluation& at,
+                               bool sums = true);
 
 /// The result of an optimization.
 struct OptimizeResult {

@@ -13,6 +13,16 @@
 
 namespace biped7 {
 
+/// The value of a scalar as a double: the scalar itself, or the value of an automatic
+/// differentiation scalar (Eigen's AutoDiffScalar, whose value() is the real part), for the
+/// decisions (which step, is it finite) and messages that templated code takes in double.
+inline double scalar_value(double x) noexcept { return x; }
+inline double scalar_value(long double x) noexcept { return static_cast<double>(x); }
+template <class Scalar>
+auto scalar_value(const Scalar& x) noexcept -> decltype(static_cast<double>(x.value())) {
+  return static_cast<double>(x.value());
+}
+
 /// A point or vector (x, z) in the sagittal plane of scalar type `Scalar`, in [m] or [m/s^k].
 template <class Scalar>
 using Vector2 = Eigen::Matrix<Scalar, 2, 1>;

@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
+#include "biped7/planar.hpp"
 #include "biped7/curve.hpp"
 #include "biped7/error.hpp"
 
@@ -205,7 +206,7 @@ class CubicSpline {
     for (std::size_t i = 0; i <= m; ++i)
       if (free[i]) y[i] = x(free_index[i]);
     for (Eigen::Index i = 0; i < x.size(); ++i)
-      if (!isfinite(x(i))) throw Error(what, "", what + ": the spline fit is not finite");
+      if (!std::isfinite(scalar_value(x(i)))) throw Error(what, "", what + ": the spline fit is not finite");
 
     // Local cubic of piece i in s = t - t_i.
     curve_ = PiecewisePolynomial<Scalar>();

@@ -94,11 +94,17 @@ template <class Scalar>
 class GaitPlan {
  public:
   /// Builds the plan; throws biped7::Error (invalid parameter) or biped7::InfeasibleError.
-  GaitPlan(const Model& model, const GaitParams& params) : GaitPlan(model, params, true) {}
+  GaitPlan(const Model& model, const GaitParams& params)
+      : GaitPlan(model, params, true, HipDesign<Scalar>::of(params)) {}
 
   /// Builds without the feasibility check (used by it, and by tests that probe limits).
   static GaitPlan unchecked(const Model& model, const GaitParams& params) {
-    return GaitPlan(model, params, false);
+    return GaitPlan(model, params, false, HipDesign<Scalar>::of(params));
+  }
+  /// As unchecked, with the hip variables from `design` instead of `params` (optimize.hpp seeds
+  /// them with automatic-differentiation scalars).
+  static GaitPlan unchecked(const Model& model, const GaitParams& params, const HipDesign<Scalar>& design) {
+    return GaitPlan(model, params, false, design);
   }
 
   const GaitParams& params() const noexcept { return params_; }
@@ -141,7 +147,7 @@ class GaitPlan {
     std::vector<TimedValue<Scalar>> ankle_z_points;
   };
 
-  GaitPlan(const Model& model, const GaitParams& params, bool checked);
+  GaitPlan(const Model& model, const GaitParams& params, bool checked, const HipDesign<Scalar>& design);
 
   const SwingCurves& swing(int k) const noexcept { return swings_[static_cast<std::size_t>(k)]; }
 
@@ -186,6 +192,7 @@ class GaitPlan {
   void require_feasible(const Model& model) const;
 
   GaitParams params_;
+  Scalar torso_pitch_{0};  // the design's, [rad]
   GaitBreakpoints<Scalar> bp_;
   std::vector<SwingCurves> swings_;
   PiecewisePolynomial<Scalar> hip_x_, hip_z_;
@@ -200,7 +207,7 @@ void GaitPlan<Scalar>::evaluate(const Scalar& t_in, GaitSample<Scalar>& out) con
   out.time = t;
   const int n = step_count();
   const Scalar tc = Scalar(params_.cycle_time);
-  int k = static_cast<int>(floor(static_cast<double>(t / tc)));
+  int k = static_cast<int>(floor(scalar_value(Scalar(t / tc))));
   if (k < 0) k = 0;
   if (Scalar(k) * tc > t) --k;  // guard the rounding of t / T_c
   if (k >= n) {
@@ -224,7 +231,7 @@ void GaitPlan<Scalar>::evaluate(const Scalar& t_in, GaitSample<Scalar>& out) con
   out.base.position = Vector2<Scalar>(x.value, z.value);
   out.base.velocity = Vector2<Scalar>(x.first, z.first);
   out.base.acceleration = Vector2<Scalar>(x.second, z.second);
-  out.base.pitch = Scalar(params_.torso_pitch);
+  out.base.pitch = torso_pitch_;
   out.base.pitch_d = Scalar(0);
   out.base.pitch_dd = Scalar(0);
 }
@@ -270,9 +277,11 @@ Scalar GaitPlan<Scalar>::foot_clearance(const Model& model, const FootState<Scal
 }
 
 template <class Scalar>
-GaitPlan<Scalar>::GaitPlan(const Model& model, const GaitParams& params, bool checked) : params_(params) {
+GaitPlan<Scalar>::GaitPlan(const Model& model, const GaitParams& params, bool checked,
+                           const HipDesign<Scalar>& design)
+    : params_(params), torso_pitch_(design.torso_pitch) {
   validate(params);
-  bp_ = make_breakpoints<Scalar>(model, params);
+  bp_ = make_breakpoints<Scalar>(model, params, design);
   build(model);
   for (Side side : {Side::left, Side::right}) {
     const Foothold<Scalar>& f = bp_.terrain.foothold(side == Side::left ? 0 : 1);
@@ -287,7 +296,7 @@ template <class Scalar>
 std::vector<Scalar> GaitPlan<Scalar>::times_every(const Scalar& period) const {
   std::vector<Scalar> t;
   for (long i = 0;; ++i) {
-    const Scalar ti = Scalar(i) * period;
+    const Scalar ti = Scalar(static_cast<double>(i)) * period;
     if (ti > bp_.t_end - period * Scalar(1e-9)) break;
     t.push_back(ti);
   }
@@ -336,11 +345,11 @@ void GaitPlan<Scalar>::build(const Model& model) {
     const Leg& leg = model.leg(w.side);
     for (std::size_t e = 0; e < w.nosings.size(); ++e) {
       const Vector2<Scalar>& nose = w.nosings[e];
-      for (const Scalar& target : {nose.x() - Scalar(leg.toe.x()), nose.x() - Scalar(leg.heel.x())}) {
+      for (const Scalar& target : {Scalar(nose.x() - Scalar(leg.toe.x())), Scalar(nose.x() - Scalar(leg.heel.x()))}) {
         const std::optional<Scalar> t = reach_time(ankle_x, target, w.time[1], w.time[3]);
         if (!t) continue;
         bool near = false;
-        for (const auto& q : c.ankle_z_points) near = near || std::abs(static_cast<double>(q.time - *t)) < 0.02;
+        for (const auto& q : c.ankle_z_points) near = near || std::abs(scalar_value(Scalar(q.time - *t))) < 0.02;
         if (!near) c.ankle_z_points.push_back({*t, nose.y() + w.nosing_clearance[e]});
       }
     }
@@ -498,17 +507,17 @@ void GaitPlan<Scalar>::require_feasible(const Model& model) const {
     const LegIk<Scalar>& ik = failure->ik;
     throw InfeasibleError(
         "hip_height_max", format_value(params_.hip_height_max) + " m",
-        "the gait is out of reach at t = " + format_value(static_cast<double>(failure->time)) + " s: the " +
-            side_name(ik.side) + " leg is asked to span " + mm(static_cast<double>(ik.distance)) + " m (" +
-            to_string(ik.status) + "), its reach is " + mm(static_cast<double>(ik.reach)) +
+        "the gait is out of reach at t = " + format_value(scalar_value(failure->time)) + " s: the " +
+            side_name(ik.side) + " leg is asked to span " + mm(scalar_value(ik.distance)) + " m (" +
+            to_string(ik.status) + "), its reach is " + mm(scalar_value(ik.reach)) +
             " m; check hip_height_min = " + format_value(params_.hip_height_min) + " m, hip_height_max = " +
             format_value(params_.hip_height_max) + " m, x_ed and x_sd");
   }
   throw InfeasibleError(
       "ankle_peak_height", format_value(params_.ankle_peak_height) + " m",
       "ankle_peak_height = " + format_value(params_.ankle_peak_height) + " m: the " + side_name(failure->side) +
-          " foot would go " + format_value(static_cast<double>(failure->depth)) + " m into the ground at t = " +
-          format_value(static_cast<double>(failure->time)) +
+          " foot would go " + format_value(scalar_value(failure->depth)) + " m into the ground at t = " +
+          format_value(scalar_value(failure->time)) +
           " s; " +
           (params_.interpolation == Interpolation::vandermonde
                ? std::string("the Vandermonde polynomials of this swing oscillate, use interpolation: spline")

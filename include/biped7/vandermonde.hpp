@@ -21,6 +21,7 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
+#include "biped7/planar.hpp"
 #include "biped7/curve.hpp"
 #include "biped7/error.hpp"
 
@@ -69,18 +70,21 @@ class VandermondeFit {
       // d^d/dτ^d τ^j = j!/(j−d)! τ^(j−d).
       for (Eigen::Index j = c.order; j < n; ++j) {
         Scalar falling(1);
-        for (Eigen::Index k = 0; k < c.order; ++k) falling *= Scalar(j - k);
+        for (Eigen::Index k = 0; k < c.order; ++k) falling *= Scalar(static_cast<double>(j - k));
         a(r, j) = falling * power(tau, j - c.order);
       }
       b(r) = c.value * power(span, c.order);  // dy/dτ = (t_1 − t_0) dy/dt
     }
-    const Eigen::JacobiSVD<Matrix> svd(a);
-    const Vector sigma = svd.singularValues();
-    const Scalar smallest = sigma(n - 1);
-    condition_ = smallest > Scalar(0) ? sigma(0) / smallest : std::numeric_limits<Scalar>::infinity();
+    // The condition number decides, it is not differentiated: from the values of `a` (for an
+    // automatic-differentiation Scalar the SVD would otherwise run on derivative-carrying numbers).
+    const Eigen::MatrixXd values = a.unaryExpr([](const Scalar& x) { return scalar_value(x); });
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(values);
+    const Eigen::VectorXd sigma = svd.singularValues();
+    const double smallest = sigma(n - 1);
+    condition_ = Scalar(smallest > 0 ? sigma(0) / smallest : std::numeric_limits<double>::infinity());
     if (!(condition_ <= Scalar(max_condition))) {
       char text[64];
-      std::snprintf(text, sizeof text, "%.3g", static_cast<double>(condition_));
+      std::snprintf(text, sizeof text, "%.3g", scalar_value(condition_));
       char limit[32];
       std::snprintf(limit, sizeof limit, "%.3g", max_condition);
       throw Error("interpolation", "vandermonde",
@@ -95,7 +99,7 @@ class VandermondeFit {
         PiecewisePolynomial<Scalar>::Coefficients::Zero();
     for (Eigen::Index j = 0; j < n; ++j) {
       c[j] = coef_tau(j) / power(span, j);
-      if (!isfinite(c[j]))
+      if (!std::isfinite(scalar_value(c[j])))
         throw Error("interpolation", "vandermonde",
                     "interpolation = vandermonde: the " + what + " fit is not finite");
     }

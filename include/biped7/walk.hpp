@@ -108,6 +108,15 @@ class WalkEvaluator {
         plan_(GaitPlan<Scalar>::unchecked(model, params)),
         dynamics_(FloatingBaseParameters<Scalar>::from_model(model, params.gravity)) {}
 
+  /// As above, with the hip variables (x_ed, x_sd, H_min, H_max, torso pitch) from `design`:
+  /// with automatic-differentiation scalars seeded there, every output of evaluate() carries
+  /// its derivatives with respect to them (optimize.hpp's gradients).
+  WalkEvaluator(const Model& model, const GaitParams& params, const HipDesign<Scalar>& design)
+      : model_(model),
+        params_(params),
+        plan_(GaitPlan<Scalar>::unchecked(model, params, design)),
+        dynamics_(FloatingBaseParameters<Scalar>::from_model(model, params.gravity)) {}
+
   const Model& model() const noexcept { return model_; }
   const GaitParams& params() const noexcept { return params_; }
   const GaitPlan<Scalar>& plan() const noexcept { return plan_; }
