@@ -180,7 +180,8 @@ TEST(Trajectory, PositionVelocityAccelerationContinuousAtEveryKnot) {
       for (const auto& q : plan.swing_z_points(w.step)) knots.push_back(q.time);
       knots.push_back(plan.swing_split(w.step));
     }
-    // Step boundaries and terrain-segment transitions are among these (k T_c, k T_c + T_d).
+    // Step boundaries and terrain-segment transitions are among these (t_start + k T_c, and
+    // T_d later).
     ASSERT_GT(knots.size(), 20u);
     for (double t : knots) expect_continuous_at(plan, t, name);
   }
@@ -191,8 +192,9 @@ TEST(Trajectory, HipMeetsHuangsPeriodicConditionsOnSteadySteps) {
   const GaitPlan<double> plan(table1_model(), p);
   const double tc = p.cycle_time;
   for (int k = 1; k + 2 < 8; ++k) {
-    const auto a = plan.hip_x().evaluate(k * tc);
-    const auto b = plan.hip_x().evaluate((k + 1) * tc);
+    const double t_k = plan.breakpoints().step_begin(k);  // t_start + k T_c
+    const auto a = plan.hip_x().evaluate(t_k);
+    const auto b = plan.hip_x().evaluate(t_k + tc);
     EXPECT_NEAR(a.first, b.first, 1e-12) << "step " << k;
     EXPECT_NEAR(a.second, b.second, 1e-11) << "step " << k;
     // A steady block is exactly the periodic spline through its three breakpoints.
@@ -200,7 +202,7 @@ TEST(Trajectory, HipMeetsHuangsPeriodicConditionsOnSteadySteps) {
     const auto periodic = CubicSpline<double>::periodic({h.x[0].time, h.x[1].time, h.x[2].time},
                                                          {h.x[0].value, h.x[1].value, h.x[2].value});
     for (int i = 0; i <= 20; ++i) {
-      const double t = k * tc + tc * i / 20.0;
+      const double t = t_k + tc * i / 20.0;
       EXPECT_NEAR(plan.hip_x().evaluate(t).value, periodic.value(t), 1e-12);
     }
   }
@@ -224,11 +226,12 @@ TEST(Trajectory, SplineAndVandermondeAgreeClosely) {
       }
     }
     // The same breakpoints and end conditions; the curves differ only between breakpoints.
-    // Measured with Table 1: hip 1.6 cm, ankle 5.7-7.4 cm, foot angle 0.16 rad, the largest
-    // where the degree-7 foot-angle polynomial (zero velocity and acceleration at both ends)
-    // bulges between lift-off and strike, which the spline's extra end knots avoid.
-    EXPECT_LT(hip, 0.02);
-    EXPECT_LT(ankle, 0.09);
+    // Measured with Table 1: hip 1.6-2.1 cm (the most in the long designed first block), ankle
+    // 5.7-8.9 cm, foot angle 0.16 rad, the largest where the degree-7 foot-angle polynomial
+    // (zero velocity and acceleration at both ends) bulges between lift-off and strike, which
+    // the spline's extra end knots avoid.
+    EXPECT_LT(hip, 0.025);
+    EXPECT_LT(ankle, 0.1);
     EXPECT_LT(angle, 0.2);
   }
 }

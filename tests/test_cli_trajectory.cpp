@@ -83,8 +83,8 @@ TEST(CliTrajectory, WritesTheCsv) {
     ++rows;
   }
   EXPECT_TRUE(saw_single);
-  EXPECT_NEAR(last_t, 4 * 0.9 + 0.18, 1e-12);  // N T_c + T_d
-  EXPECT_EQ(rows, 3781);                        // every 1 ms, both ends
+  EXPECT_NEAR(last_t, (0.9 - 0.18) + 4 * 0.9 + 0.18, 1e-12);  // t_start + N T_c + T_d
+  EXPECT_EQ(rows, 4501);                                      // every 1 ms, both ends
 }
 
 TEST(CliTrajectory, UnreachableStepExitsWithStatus4AndTheReach) {

@@ -181,8 +181,8 @@ TEST(Walk, LoweredHipNeedsMoreKneeTorque) {
   // three surfaces, and for the whole-walk peak on level ground and downhill. Uphill (+10°) the
   // whole-walk peak of both gaits is set by the first instant of single support, where the
   // Table 1 hip motion has left the ZMP some 0.2 m behind the new stance heel (the foot would
-  // tip): there the nominal gait's knee peaks at 245.1 N·m against the lowered gait's 243.3 N·m,
-  // within 1 %, so the whole-walk peak is not asserted there (README, "The walk").
+  // tip): there the nominal gait's knee peaks at 239.3 N·m against the lowered gait's 233.7 N·m,
+  // so the whole-walk peak is not asserted there (README, "The walk").
   for (const auto& [nominal, lowered, whole_walk_peak] : {std::tuple{"level", "level-low-hip", true},
                                                           std::tuple{"slope-up-10", "slope-up-10-low-hip", false},
                                                           std::tuple{"slope-down-8", "slope-down-8-low-hip", true}}) {

@@ -31,7 +31,8 @@
 /// rest with continuous acceleration.
 ///
 /// ## The hip (eqs. (9)-(13)) in blocks, one per step
-/// Block k spans [k T_c, (k+1) T_c] (the last one runs on to the end of the walk, N T_c + T_d).
+/// Block k spans [k T_c, (k+1) T_c], counted from t_start (see the designed first step; block 0
+/// starts at 0, the last one runs on to the end of the walk, t_start + N T_c + T_d).
 /// Its x breakpoints are eq. (9)/(10) for any surface: f_k.x + x_ed cos λ_k at k T_c and
 /// f_(k+1).x − x_sd cos λ_(k+1) at k T_c + T_d. Its z breakpoints put the hip H cos λ vertically
 /// above the support plane under it: H_min at k T_c (above the lower of the rear and front
@@ -54,14 +55,20 @@
 ///   designed terrain transition);
 /// - zero at t = 0 and at the end: the walk starts and ends standing.
 /// Designed first step: the walk starts standing in a stride stance (terrain.hpp: the left foot
-/// one step length behind the right), the hip at rest midway between the feet (D_s/2 ahead of the rear one; with x_ed = 0.23
-/// the downhill start would leave the front leg short) and H_min cos λ above the ground:
-/// statically balanced between the feet. Step 0 is then a
-/// full stride with every breakpoint of eqs. (1)-(13); only its starting hip velocity and
-/// acceleration are zero instead of periodic (with the feet together instead, the hip could not
-/// keep up with a full-length swing and the swing leg ran out of reach). Designed last step: the swing foot lands beside the support foot
-/// at N T_c (f_(N+1) = f_N), the hip has no x breakpoint at N T_c and comes to rest over the feet
-/// at f_N, H_min cos λ_N above the ground, at N T_c + T_d, when the landed foot is flat.
+/// one step length behind the right), both feet flat, the hip at rest H_min cos λ above the
+/// ground. Its first double support lasts a whole cycle, T_c instead of T_d: step k begins at
+/// t_start + k T_c with t_start = T_c − T_d, and the left foot starts turning about its toe at
+/// t_start. Over that double support the hip accelerates from rest into Huang's periodic motion
+/// (the spline through its lift-off position), starting half the distance its periodic lift-off
+/// speed would cover in T_c behind its
+/// lift-off position (a steady acceleration; no farther back than both legs reach). With
+/// only T_d to accelerate in (the earlier design) the hip needed several m/s² and threw the ZMP
+/// up to 0.3 m behind the rear foot; with both feet flat for T_c the ZMP stays between them.
+/// Step 0 is otherwise a full stride with every breakpoint of eqs. (1)-(13) (with the feet
+/// together instead, the hip could not keep up with a full-length swing and the swing leg ran
+/// out of reach). Designed last step: the swing foot lands beside the support foot
+/// at t_start + N T_c (f_(N+1) = f_N), the hip has no x breakpoint then and comes to rest over
+/// the feet at f_N, H_min cos λ_N above the ground, T_d later, when the landed foot is flat.
 
 #include <algorithm>
 #include <array>
@@ -122,10 +129,14 @@ template <class Scalar>
 struct HipBlock {
   int step = 0;
   Scalar t_begin{0}, t_end{0};  ///< [s]
-  /// x breakpoints, first at t_begin, last at t_end (3, the middle one at t_begin + T_d), in [m].
+  /// x breakpoints, first at t_begin, last at t_end (3, the middle one at lift-off, k T_c + T_d), in [m].
   std::vector<TimedValue<Scalar>> x;
   /// z breakpoints at t_begin and t_end, in [m].
   TimedValue<Scalar> z_begin{}, z_end{};
+  /// The designed first step only: z still at its start value when the rear foot starts to
+  /// turn (t_start), so that the long first block's curve cannot bulge (a Vandermonde
+  /// polynomial over it otherwise lifts the hip out of reach on a slope).
+  bool z_hold = false;
   /// The z breakpoint at t_mid = t_begin + (T_c + T_d)/2 (mid single support): z = plane(x_hip(t_mid)) + z_mid_height,
   /// the plane being the support foothold's surface.
   Scalar t_mid{0};
@@ -155,7 +166,12 @@ struct GaitBreakpoints {
   std::vector<SwingBreakpoints<Scalar>> swings;  ///< one per step
   std::vector<HipBlock<Scalar>> hip;             ///< one per step
   std::vector<SteadyHip<Scalar>> steady;         ///< one per terrain segment
-  Scalar t_end{0};                               ///< end of the walk, N T_c + T_d, in [s]
+  Scalar t_start{0};  ///< when step 0's swing foot starts turning about its toe, T_c − T_d, in [s]
+  Scalar t_end{0};    ///< end of the walk, t_start + N T_c + T_d, in [s]
+
+  /// Start of step k, t_start + k T_c, in [s] (step k's double support then lasts T_d).
+  Scalar step_begin(int k) const noexcept { return t_start + Scalar(k) * tc; }
+  Scalar tc{0};  ///< T_c in [s]
 };
 
 /// Huang's periodic hip state of the steady step of `segment` (see the file comment).
@@ -192,6 +208,19 @@ SteadyHip<Scalar> steady_hip(const GaitParams& p, const TerrainSegment& segment)
   return s;
 }
 
+/// Huang's periodic hip state at lift-off (k T_c + T_d) in a steady step, along the surface:
+/// position from the rear sole [m], velocity [m/s], acceleration [m/s²]; the designed start
+/// accelerates the hip to about that speed.
+template <class Scalar>
+CurvePoint<Scalar> steady_lift_off_state(const GaitParams& p) {
+  const Scalar d = Scalar(p.step_length);
+  const Scalar td = Scalar(p.double_support_time);
+  const Scalar xed = Scalar(p.x_ed);
+  const Scalar xsd = Scalar(p.x_sd);
+  const auto x = CubicSpline<Scalar>::periodic({Scalar(0), td, Scalar(p.cycle_time)}, {xed, d - xsd, d + xed});
+  return x.evaluate(td);
+}
+
 /// Computes every breakpoint of the walk described by `params` for `model` (foot geometry from
 /// the URDF's heel, toe and sole points; the legs may differ). Throws biped7::Error on a
 /// parameter the breakpoints cannot be built from.
@@ -209,7 +238,10 @@ GaitBreakpoints<Scalar> make_breakpoints(const Model& model, const GaitParams& p
   const Scalar d = Scalar(p.step_length);
   const Scalar qb = Scalar(p.lift_off_angle);
   const Scalar qf = Scalar(p.strike_angle);
-  g.t_end = Scalar(n) * tc + td;
+  // The designed start (file comment): the first double support lasts T_c.
+  g.tc = tc;
+  g.t_start = tc - td;
+  g.t_end = g.step_begin(n) + td;
   for (const TerrainSegment& s : p.terrain) g.steady.push_back(steady_hip<Scalar>(p, s));
 
   for (int k = 0; k < n; ++k) {
@@ -223,7 +255,7 @@ GaitBreakpoints<Scalar> make_breakpoints(const Model& model, const GaitParams& p
     const Vector2<Scalar> sole = leg.sole.cast<Scalar>();
     const Vector2<Scalar> toe = leg.toe.cast<Scalar>();
     const Vector2<Scalar> heel = leg.heel.cast<Scalar>();
-    const Scalar t0 = Scalar(k) * tc;
+    const Scalar t0 = g.step_begin(k);
     w.time = {t0, t0 + td, t0 + tm, t0 + tc, t0 + tc + td};
     // Eqs. (1)-(2), θ_a positive toe-up.
     w.angle = {w.start.angle, w.start.angle - qb, w.end.angle + qf, w.end.angle};
@@ -291,6 +323,36 @@ GaitBreakpoints<Scalar> make_breakpoints(const Model& model, const GaitParams& p
     }
     return best;
   };
+  // The designed start: the hip leaves rest with a steady acceleration over the first double
+  // support, so it starts half the distance that its speed at lift-off would cover in that time
+  // behind its position at lift-off (no farther back than both legs reach).
+  const CurvePoint<Scalar> lift = steady_lift_off_state<Scalar>(p);
+  const Scalar lift_scale = cos(terrain.foothold(1).angle);  // along the surface to world x
+  const auto start_x = [&]() {
+    const Scalar lift_x = hip_x(1, -xsd);
+    const Scalar want = lift_x - lift.first * lift_scale * (g.t_start + td) / Scalar(2);
+    // Both legs must reach their flat feet from there with the knees still bent: the hip
+    // H_min above the first foothold's surface, each leg at most 95 % stretched (off the
+    // straight-knee singularity of the IK). The torso frame is at the hip joints.
+    const Foothold<Scalar>& f0 = terrain.foothold(0);
+    const auto reachable = [&](const Scalar& x) {
+      const Vector2<Scalar> hip(x, hip_z(0, (x - f0.sole.x()) / cos(f0.angle), hmin));
+      for (Side side : {Side::left, Side::right}) {
+        const Leg& leg = model.leg(side);
+        const Foothold<Scalar>& f = terrain.foothold(side == Side::left ? 0 : 1);
+        const Vector2<Scalar> ankle = f.sole + rotate_pitch(Scalar(-f.angle), Vector2<Scalar>(-leg.sole.cast<Scalar>()));
+        if ((hip - ankle).norm() > Scalar(0.95 * (leg.thigh_length() + leg.shank_length()))) return false;
+      }
+      return true;
+    };
+    if (reachable(want) || !reachable(lift_x)) return reachable(want) ? want : lift_x;
+    Scalar behind = want, ahead = lift_x;  // bisect for the farthest reachable start
+    for (int i = 0; i < 60; ++i) {
+      const Scalar mid = (behind + ahead) / Scalar(2);
+      (reachable(mid) ? ahead : behind) = mid;
+    }
+    return ahead;
+  };
   const auto boundary = [&](int k) -> SteadyHip<Scalar> {
     // State at k T_c, 1 ≤ k ≤ N − 1.
     const int a = terrain.segment_of_step(k - 1);
@@ -308,15 +370,17 @@ GaitBreakpoints<Scalar> make_breakpoints(const Model& model, const GaitParams& p
     b.step = k;
     const bool first = k == 0;
     const bool last = k == n - 1;  // the designed last step
-    b.t_begin = Scalar(k) * tc;
-    b.t_end = last ? g.t_end : Scalar(k + 1) * tc;
-    // The start: at rest midway between the feet (f_0 and f_1 are D_s apart).
-    b.x.push_back({b.t_begin, first ? hip_x(0, d / Scalar(2)) : hip_x(k, xed)});
-    b.x.push_back({b.t_begin + td, hip_x(k + 1, -xsd)});
+    b.t_begin = first ? Scalar(0) : g.step_begin(k);
+    b.t_end = last ? g.t_end : g.step_begin(k + 1);
+    const Scalar x0 = first ? start_x() : hip_x(k, xed);
+    b.x.push_back({b.t_begin, x0});
+    b.x.push_back({g.step_begin(k) + td, hip_x(k + 1, -xsd)});
     b.x.push_back({b.t_end, last ? hip_x(n, Scalar(0)) : hip_x(k + 1, xed)});
-    b.z_begin = {b.t_begin, first ? hip_z(0, d / Scalar(2), hmin) : boundary_z(k)};
+    b.z_begin = {b.t_begin, first ? hip_z(0, (x0 - hip_x(0, Scalar(0))) / cos(terrain.foothold(0).angle), hmin)
+                                  : boundary_z(k)};
     b.z_end = {b.t_end, last ? hip_z(n, Scalar(0), hmin) : boundary_z(k + 1)};
-    b.t_mid = b.t_begin + (tc + td) / Scalar(2);
+    b.t_mid = g.step_begin(k) + (tc + td) / Scalar(2);
+    b.z_hold = first;
     b.support = terrain.foothold(k + 1);
     b.z_mid_height = hmax * cos(b.support.angle);
     if (!first) {

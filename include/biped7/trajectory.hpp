@@ -200,16 +200,17 @@ void GaitPlan<Scalar>::evaluate(const Scalar& t_in, GaitSample<Scalar>& out) con
   out.time = t;
   const int n = step_count();
   const Scalar tc = Scalar(params_.cycle_time);
-  int k = static_cast<int>(floor(static_cast<double>(t / tc)));
+  // Step k begins at t_start + k T_c; the designed first double support runs from t = 0.
+  int k = static_cast<int>(floor(static_cast<double>((t - bp_.t_start) / tc)));
   if (k < 0) k = 0;
-  if (Scalar(k) * tc > t) --k;  // guard the rounding of t / T_c
+  if (k > 0 && bp_.step_begin(k) > t) --k;  // guard the rounding of (t − t_start) / T_c
   if (k >= n) {
     out.step = n;
     out.phase = Phase::double_support;
     out.support = bp_.swings.back().side;
   } else {
     out.step = k;
-    out.phase = t - Scalar(k) * tc < Scalar(params_.double_support_time) ? Phase::double_support
+    out.phase = t - bp_.step_begin(k) < Scalar(params_.double_support_time) ? Phase::double_support
                                                                         : Phase::single_support;
     out.support = other(bp_.swings[static_cast<std::size_t>(k)].side);
   }
@@ -394,8 +395,9 @@ void GaitPlan<Scalar>::build(const Model& model) {
     const PiecewisePolynomial<Scalar> x = fit_with_ends<Scalar>(interp, b.x, b.x_begin, b.x_end, name + " x");
     hip_x_.append(x);
     const Scalar z_mid = b.plane(x.evaluate(b.t_mid).value) + b.z_mid_height;
-    hip_z_.append(fit_with_ends<Scalar>(interp, {b.z_begin, {b.t_mid, z_mid}, b.z_end}, b.z_begin_rate,
-                                        b.z_end_rate, name + " z"));
+    std::vector<TimedValue<Scalar>> z{b.z_begin, {b.t_mid, z_mid}, b.z_end};
+    if (b.z_hold) z.insert(z.begin() + 1, {bp_.t_start, b.z_begin.value});
+    hip_z_.append(fit_with_ends<Scalar>(interp, z, b.z_begin_rate, b.z_end_rate, name + " z"));
   }
 }
 
@@ -407,7 +409,9 @@ void GaitPlan<Scalar>::evaluate_foot(Side side, int k, const Scalar& t, FootStat
   f.pitch_d = Scalar(0);
   f.pitch_dd = Scalar(0);
   f.on_ground = true;
-  if (k < 0) {  // before its first swing: standing where it started
+  if (k < 0 || t < bp_.swings[static_cast<std::size_t>(k)].time[0]) {
+    // before its first swing (or, in the designed first double support, before it starts to
+    // turn about its toe): standing where it started
     f.ankle = initial_[s];
     f.pitch = initial_pitch_[s];
     return;

@@ -116,7 +116,7 @@ class WalkEvaluator {
   /// Evaluates the walk at time `t` [s]. No allocation, never throws.
   WalkStatus evaluate(const Scalar& t, WalkSample<Scalar>& out) const noexcept;
 
-  /// The heel strike that begins step `step` (1 … step_count()), at t = step · T_c: the foot
+  /// The heel strike that begins step `step` (1 … step_count()), at t_start + step · T_c: the foot
   /// that swung in step − 1 lands on its heel while the other stays flat.
   bool impact(int step, ImpactReport<Scalar>& out) const noexcept;
 
@@ -215,7 +215,7 @@ WalkStatus WalkEvaluator<Scalar>::evaluate(const Scalar& t, WalkSample<Scalar>& 
 
 template <class Scalar>
 bool WalkEvaluator<Scalar>::impact(int step, ImpactReport<Scalar>& out) const noexcept {
-  const Scalar t = Scalar(step) * Scalar(params_.cycle_time);
+  const Scalar t = plan_.breakpoints().step_begin(step);
   WalkSample<Scalar> s;
   if (evaluate(t, s) != WalkStatus::ok) return false;
   const Side striking = plan_.breakpoints().swings[static_cast<std::size_t>(step - 1)].side;
