@@ -198,6 +198,31 @@ TEST(Walk, LoweredHipNeedsMoreKneeTorque) {
   }
 }
 
+TEST(Walk, DesignedStartKeepsTheZmpBetweenTheFlatFeet) {
+  // The first double support lasts T_c (breakpoints.hpp): the hip accelerates from rest with
+  // both feet flat, so the ZMP stays inside the polygon (rear heel to front toe) throughout it,
+  // for Table 1's hip and for a shorter hip stride whose steady steps leave the polygon.
+  GaitParams shorter;
+  shorter.x_ed = shorter.x_sd = 0.17;
+  shorter.hip_height_min = 0.55;
+  shorter.hip_height_max = 0.57;
+  for (const GaitParams& params : {GaitParams{}, shorter}) {
+    const WalkEvaluator<double> walk(robot(), params);
+    const double lift_off = walk.plan().breakpoints().step_begin(0) + params.double_support_time;
+    double lowest = 1e300;
+    int samples = 0;
+    run_walk(walk, [&](const WalkSample<double>& s) {
+      if (s.plan.time >= lift_off) return;
+      ASSERT_EQ(s.plan.phase, Phase::double_support);
+      lowest = std::min(lowest, s.margin);
+      ++samples;
+    });
+    SCOPED_TRACE("x_ed " + std::to_string(params.x_ed));
+    EXPECT_EQ(samples, 900);  // T_c at 1 ms
+    EXPECT_GT(lowest, 0.02);  // measured: 0.029 m (Table 1), 0.128 m (x_ed = x_sd = 0.17 m)
+  }
+}
+
 TEST(Walk, HeelStrikeOfThePlanIsReportedForEveryStep) {
   const GaitParams params = scenario("level");
   const WalkSummary s = run_walk(WalkEvaluator<double>(robot(), params), [](const auto&) {});
