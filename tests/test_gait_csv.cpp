@@ -1,6 +1,8 @@
 // The gait CSV (gait_csv.hpp): the header is exactly CONVENTIONS.md's list, typed out here
-// independently; every number reads back to the same double; a foot in the air has zero force
+// independently; every number reads back to the same double, and is exactly printf's "%.17g"
+// where the fast formatter writes it; a foot in the air has zero force
 // and an empty centre of pressure; extra columns follow the required ones.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -89,6 +91,57 @@ TEST(GaitCsv, NumbersReadBackExactly) {
     EXPECT_EQ(std::strtod(f[4 + k].c_str(), nullptr), expect[k]) << "column " << 4 + k;
 }
 
+std::string number_text(double v) {
+  char buffer[40];
+  return std::string(buffer, append_number(buffer, v));
+}
+
+std::string printf_17g(double v) {
+  char buffer[40];
+  const int n = std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return std::string(buffer, static_cast<std::size_t>(n));
+}
+
+TEST(GaitCsv, NumbersAreExactlyPrintf17gInTheirRangeAndRoundTripEverywhere) {
+  // The witness is glibc's printf, which rounds exactly: the fast integer path must agree with
+  // it character for character over its whole range, log-uniformly sampled, and at the edges.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> decade(-4.0, 15.0);
+  std::vector<double> values;
+  for (int i = 0; i < 200000; ++i) {
+    const double v = std::pow(10.0, decade(rng));
+    values.push_back(i % 2 == 0 ? v : -v);
+  }
+  for (int e = -4; e <= 15; ++e) {
+    const double p = std::pow(10.0, e);
+    for (double v : {p, std::nextafter(p, 0.0), std::nextafter(p, 1e300), 0.5 * p, 9.999999999999999 * p}) values.push_back(v);
+  }
+  for (double v : {0.1, 0.2, 0.3, 0.1 + 0.2, 1.0, 2.0, 0.001, 123456789012345.6, 999999999999999.9, 0.00012345,
+                   std::ldexp(1.0, -13), std::ldexp(1.0, 49), 1.0 / 3.0})
+    values.push_back(v);
+  int compared = 0;
+  for (double v : values) {
+    const std::string text = number_text(v);
+    ASSERT_EQ(std::strtod(text.c_str(), nullptr), v) << text;
+    const double a = std::abs(v);
+    if (a >= 1e-4 && a < 1e15) {
+      ASSERT_EQ(text, printf_17g(v));
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 200000);
+  // Outside it, the shortest round-trip text (any full-precision form is allowed).
+  for (double v : {1e-300, 4.9e-324, -2.5e-17, 1e-5, 1e15, 3e200, -1.7976931348623157e308}) {
+    const std::string text = number_text(v);
+    EXPECT_EQ(std::strtod(text.c_str(), nullptr), v) << text;
+  }
+  EXPECT_EQ(number_text(0.0), "0");
+  EXPECT_EQ(number_text(-0.0), "0");
+  EXPECT_EQ(number_text(0.5), "0.5");
+  EXPECT_EQ(number_text(-1234.0), "-1234");
+  EXPECT_EQ(number_text(0.1), "0.10000000000000001");  // as %.17g writes it
+}
+
 TEST(GaitCsv, FootInTheAirHasNoForceAndAnEmptyCentreOfPressure) {
   GaitCsvRow row;
   row.in_contact = {true, false};
@@ -102,7 +155,7 @@ TEST(GaitCsv, FootInTheAirHasNoForceAndAnEmptyCentreOfPressure) {
   EXPECT_EQ(f[4], "0");  // no "-0"
   EXPECT_EQ(f[40], "1.5");
   EXPECT_EQ(f[41], "800");
-  EXPECT_EQ(f[42], "0.1");
+  EXPECT_EQ(f[42], "0.10000000000000001");  // %.17g
   EXPECT_EQ(f[43], "0");
   EXPECT_EQ(f[44], "0");
   EXPECT_EQ(f[45], "");

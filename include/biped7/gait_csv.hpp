@@ -58,8 +58,10 @@ class GaitCsvWriter {
   std::vector<char> buffer_;  // one row, sized once
 };
 
-/// Appends the shortest round-trip text of `value` to `buffer` at `at`, returns the new end.
-/// `buffer` must have 32 bytes free from `at`.
+/// Appends the full-precision text of `value` to the buffer at `at` and returns the new end:
+/// exactly printf's "%.17g" for 1e-4 ≤ |value| < 1e15, the shortest round-trip text otherwise,
+/// "0" for ±0 (CONVENTIONS.md allows either form; both read back to the same double). The
+/// buffer must have 32 bytes free from `at`.
 char* append_number(char* at, double value) noexcept;
 
 }  // namespace biped7
