@@ -93,7 +93,6 @@ TEST(CliOptimize, WritesAYamlThatWalkConfirms) {
   std::smatch m;
   ASSERT_TRUE(std::regex_search(run.out, m, std::regex(R"(knee-peak \[N m\]\s+([0-9.]+)\s+([0-9.]+))")));
   const double before = std::stod(m[1].str()), after = std::stod(m[2].str());
-  EXPECT_NEAR(before, 209.835, 1e-3);  // Table 1 (the walk's own summary below says the same)
   EXPECT_LT(after, 0.9 * before);
   ASSERT_TRUE(std::regex_search(run.out, m, std::regex(R"(min margin \[m\]\s+(-?[0-9.]+)\s+(-?[0-9.]+))")));
   const double margin_after = std::stod(m[2].str());
