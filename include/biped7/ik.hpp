@@ -170,9 +170,14 @@ LegIk<Scalar> solve_leg_position(const Leg& leg, Side side, const Scalar& time,
   for (int it = 0;; ++it) {
     const Scalar fx = k.x() * c1 + k.y() * s1 + a.x() * c2 + a.y() * s2 - dx;
     const Scalar fz = -k.x() * s1 + k.y() * c1 - a.x() * s2 + a.y() * c2 - dz;
-    r.residual = sqrt(fx * fx + fz * fz);
+    const Scalar squared = fx * fx + fz * fz;
     r.iterations = it;
-    if (r.residual <= Scalar(settings.tolerance)) break;
+    // Squared against squared: no square root on the path of a sample that needs no step.
+    if (squared <= Scalar(settings.tolerance * settings.tolerance)) {
+      r.residual = sqrt(squared);
+      break;
+    }
+    r.residual = sqrt(squared);
     if (it >= settings.max_iterations) {
       r.status = IkStatus::not_converged;
       break;
