@@ -260,12 +260,9 @@ TEST(Optimize, WithTheBundledJointLimitsNothingIsFeasibleAndTheMessageSaysWhy) {
 // walk) against central differences of evaluate_design, for every objective and constraint and
 // every design variable, at points where no two samples tie for a peak (Table 1's x_ed = x_sd
 // on level ground is such a tie: there a peak is a kink and only a subgradient exists).
-// KNOWN GAP: since the designed start (main 2ac25b1), on the slopes the sums over every sample
-// (knee_rms, energy) do not match: the per-sample knee torque's derivative in step 0's single
-// support disagrees with central differences (by up to 47 N m per m of x_ed at t = 0.97 s on
-// +10°), while the breakpoints' derivatives (tested) and every peak, the margin and the
-// constraints at these points agree. On level ground everything agrees; so the sums are checked
-// there only, until that is found.
+// (This test found that Eigen 3.4's FullPivLU solve loses derivatives of AutoDiffScalar in the
+// spline fit of the designed start's long first block; spline.hpp and vandermonde.hpp now
+// solve with a column-pivoting QR for such scalars.)
 TEST(DesignGradient, MatchesCentralDifferences) {
   struct At {
     const char* scenario;
@@ -292,15 +289,17 @@ TEST(DesignGradient, MatchesCentralDifferences) {
       set(plus, v, get(p, v) + h);
       set(minus, v, get(p, v) - h);
       const DesignEvaluation a = evaluate_design(robot(), plus), b = evaluate_design(robot(), minus);
+      // Relative 1e-5; the energy 1e-4, as a sum of |τ q̇| it has a kink wherever a joint's
+      // power changes sign, and a few of its thousands of terms do within ±h (measured: 0.008 %
+      // on −8° for H_min).
       const auto expect = [&](double analytic, double fa, double fb, const char* what) {
         const double central = (fa - fb) / (2 * h);
-        EXPECT_NEAR(analytic, central, 1e-5 * std::max(1.0, std::abs(central))) << what;
+        const double relative = std::string(what) == "energy" ? 1e-4 : 1e-5;
+        EXPECT_NEAR(analytic, central, relative * std::max(1.0, std::abs(central))) << what;
       };
       expect(g.knee_peak[i], a.objectives.knee_peak, b.objectives.knee_peak, "knee_peak");
-      if (std::string(at.scenario) == "level") {
-        expect(g.knee_rms[i], a.objectives.knee_rms, b.objectives.knee_rms, "knee_rms");
-        expect(g.energy[i], a.objectives.energy, b.objectives.energy, "energy");
-      }
+      expect(g.knee_rms[i], a.objectives.knee_rms, b.objectives.knee_rms, "knee_rms");
+      expect(g.energy[i], a.objectives.energy, b.objectives.energy, "energy");
       expect(g.min_margin[i], a.objectives.min_margin, b.objectives.min_margin, "min_margin");
       expect(g.reach_deficit[i], a.reach_deficit, b.reach_deficit, "reach_deficit");
       expect(g.joint_excess[i], a.joint_excess, b.joint_excess, "joint_excess");

@@ -18,10 +18,12 @@
 #include <cmath>
 #include <cstddef>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <Eigen/QR>
 
 #include "biped7/planar.hpp"
 #include "biped7/curve.hpp"
@@ -202,7 +204,12 @@ class CubicSpline {
     if (row != unknowns) throw Error(what, "", what + ": internal: spline system is not square");
     const Eigen::FullPivLU<Matrix> lu(a);
     if (!lu.isInvertible()) throw Error(what, "", what + ": the spline conditions are singular");
-    const Vector x = lu.solve(b);
+    // For an automatic-differentiation Scalar, Eigen 3.4's FullPivLU solve returns the right
+    // values but wrong derivatives here (measured against central differences, test_optimize);
+    // a column-pivoting QR solve carries them correctly. Doubles keep the LU solve.
+    Vector x;
+    if constexpr (std::is_floating_point_v<Scalar>) x = lu.solve(b);
+    else x = a.colPivHouseholderQr().solve(b);
     for (std::size_t i = 0; i <= m; ++i)
       if (free[i]) y[i] = x(free_index[i]);
     for (Eigen::Index i = 0; i < x.size(); ++i)

@@ -15,10 +15,12 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 
 #include "biped7/planar.hpp"
@@ -93,7 +95,11 @@ class VandermondeFit {
                       text + ", above " + limit +
                       ", so its coefficients would be meaningless; use interpolation: spline");
     }
-    const Vector coef_tau = a.fullPivLu().solve(b);
+    // As in spline.hpp: FullPivLU's solve loses derivatives of an automatic-differentiation
+    // Scalar; a column-pivoting QR keeps them. Doubles keep the LU solve.
+    Vector coef_tau;
+    if constexpr (std::is_floating_point_v<Scalar>) coef_tau = a.fullPivLu().solve(b);
+    else coef_tau = a.colPivHouseholderQr().solve(b);
     // Back from τ to local time s = t − t_begin: c_j = b_j / span^j.
     typename PiecewisePolynomial<Scalar>::Coefficients c =
         PiecewisePolynomial<Scalar>::Coefficients::Zero();
