@@ -29,6 +29,8 @@ biped7_add_test(test_walk)
 biped7_add_test(test_walk_csv)
 biped7_add_test(test_gait_objective)
 biped7_add_test(test_gait_csv)
+# The fixed ZMP (issue 6): the torso's auto detector.
+biped7_add_test(test_torso_balance)
 # Motion (issue 3): one test per header.
 biped7_add_test(test_spline)
 biped7_add_test(test_vandermonde)

@@ -231,12 +231,35 @@ TEST_P(CliWalkScenario, WritesEveryRequiredColumnInOrder) {
 INSTANTIATE_TEST_SUITE_P(Scenarios, CliWalkScenario,
                          ::testing::Values("level", "level-low-hip", "slope-up-10", "slope-up-10-low-hip",
                                            "slope-down-8", "slope-down-8-low-hip", "stairs-up", "stairs-down",
-                                           "combined"),
+                                           "combined", "level-fixed-zmp", "slope-up-10-fixed-zmp",
+                                           "slope-down-8-fixed-zmp"),
                          [](const auto& test_case) {
                            std::string name = test_case.param;
                            for (char& c : name) if (c == '-') c = '_';
                            return name;
                          });
+
+TEST(CliWalk, FixedZmpSaysTheRegionWasHeldAndTheTorsoMoves) {
+  const fs::path out = scratch() / "fixed.csv";
+  const CliRun run = cli(std::string("walk --config '") + BIPED7_SOURCE_DIR +
+                         "/scenarios/level-fixed-zmp.yaml' --output '" + out.string() + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_THAT(run.err, HasSubstr("fixed ZMP: held zmp_region = auto (the central 80 % of the stance sole) at all "));
+  // base_pitch (column 7) and the hip joint angle q_left_hip (column 14) follow the torso.
+  std::stringstream in(read(out));
+  std::string line;
+  std::getline(in, line);
+  double pitch_min = 1e300, pitch_max = -1e300;
+  while (std::getline(in, line)) {
+    std::stringstream cells(line);
+    std::string cell;
+    for (int c = 0; c < 7; ++c) std::getline(cells, cell, ',');
+    const double pitch = std::strtod(cell.c_str(), nullptr);
+    pitch_min = std::min(pitch_min, pitch);
+    pitch_max = std::max(pitch_max, pitch);
+  }
+  EXPECT_GT(pitch_max - pitch_min, 0.05);
+}
 
 TEST(CliWalk, DetailAddsTheLinkQuantities) {
   const CliRun run = cli("walk --detail --quiet");
@@ -277,7 +300,11 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(InfeasibleWalk{"step_length: 1.2\nankle_peak_distance: 1.0\n",
                                      "step_length = 1.2 m is out of reach: the leg reaches at most"},
                       InfeasibleWalk{"terrain: [{type: stairs, riser: 0.5, steps: 2}]\n",
-                                     "terrain[0].riser = 0.5 m is out of reach: the leg reaches at most"}));
+                                     "terrain[0].riser = 0.5 m is out of reach: the leg reaches at most"},
+                      // the fixed ZMP: Table 1's hip, a region narrower than the torso can hold
+                      InfeasibleWalk{"zmp_mode: fixed\n", "zmp_mode = fixed: no torso motion within"},
+                      InfeasibleWalk{"zmp_mode: fixed\nx_ed: 0.2\nx_sd: 0.2\nzmp_region: {min: 0, max: 0.005}\n",
+                                     "holds the ZMP in zmp_region = {min: 0, max: 0.005} m: at t = "}));
 
 }  // namespace
 }  // namespace biped7

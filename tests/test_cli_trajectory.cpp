@@ -57,11 +57,12 @@ TEST(CliTrajectory, WritesTheCsv) {
   std::string line;
   ASSERT_TRUE(std::getline(in, line));
   const std::vector<std::string> head = split(line);
-  ASSERT_EQ(head.size(), 4u + 18u + 6u + 18u);
+  ASSERT_EQ(head.size(), 4u + 18u + 6u + 3u + 18u);
   EXPECT_EQ(head[0], "t");
   EXPECT_EQ(head[3], "support");
   EXPECT_EQ(head[4], "left_ankle_x");
   EXPECT_EQ(head[22], "hip_x");
+  EXPECT_EQ(head[28], "torso_pitch");
   EXPECT_EQ(head.back(), "qdd_right_ankle");
   int rows = 0;
   double last_t = -1;

@@ -55,7 +55,9 @@ double subtree_moment(const WalkSample<double>& s, const std::vector<LinkId>& li
 }
 
 const char* all_scenarios[] = {"level", "level-low-hip", "slope-up-10", "slope-up-10-low-hip", "slope-down-8",
-                               "slope-down-8-low-hip", "stairs-up", "stairs-down", "combined"};
+                               "slope-down-8-low-hip", "stairs-up", "stairs-down", "combined",
+                               // the fixed ZMP (torso_balance.hpp): the torso pitch moves
+                               "level-fixed-zmp", "slope-up-10-fixed-zmp", "slope-down-8-fixed-zmp"};
 
 class WalkScenario : public ::testing::TestWithParam<const char*> {};
 

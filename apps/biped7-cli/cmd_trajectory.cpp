@@ -14,7 +14,9 @@ namespace biped7::cli {
 namespace {
 
 // Column order: t, step, phase, support; per foot (left, right) ankle x, z and pitch, then their
-// first and second derivatives; hip x, z and derivatives; per URDF joint q, qd, qdd.
+// first and second derivatives; hip x, z and derivatives; the torso pitch and its derivatives
+// (constant with the moving ZMP, the auto detector's profile with zmp_mode fixed); per URDF joint
+// q, qd, qdd.
 std::string header() {
   std::string h = "t,step,phase,support";
   for (const char* f : {"left", "right"}) {
@@ -22,7 +24,7 @@ std::string header() {
     for (const char* d : {"", "d", "dd"})
       h += "," + p + "_ankle_x" + d + "," + p + "_ankle_z" + d + "," + p + "_foot_pitch" + d;
   }
-  h += ",hip_x,hip_z,hip_xd,hip_zd,hip_xdd,hip_zdd";
+  h += ",hip_x,hip_z,hip_xd,hip_zd,hip_xdd,hip_zdd,torso_pitch,torso_pitchd,torso_pitchdd";
   for (const char* j : joint_names) h += std::string(",q_") + j + ",qd_" + j + ",qdd_" + j;
   return h + "\n";
 }
@@ -47,8 +49,9 @@ void write_trajectory(const Model& model, const GaitParams& params, const std::s
     for (const FootState<double>& f : s.feet)
       std::fprintf(out, ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", f.ankle.x(), f.ankle.y(),
                    f.pitch, f.ankle_d.x(), f.ankle_d.y(), f.pitch_d, f.ankle_dd.x(), f.ankle_dd.y(), f.pitch_dd);
-    std::fprintf(out, ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", s.base.position.x(), s.base.position.y(),
-                 s.base.velocity.x(), s.base.velocity.y(), s.base.acceleration.x(), s.base.acceleration.y());
+    std::fprintf(out, ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", s.base.position.x(),
+                 s.base.position.y(), s.base.velocity.x(), s.base.velocity.y(), s.base.acceleration.x(),
+                 s.base.acceleration.y(), s.base.pitch, s.base.pitch_d, s.base.pitch_dd);
     for (Eigen::Index i = 0; i < 6; ++i) std::fprintf(out, ",%.17g,%.17g,%.17g", j.q[i], j.qd[i], j.qdd[i]);
     std::fputc('\n', out);
   }
@@ -64,7 +67,8 @@ void register_trajectory_command(CLI::App& app) {
       "Plan the gait (breakpoints of the chapter's eqs. 1-13, spline or Vandermonde interpolation, "
       "Newton IK) and write it as CSV: t, step, phase, support; per foot the ankle x, z and the foot "
       "pitch (world, positive toe down: the chapter's foot angle is its negative) with first and "
-      "second derivatives; the hip x, z with derivatives; q, qd, qdd of the six URDF joints");
+      "second derivatives; the hip x, z with derivatives; the torso pitch with derivatives (found "
+      "automatically with zmp_mode: fixed); q, qd, qdd of the six URDF joints");
   add_common_options(*command, *options, true);
   command->callback([options] { write_trajectory(load_robot(*options), load_gait(*options), options->output); });
 }

@@ -17,10 +17,19 @@ struct WalkOptions : CommonOptions {
   bool quiet = false;
 };
 
-std::string summary_text(const WalkSummary& s) {
+std::string summary_text(const WalkEvaluator<double>& walk, const WalkSummary& s) {
   std::string out = "walk: " + std::to_string(s.steps) + " steps, " + format_value(s.duration) + " s, " +
                     std::to_string(s.samples) + " samples\n";
   char line[256];
+  if (const auto& b = walk.plan().torso_balance()) {
+    const std::string what = zmp_region_text(walk.params().zmp_region);
+    std::snprintf(line, sizeof line,
+                  "fixed ZMP: held zmp_region = %s at all %zu samples (closest to its ends %.4f m, at t = %.3f s); "
+                  "torso pitch %.4f to %.4f rad (range %.3f to %.3f), peak |pitch acceleration| %.2f rad/s^2\n",
+                  what.c_str(), b->samples, b->worst_distance, b->worst_time, b->pitch_min, b->pitch_max, b->range_lo,
+                  b->range_hi, b->peak_pitch_acceleration);
+    out += line;
+  }
   std::snprintf(line, sizeof line, "min stability margin %.4f m at t = %.3f s (step %d, %s support)%s\n",
                 s.min_margin, s.min_margin_time, s.min_margin_step, phase_name(s.min_margin_phase),
                 s.min_margin < 0 ? "  WARNING: the ZMP leaves the support polygon" : "");
@@ -67,7 +76,7 @@ void register_walk_command(CLI::App& app) {
     AtomicFile file(options->output);
     const WalkSummary summary = write_walk_csv(walk, file.stream(), options->detail);
     file.commit();
-    if (!options->quiet) std::fputs(summary_text(summary).c_str(), stderr);
+    if (!options->quiet) std::fputs(summary_text(walk, summary).c_str(), stderr);
   });
 }
 

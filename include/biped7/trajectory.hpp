@@ -14,7 +14,10 @@
 ///   with the velocity and acceleration of the rotations at both ends, so the ankle is C².
 /// The hip x and z are one curve each over the whole walk, built block by block with the
 /// boundary states of breakpoints.hpp (C² across steps and terrain segments). The torso pitch is
-/// the configured constant torso_pitch.
+/// the configured constant torso_pitch (moving ZMP), or with zmp_mode: fixed the profile that the
+/// auto detector of torso_balance.hpp finds so that the ZMP stays in zmp_region; where none
+/// within the torso's range does, the plan throws biped7::InfeasibleError naming the step, the
+/// time and how far out the ZMP stays.
 /// A cubic spline meets a condition on velocity and acceleration at one end with one extra knot
 /// in the end interval (spline.hpp); the Vandermonde fit takes them as extra rows (degree 6 for
 /// an ankle swing, 7 for a foot angle, like the chapter's "sixth-order polynomial").
@@ -39,9 +42,12 @@
 #include "biped7/gait_params.hpp"
 #include "biped7/gait_sample.hpp"
 #include "biped7/ik.hpp"
+#include "biped7/kinematics.hpp"
 #include "biped7/model.hpp"
 #include "biped7/planar.hpp"
 #include "biped7/spline.hpp"
+#include "biped7/support_polygon.hpp"
+#include "biped7/torso_balance.hpp"
 #include "biped7/vandermonde.hpp"
 
 namespace biped7 {
@@ -108,6 +114,11 @@ class GaitPlan {
   /// End of the walk, N T_c + T_d, in [s]; it starts at 0.
   Scalar duration() const noexcept { return bp_.t_end; }
 
+  /// With zmp_mode fixed: the torso pitch profile [rad] that the auto detector found (the base
+  /// pitch of evaluate()), and its report; empty with the moving ZMP.
+  const PiecewisePolynomial<Scalar>& torso_pitch() const noexcept { return torso_; }
+  const std::optional<TorsoBalanceReport>& torso_balance() const noexcept { return balance_report_; }
+
   /// The hip (base) curves over the whole walk.
   const PiecewisePolynomial<Scalar>& hip_x() const noexcept { return hip_x_; }
   const PiecewisePolynomial<Scalar>& hip_z() const noexcept { return hip_z_; }
@@ -141,7 +152,9 @@ class GaitPlan {
     std::vector<TimedValue<Scalar>> ankle_z_points;
   };
 
-  GaitPlan(const Model& model, const GaitParams& params, bool checked);
+  // `balance`: with zmp_mode fixed, find the torso profile (the feasibility bisection of
+  // require_feasible builds its probe plans without it: the torso does not move the legs).
+  GaitPlan(const Model& model, const GaitParams& params, bool checked, bool balance = true);
 
   const SwingCurves& swing(int k) const noexcept { return swings_[static_cast<std::size_t>(k)]; }
 
@@ -185,12 +198,17 @@ class GaitPlan {
   // Feasibility at configuration time (see the file comment).
   void require_feasible(const Model& model) const;
 
+  // The fixed ZMP: the torso profile of torso_balance.hpp (zmp_mode fixed).
+  void balance_torso(const Model& model);
+
   GaitParams params_;
   GaitBreakpoints<Scalar> bp_;
   std::vector<SwingCurves> swings_;
   PiecewisePolynomial<Scalar> hip_x_, hip_z_;
   std::array<Vector2<Scalar>, 2> initial_{};
   std::array<Scalar, 2> initial_pitch_{};
+  PiecewisePolynomial<Scalar> torso_;  // the fixed-ZMP torso pitch; empty: the constant torso_pitch
+  std::optional<TorsoBalanceReport> balance_report_;
 };
 
 template <class Scalar>
@@ -224,9 +242,16 @@ void GaitPlan<Scalar>::evaluate(const Scalar& t_in, GaitSample<Scalar>& out) con
   out.base.position = Vector2<Scalar>(x.value, z.value);
   out.base.velocity = Vector2<Scalar>(x.first, z.first);
   out.base.acceleration = Vector2<Scalar>(x.second, z.second);
-  out.base.pitch = Scalar(params_.torso_pitch);
-  out.base.pitch_d = Scalar(0);
-  out.base.pitch_dd = Scalar(0);
+  if (torso_.empty()) {
+    out.base.pitch = Scalar(params_.torso_pitch);
+    out.base.pitch_d = Scalar(0);
+    out.base.pitch_dd = Scalar(0);
+  } else {
+    const CurvePoint<Scalar> p = torso_.evaluate(t);
+    out.base.pitch = p.value;
+    out.base.pitch_d = p.first;
+    out.base.pitch_dd = p.second;
+  }
 }
 
 template <class Scalar>
@@ -270,7 +295,8 @@ Scalar GaitPlan<Scalar>::foot_clearance(const Model& model, const FootState<Scal
 }
 
 template <class Scalar>
-GaitPlan<Scalar>::GaitPlan(const Model& model, const GaitParams& params, bool checked) : params_(params) {
+GaitPlan<Scalar>::GaitPlan(const Model& model, const GaitParams& params, bool checked, bool balance)
+    : params_(params) {
   validate(params);
   bp_ = make_breakpoints<Scalar>(model, params);
   build(model);
@@ -281,6 +307,7 @@ GaitPlan<Scalar>::GaitPlan(const Model& model, const GaitParams& params, bool ch
     initial_pitch_[static_cast<std::size_t>(side)] = -f.angle;
   }
   if (checked) require_feasible(model);
+  if (balance && params_.zmp_mode == ZmpMode::fixed) balance_torso(model);
 }
 
 template <class Scalar>
@@ -449,7 +476,7 @@ void GaitPlan<Scalar>::require_feasible(const Model& model) const {
   const auto feasible = [&](const GaitParams& p) {
     try {
       validate(p);
-      return !GaitPlan::unchecked(model, p).check(model, period).has_value();
+      return !GaitPlan(model, p, false, false).check(model, period).has_value();
     } catch (const Error&) {
       return false;
     }
@@ -515,6 +542,156 @@ void GaitPlan<Scalar>::require_feasible(const Model& model) const {
                : std::string("raise ankle_peak_height (or the stairs' clearance)")));
 }
 
+// The fixed ZMP (torso_balance.hpp): the per-sample terms of eq. (30) apart from the torso
+// pitch, the target regions and the torso range, then the auto detector.
+template <class Scalar>
+void GaitPlan<Scalar>::balance_torso(const Model& model) {
+  for (Side side : {Side::left, Side::right})
+    if (!model.leg(side).hip_origin.isZero())
+      throw Error("zmp_mode", "fixed",
+                  std::string("zmp_mode = fixed needs the hip joints at the torso frame's origin (CONVENTIONS.md), so "
+                              "that the legs' motion does not depend on the torso pitch; the URDF puts ") +
+                      side_name(side) + "_hip at (" + format_value(model.leg(side).hip_origin.x()) + ", " +
+                      format_value(model.leg(side).hip_origin.y()) + ") m");
+  const auto d = [](const Scalar& v) { return static_cast<double>(v); };
+  const auto d2 = [&](const Vector2<Scalar>& v) { return Vector2d(d(v.x()), d(v.y())); };
+  const TorsoBody body{model.torso.mass, model.torso.inertia, model.torso.com, params_.gravity};
+  std::vector<TorsoZmpTerms> terms;
+  GaitSample<Scalar> s;
+  JointMotion<Scalar> joints;
+  RobotKinematics<Scalar> kin;
+  double range_lo = -torso_pitch_limit, range_hi = torso_pitch_limit;
+  const std::string region = zmp_region_text(params_.zmp_region);
+  for (const Scalar& t : sample_times()) {
+    evaluate(t, s);  // constant torso pitch: the legs' motion does not depend on it
+    if (solve_ik(model, s, joints) != IkStatus::ok) {
+      require_feasible(model);  // names the parameter to blame
+      throw InfeasibleError("walk", "t = " + format_value(d(t)) + " s",
+                            "a leg cannot reach at t = " + format_value(d(t)) + " s");
+    }
+    forward_kinematics(model, s, joints, kin);
+    TorsoZmpTerms tm;
+    tm.time = d(t);
+    tm.step = s.step;
+    tm.phase = s.phase;
+    // Contacts as the walk finds them (walk.hpp): the heel and toe on the terrain; in single
+    // support only the stance foot.
+    Vector2d points[4];
+    int n = 0;
+    bool contact[2] = {false, false};
+    double foot_rear[2] = {0, 0};
+    for (Side side : {Side::left, Side::right}) {
+      const auto k = static_cast<std::size_t>(side);
+      if (!s.foot(side).on_ground) continue;
+      if (s.phase == Phase::single_support && side != s.support) continue;
+      for (const Vector2<Scalar>* p : {&kin.heel[k], &kin.toe[k]})
+        if (std::abs(d(p->y() - bp_.terrain.height(p->x()))) < 1e-7) {
+          points[n++] = d2(*p);
+          contact[k] = true;
+        }
+    }
+    if (n == 0) {
+      throw InfeasibleError("walk", "t = " + format_value(d(t)) + " s",
+                            "no foot touches the ground at t = " + format_value(d(t)) + " s");
+    }
+    const SupportPolygon<double> polygon = hull_along(points, n, Vector2d(1, 0));
+    const double length = polygon.length();
+    tm.line_point = polygon.rear;
+    tm.line_tangent = length > 0 ? Vector2d((polygon.front - polygon.rear) / length) : Vector2d(1, 0);
+    tm.polygon_length = length;
+    // The legs' share of eq. (30) (zmp.hpp): Σ m (a − g⃗) and its moment with Σ I α.
+    for (std::size_t i = 1; i < link_count; ++i) {
+      const LinkInertia& b = link_inertia(model, static_cast<LinkId>(i));
+      const LinkState<Scalar>& l = kin.links[i];
+      const Vector2d f(b.mass * d(l.com_acceleration.x()), b.mass * (d(l.com_acceleration.y()) + params_.gravity));
+      tm.legs_force += f;
+      tm.legs_moment += d(l.com.y()) * f.x() - d(l.com.x()) * f.y() + b.inertia * d(l.alpha);
+    }
+    tm.hip = d2(s.base.position);
+    tm.hip_acceleration = d2(s.base.acceleration);
+    // The target region along the polygon line (torso_balance.hpp): in single support the
+    // region on the stance foot, widening to the heel over the first and to the toe over the
+    // last zmp_handover_time of the phase; in double support the span between the feet.
+    const ZmpRegion& want = params_.zmp_region;
+    if (s.phase == Phase::single_support) {
+      const double sole = along_polygon(polygon, d2(kin.sole[static_cast<std::size_t>(s.support)]));
+      const double lo = want.automatic ? auto_region_inset * length : std::max(0.0, sole + want.min);
+      const double hi = want.automatic ? (1 - auto_region_inset) * length : std::min(length, sole + want.max);
+      if (!(lo < hi)) {
+        const Leg& leg = model.leg(s.support);
+        throw InfeasibleError("zmp_region", region,
+                              "zmp_region = " + region + " lies outside the stance foot at t = " +
+                                  format_value(d(t)) + " s (step " + std::to_string(s.step) +
+                                  ", single support): the sole spans " +
+                                  format_value(leg.heel.x() - leg.sole.x()) + " m to " +
+                                  format_value(leg.toe.x() - leg.sole.x()) + " m from the ankle");
+      }
+      const double t_single = d(t) - (s.step * params_.cycle_time + params_.double_support_time);
+      const double t_left = (s.step + 1) * params_.cycle_time - d(t);
+      const double handover = std::min(zmp_handover_time, 0.25 * (params_.cycle_time - params_.double_support_time));
+      tm.lo = lo * std::clamp(t_single / handover, 0.0, 1.0);
+      tm.hi = length - (length - hi) * std::clamp(t_left / handover, 0.0, 1.0);
+    } else if (want.automatic) {
+      tm.lo = 0;
+      tm.hi = length;
+    } else {
+      for (std::size_t k = 0; k < 2; ++k)
+        foot_rear[k] = std::min(along_polygon(polygon, d2(kin.heel[k])), along_polygon(polygon, d2(kin.toe[k])));
+      const bool both = contact[0] && contact[1];
+      const std::size_t rear = both ? (foot_rear[0] <= foot_rear[1] ? 0 : 1) : (contact[0] ? 0 : 1);
+      const std::size_t front = both ? 1 - rear : rear;
+      tm.lo = std::max(0.0, along_polygon(polygon, d2(kin.sole[rear])) + want.min);
+      tm.hi = std::min(length, along_polygon(polygon, d2(kin.sole[front])) + want.max);
+      if (!(tm.lo <= tm.hi))
+        throw InfeasibleError("zmp_region", region,
+                              "zmp_region = " + region + " lies outside the support polygon at t = " +
+                                  format_value(d(t)) + " s (step " + std::to_string(s.step) +
+                                  ", double support)");
+    }
+    // The torso range: both hip joints within their URDF limits (hip = thigh pitch − θ).
+    for (Side side : {Side::left, Side::right}) {
+      const JointLimits& hip = model.leg(side).limits[0];
+      const double thigh = d(joints.legs[static_cast<std::size_t>(side)].thigh_pitch);
+      range_lo = std::max(range_lo, thigh - hip.upper);
+      range_hi = std::min(range_hi, thigh - hip.lower);
+    }
+    terms.push_back(tm);
+  }
+  if (!(range_lo <= range_hi))
+    throw InfeasibleError("zmp_mode", "fixed",
+                          "zmp_mode = fixed: the hip joint limits leave the torso no pitch that suits the whole "
+                          "walk (it would need at least " + format_value(range_lo) + " rad and at most " +
+                              format_value(range_hi) + " rad)");
+  std::vector<double> bounds;
+  const double tc = params_.cycle_time, td = params_.double_support_time;
+  for (int k = 0; k < step_count(); ++k) {
+    bounds.push_back(k * tc);
+    bounds.push_back(k * tc + td);
+  }
+  bounds.push_back(step_count() * tc);
+  TorsoBalance balance = solve_torso_balance(body, terms, torso_profile_breaks(bounds, d(duration())), range_lo,
+                                             range_hi, params_.torso_pitch);
+  const TorsoBalanceReport& r = balance.report;
+  if (!r.held) {
+    const double out = -r.worst_distance;
+    const char* where = r.worst_zmp < r.worst_lo ? "behind" : "ahead of";
+    throw InfeasibleError(
+        "zmp_region", region,
+        "zmp_mode = fixed: no torso motion within [" + format_value(std::round(r.range_lo * 1000) / 1000) + ", " +
+            format_value(std::round(r.range_hi * 1000) / 1000) + "] rad holds the ZMP in zmp_region = " + region +
+            ": at t = " + format_value(r.worst_time) + " s (step " + std::to_string(r.worst_step) + ", " +
+            phase_name(r.worst_phase) + " support) it stays " + format_value(std::round(out * 10000) / 10000) +
+            " m " + where + " the region (" + format_value(std::round(r.worst_lo * 10000) / 10000) + " to " +
+            format_value(std::round(r.worst_hi * 10000) / 10000) +
+            " m from the polygon's rear end); slow the hip down (x_ed, x_sd, hip heights) or widen the region");
+  }
+  for (std::size_t i = 0; i < balance.pitch.piece_count(); ++i) {
+    typename PiecewisePolynomial<Scalar>::Coefficients c;
+    for (Eigen::Index j = 0; j < c.size(); ++j) c[j] = Scalar(balance.pitch.coefficients(i)[j]);
+    torso_.append(Scalar(balance.pitch.breaks()[i]), Scalar(balance.pitch.breaks()[i + 1]), c);
+  }
+  balance_report_ = r;
+}
 
 // The double-precision plan is compiled once, in the library (src/trajectory.cpp); other scalar
 // types (automatic differentiation) instantiate the definitions above.

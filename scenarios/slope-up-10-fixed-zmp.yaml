@@ -1,0 +1,14 @@
+# Uphill slope lambda = +10 deg, fixed ZMP (torso pitch found automatically, zmp_region auto).
+# Why x_ed = x_sd = 0.20 m and H 0.57/0.59 m rather than Table 1's 0.23 m and 0.60/0.62 m: with
+# Table 1's hip no torso motion within its range keeps the ZMP on the foot (it stays about 0.13 m
+# behind the region as single support begins); with x = 0.20 m at H 0.60/0.62 m the legs cannot
+# reach the 0.5 m step up the slope; at H 0.55/0.57 m the torso falls 7 mm short at the start.
+# Uphill the hip joint limits also narrow the torso's range (the swing thigh lifts far forward).
+x_ed: 0.20
+x_sd: 0.20
+hip_height_min: 0.57
+hip_height_max: 0.59
+zmp_mode: fixed
+zmp_region: auto
+terrain:
+  - {type: slope, angle_deg: 10, steps: 6}
