@@ -277,7 +277,7 @@ TEST(FixedZmp, ARegionNarrowerThanTheTorsoCanHoldEndsInfeasibleSayingWhereAndHow
 }
 
 TEST(FixedZmp, TableOnesHipMotionCannotBeBalancedByTheTorso) {
-  expect_infeasible(scenario("level-fixed-zmp-table1"),
+  expect_infeasible(scenario("infeasible/level-fixed-zmp-table1"),
                     {"no torso motion within", "zmp_region = auto (the central 80 % of the stance sole)",
                      "(step 0, single support) it stays 0.1", "behind the region"});
 }

@@ -1,3 +1,5 @@
+# (In scenarios/infeasible/: the walks here end with exit status 4 on purpose; tests that walk
+# every scenarios/*.yaml do not look in this folder.)
 # Level ground, fixed ZMP with Table 1's hip motion (x_ed = x_sd = 0.23 m, H 0.60/0.62 m): the
 # status-4 example. No torso motion within the torso's range (+-0.35 rad, narrowed by the hip
 # joint limits) keeps the ZMP in the central 80 % of the stance sole: biped7-cli walk ends with
