@@ -262,6 +262,14 @@ TEST(RealTime, PerSampleApiAllocatesNothingOnStairsAndSlopes) {
                                        biped7::testing::slope(-5, 2)}));
 }
 
+// The fixed ZMP: the plan's torso pitch profile is evaluated per sample like the other curves.
+TEST(RealTime, PerSampleApiAllocatesNothingWithTheFixedZmp) {
+  GaitParams p = biped7::testing::walk_on({biped7::testing::level(3)});
+  p.zmp_mode = ZmpMode::fixed;
+  p.x_ed = p.x_sd = 0.20;  // Table 1's 0.23 m is beyond the torso (scenarios/level-fixed-zmp.yaml)
+  check_walk(p);
+}
+
 // The guards themselves work: an allocation under them is seen.
 TEST(RealTime, TheCountingOperatorNewSeesAnAllocation) {
   long seen = 0;
