@@ -14,6 +14,7 @@
 #include <random>
 #include <string>
 
+#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
 #include "biped7/gait_config.hpp"
@@ -84,6 +85,22 @@ TEST(CubicBSplineBasis, ItsPiecewisePolynomialIsTheSplineAndC2AtTheKnots) {
     EXPECT_NEAR(left.first, right.first, 1e-11);
     EXPECT_NEAR(left.second, right.second, 1e-8);
   }
+}
+
+TEST(TorsoBalance, TheBandedSolveAgreesWithADenseFactorization) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Eigen::Index n = 40, width = 3;
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(3 * n, n);  // rows touching 4 neighbouring columns
+  for (Eigen::Index r = 0; r < 3 * n; ++r)
+    for (Eigen::Index c = std::min(r / 3, n - 4), k = 0; k < 4; ++k) j(r, c + k) = u(rng);
+  const Eigen::MatrixXd a = j.transpose() * j + 1e-6 * Eigen::MatrixXd::Identity(n, n);
+  Eigen::VectorXd b(n);
+  for (Eigen::Index i = 0; i < n; ++i) b[i] = u(rng);
+  const Eigen::VectorXd banded = detail::solve_banded_spd(a, b, width);
+  const Eigen::VectorXd dense = a.ldlt().solve(b);
+  EXPECT_LT((banded - dense).norm(), 1e-9 * dense.norm());
+  EXPECT_LT((a * banded - b).norm(), 1e-10 * b.norm());
 }
 
 TorsoBody torso_body() {

@@ -50,7 +50,6 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "biped7/curve.hpp"
@@ -345,6 +344,37 @@ inline double balance_objective(const TorsoBody& body, const std::vector<TorsoZm
 }
 }  // namespace detail
 
+namespace detail {
+// Solves A x = b for a symmetric positive definite A whose non-zeros lie within `width` of the
+// diagonal (the normal matrix of the fit: each sample touches four neighbouring control points),
+// by a banded Cholesky factorization: O(n width²) instead of the dense O(n³).
+inline Eigen::VectorXd solve_banded_spd(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, Eigen::Index width) {
+  const Eigen::Index n = a.rows();
+  Eigen::MatrixXd l = Eigen::MatrixXd::Zero(n, width + 1);  // l(i, d) = L(i, i − d)
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = j; i <= std::min(n - 1, j + width); ++i) {
+      double sum = a(i, j);
+      for (Eigen::Index k = std::max<Eigen::Index>(0, i - width); k < j; ++k) sum -= l(i, i - k) * l(j, j - k);
+      if (i == j) {
+        l(j, 0) = std::sqrt(std::max(sum, 1e-300));
+      } else {
+        l(i, i - j) = sum / l(j, 0);
+      }
+    }
+  }
+  Eigen::VectorXd x = b;
+  for (Eigen::Index i = 0; i < n; ++i) {  // L y = b
+    for (Eigen::Index k = std::max<Eigen::Index>(0, i - width); k < i; ++k) x[i] -= l(i, i - k) * x[k];
+    x[i] /= l(i, 0);
+  }
+  for (Eigen::Index i = n - 1; i >= 0; --i) {  // Lᵀ x = y
+    for (Eigen::Index k = i + 1; k <= std::min(n - 1, i + width); ++k) x[i] -= l(k, k - i) * x[k];
+    x[i] /= l(i, 0);
+  }
+  return x;
+}
+}  // namespace detail
+
 /// The breaks of the torso profile over [0, t_end]: every time in `phase_bounds` (sorted, within
 /// the walk) and evenly spaced ones between, about torso_knot_spacing apart.
 inline std::vector<double> torso_profile_breaks(const std::vector<double>& phase_bounds, double t_end) {
@@ -441,7 +471,7 @@ inline TorsoBalance solve_torso_balance(const TorsoBody& body, const std::vector
             rhs[j] = 0;
           }
         a.diagonal().array() += 1e-14 + lambda * a.diagonal().array().abs();
-        trial = (p + a.ldlt().solve(rhs)).cwiseMax(lo).cwiseMin(hi);
+        trial = (p + detail::solve_banded_spd(a, rhs, 3)).cwiseMax(lo).cwiseMin(hi);
         phi_trial = objective(trial, smooth, nullptr, nullptr);
         if (phi_trial < phi) {
           improved = true;
