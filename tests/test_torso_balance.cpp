@@ -10,6 +10,7 @@
 // - the impossible requests end with InfeasibleError saying where and by how much.
 // The whole-body equation of motion on these walks is tested with the other scenarios in
 // test_walk.cpp.
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -174,6 +175,71 @@ TEST(TorsoZmp, IsEquation30OfTheWholeRobotAndItsGradientMatchesCentralDifference
       EXPECT_NEAR(gradient[u], central, 1e-6 * (1 + std::abs(central))) << "u " << u;
     }
   }
+}
+
+// The fit's gradient (Jᵀ r, half the gradient of its squared objective), assembled from
+// torso_zmp's gradient and the B-spline basis, against central differences of the objective.
+TEST(TorsoBalance, TheFitsAnalyticGradientMatchesCentralDifferences) {
+  const GaitPlan<double> plan(robot(), scenario("level"));
+  const std::vector<double> breaks = torso_profile_breaks({0.18, 0.9, 1.08}, 1.26);
+  const CubicBSplineBasis spline(breaks);
+  std::vector<TorsoZmpTerms> terms;
+  std::vector<detail::BalanceSampleBasis> basis;
+  std::vector<double> weight;
+  GaitSample<double> s;
+  for (double t = 0; t <= 1.26; t += 0.01) {
+    plan.evaluate(t, s);
+    Witness w = whole_robot_zmp(s, 0, 0, 0, s.foot(s.support).ankle, Vector2d(1, 0));
+    w.terms.time = t;
+    w.terms.lo = -0.02;  // a narrow region, so that many samples lie outside it
+    w.terms.hi = 0.03;
+    terms.push_back(w.terms);
+    detail::BalanceSampleBasis b;
+    double d[4][4];
+    b.span = spline.evaluate(t, d);
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 4; ++j) b.d[k][j] = d[k][j];
+    basis.push_back(b);
+    weight.push_back(0.01);
+  }
+  const std::size_t n = spline.size();
+  const Eigen::Index np = static_cast<Eigen::Index>(n) - 4;
+  std::vector<Eigen::Index> to_param(n);
+  for (std::size_t j = 0; j < n; ++j) to_param[j] = std::clamp(static_cast<Eigen::Index>(j) - 2, Eigen::Index(0), np - 1);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  Eigen::VectorXd p(np);
+  for (Eigen::Index j = 0; j < np; ++j) p[j] = u(rng);
+  const auto controls = [&](const Eigen::VectorXd& q) {
+    Eigen::VectorXd c(static_cast<Eigen::Index>(n));
+    for (std::size_t j = 0; j < n; ++j) c[static_cast<Eigen::Index>(j)] = q[to_param[j]];
+    return c;
+  };
+  const double smooth = 1e-4, pin = 1e-3, pin_value = 0.05;
+  Eigen::MatrixXd normal(np, np);
+  Eigen::VectorXd gradient(np);
+  detail::balance_objective(torso_body(), terms, basis, weight, controls(p), to_param, smooth, pin, pin_value, &normal,
+                            &gradient);
+  EXPECT_GT(gradient.norm(), 1e-3);
+  const double h = 1e-7;
+  for (Eigen::Index j = 0; j < np; ++j) {
+    Eigen::VectorXd plus = p, minus = p;
+    plus[j] += h;
+    minus[j] -= h;
+    const double fp = detail::balance_objective(torso_body(), terms, basis, weight, controls(plus), to_param, smooth,
+                                                pin, pin_value, nullptr, nullptr);
+    const double fm = detail::balance_objective(torso_body(), terms, basis, weight, controls(minus), to_param, smooth,
+                                                pin, pin_value, nullptr, nullptr);
+    const double central = 0.5 * (fp - fm) / (2 * h);
+    EXPECT_NEAR(gradient[j], central, 1e-5 * (1 + std::abs(central))) << "parameter " << j;
+  }
+  // The normal matrix is the Gauss–Newton JᵀJ: symmetric, positive semi-definite, banded.
+  EXPECT_LT((normal - normal.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+  for (Eigen::Index i = 0; i < np; ++i)
+    for (Eigen::Index j = 0; j < np; ++j)
+      if (std::abs(i - j) > 3) {
+        ASSERT_EQ(normal(i, j), 0.0);
+      }
 }
 
 // The auto region of a sample, computed here from what walk.hpp reports (the polygon, the
