@@ -3,7 +3,8 @@ find_package(benchmark REQUIRED)
 
 add_executable(bench bench_dynamics.cpp bench_motion.cpp bench_walk.cpp bench_pipeline.cpp)
 target_link_libraries(bench PRIVATE biped7::biped7 benchmark::benchmark benchmark::benchmark_main)
-target_compile_definitions(bench PRIVATE BIPED7_BENCH_URDF="${PROJECT_SOURCE_DIR}/urdf/biped7.urdf")
+target_compile_definitions(bench PRIVATE BIPED7_BENCH_URDF="${PROJECT_SOURCE_DIR}/urdf/biped7.urdf"
+  BIPED7_BENCH_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
 
 # Optional: the side-by-side comparison with Pinocchio (BENCHMARKS.md). The PyPI package `pin`
 # (pip install pin) ships the headers, and the Boost headers they need, under

@@ -5,9 +5,11 @@
 #include <sys/resource.h>
 
 #include <cstdio>
+#include <string>
 
 #include <benchmark/benchmark.h>
 
+#include "biped7/gait_config.hpp"
 #include "biped7/urdf_loader.hpp"
 #include "biped7/walk_csv.hpp"
 
@@ -38,5 +40,28 @@ void BM_WalkWithCsv(benchmark::State& state) {
   state.counters["peak_rss_MB"] = peak_rss_mb();
 }
 BENCHMARK(BM_WalkWithCsv)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The fixed ZMP (torso_balance.hpp): building the plan of a fixed-ZMP scenario, the torso's
+// auto detector included (6 steps, 5581 samples); the moving-ZMP plan of the same gait beside it.
+void fixed_zmp_plan(benchmark::State& state, const char* name, bool fixed) {
+  const biped7::Model model = biped7::load_model(BIPED7_BENCH_URDF);
+  biped7::GaitParams params = biped7::load_gait_config(std::string(BIPED7_BENCH_SCENARIOS) + "/" + name + ".yaml");
+  if (!fixed) params.zmp_mode = biped7::ZmpMode::moving;
+  int iterations = 0;
+  for (auto _ : state) {
+    const biped7::GaitPlan<double> plan(model, params);
+    iterations = plan.torso_balance() ? plan.torso_balance()->iterations : 0;
+    benchmark::DoNotOptimize(plan.duration());
+  }
+  state.counters["solver_iterations"] = iterations;
+}
+void BM_FixedZmpPlan_level(benchmark::State& s) { fixed_zmp_plan(s, "level-fixed-zmp", true); }
+void BM_FixedZmpPlan_up10(benchmark::State& s) { fixed_zmp_plan(s, "slope-up-10-fixed-zmp", true); }
+void BM_FixedZmpPlan_down8(benchmark::State& s) { fixed_zmp_plan(s, "slope-down-8-fixed-zmp", true); }
+void BM_MovingZmpPlan_level(benchmark::State& s) { fixed_zmp_plan(s, "level-fixed-zmp", false); }
+BENCHMARK(BM_FixedZmpPlan_level)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FixedZmpPlan_up10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FixedZmpPlan_down8)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MovingZmpPlan_level)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -64,7 +64,9 @@ void register_walk_command(CLI::App& app) {
   auto options = std::make_shared<WalkOptions>();
   CLI::App* command = app.add_subcommand(
       "walk", "Plan and evaluate the whole walk: the gait CSV (joint trajectories, torques, ZMP and "
-              "margin, ground reactions) and a summary on standard error");
+              "margin, ground reactions) and a summary on standard error. With zmp_mode: fixed the torso "
+              "pitch is found so that the ZMP stays in zmp_region at every sample (exit status 4, naming "
+              "the step, the time and how far out the ZMP stays, where no torso motion can)");
   add_common_options(*command, *options, true);
   command->add_flag("--detail", options->detail,
                     "Add each link's centre-of-mass velocity and acceleration, angular velocity and "
