@@ -183,8 +183,8 @@ TEST(Walk, LoweredHipNeedsMoreKneeTorque) {
   // three surfaces, and for the whole-walk peak on level ground and downhill. Uphill (+10°) the
   // whole-walk peak of both gaits is set by the first instant of single support, where the
   // Table 1 hip motion has left the ZMP some 0.2 m behind the new stance heel (the foot would
-  // tip): there the nominal gait's knee peaks at 245.1 N·m against the lowered gait's 243.3 N·m,
-  // within 1 %, so the whole-walk peak is not asserted there (README, "The walk").
+  // tip): there the nominal gait's knee peaks at 239.3 N·m against the lowered gait's 233.7 N·m,
+  // so the whole-walk peak is not asserted there (README, "The walk").
   for (const auto& [nominal, lowered, whole_walk_peak] : {std::tuple{"level", "level-low-hip", true},
                                                           std::tuple{"slope-up-10", "slope-up-10-low-hip", false},
                                                           std::tuple{"slope-down-8", "slope-down-8-low-hip", true}}) {
@@ -197,6 +197,31 @@ TEST(Walk, LoweredHipNeedsMoreKneeTorque) {
     if (whole_walk_peak) {
       EXPECT_GT(b.peak, a.peak);
     }
+  }
+}
+
+TEST(Walk, DesignedStartKeepsTheZmpBetweenTheFlatFeet) {
+  // The first double support lasts T_c (breakpoints.hpp): the hip accelerates from rest with
+  // both feet flat, so the ZMP stays inside the polygon (rear heel to front toe) throughout it,
+  // for Table 1's hip and for a shorter hip stride whose steady steps leave the polygon.
+  GaitParams shorter;
+  shorter.x_ed = shorter.x_sd = 0.17;
+  shorter.hip_height_min = 0.55;
+  shorter.hip_height_max = 0.57;
+  for (const GaitParams& params : {GaitParams{}, shorter}) {
+    const WalkEvaluator<double> walk(robot(), params);
+    const double lift_off = walk.plan().breakpoints().step_begin(0) + params.double_support_time;
+    double lowest = 1e300;
+    int samples = 0;
+    run_walk(walk, [&](const WalkSample<double>& s) {
+      if (s.plan.time >= lift_off) return;
+      ASSERT_EQ(s.plan.phase, Phase::double_support);
+      lowest = std::min(lowest, s.margin);
+      ++samples;
+    });
+    SCOPED_TRACE("x_ed " + std::to_string(params.x_ed));
+    EXPECT_EQ(samples, 900);  // T_c at 1 ms
+    EXPECT_GT(lowest, 0.02);  // measured: 0.029 m (Table 1), 0.128 m (x_ed = x_sd = 0.17 m)
   }
 }
 
