@@ -42,7 +42,7 @@ void BM_WalkWithCsv(benchmark::State& state) {
 BENCHMARK(BM_WalkWithCsv)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The fixed ZMP (torso_balance.hpp): building the plan of a fixed-ZMP scenario, the torso's
-// auto detector included (6 steps, 5581 samples); the moving-ZMP plan of the same gait beside it.
+// auto detector included (6 steps, 6301 samples); the moving-ZMP plan of the same gait beside it.
 void fixed_zmp_plan(benchmark::State& state, const char* name, bool fixed) {
   const biped7::Model model = biped7::load_model(BIPED7_BENCH_URDF);
   biped7::GaitParams params = biped7::load_gait_config(std::string(BIPED7_BENCH_SCENARIOS) + "/" + name + ".yaml");

@@ -246,11 +246,20 @@ TEST(TorsoBalance, TheFitsAnalyticGradientMatchesCentralDifferences) {
 // plan's phase and time): in single support the central 80 % of the stance sole, widening to the
 // heel over the first and to the toe over the last zmp_handover_time; in double support the
 // polygon. Returns the interval along the polygon from its rear end.
+// Single support of step k runs from t_start + k T_c + T_d to t_start + (k + 1) T_c, with
+// t_start = T_c − T_d (the designed first double support lasts T_c; breakpoints.hpp).
+double single_support_since(const GaitParams& p, const WalkSample<double>& s) {
+  return s.plan.time - (p.cycle_time - p.double_support_time) - s.plan.step * p.cycle_time - p.double_support_time;
+}
+double single_support_until(const GaitParams& p, const WalkSample<double>& s) {
+  return (p.cycle_time - p.double_support_time) + (s.plan.step + 1) * p.cycle_time - s.plan.time;
+}
+
 std::pair<double, double> auto_region(const GaitParams& p, const WalkSample<double>& s) {
   const double length = s.polygon.length();
   if (s.plan.phase == Phase::double_support) return {0.0, length};
-  const double since = s.plan.time - (s.plan.step * p.cycle_time + p.double_support_time);
-  const double until = (s.plan.step + 1) * p.cycle_time - s.plan.time;
+  const double since = single_support_since(p, s);
+  const double until = single_support_until(p, s);
   const double handover = std::min(zmp_handover_time, 0.25 * (p.cycle_time - p.double_support_time));
   return {0.1 * length * std::min(1.0, since / handover), length - 0.1 * length * std::min(1.0, until / handover)};
 }
@@ -329,8 +338,8 @@ TEST(FixedZmp, AGivenIntervalOnTheStanceSoleIsHeld) {
   std::size_t checked = 0;
   run_walk(walk, [&](const WalkSample<double>& s) {
     if (s.plan.phase != Phase::single_support) return;
-    const double since = s.plan.time - (s.plan.step * params.cycle_time + params.double_support_time);
-    const double until = (s.plan.step + 1) * params.cycle_time - s.plan.time;
+    const double since = single_support_since(params, s);
+    const double until = single_support_until(params, s);
     if (since < handover || until < handover) return;
     const auto stance = static_cast<std::size_t>(s.plan.support);
     const double from_ankle = (s.zmp.point - s.kinematics.sole[stance]).dot(s.line_tangent);
@@ -362,7 +371,7 @@ TEST(FixedZmp, ARegionNarrowerThanTheTorsoCanHoldEndsInfeasibleSayingWhereAndHow
 TEST(FixedZmp, TableOnesHipMotionCannotBeBalancedByTheTorso) {
   expect_infeasible(scenario("infeasible/level-fixed-zmp-table1"),
                     {"no torso motion within", "zmp_region = auto (the central 80 % of the stance sole)",
-                     "(step 0, single support) it stays 0.1", "behind the region"});
+                     ": at t = ", "single support) it stays 0.0", " the region (", "slow the hip down"});
 }
 
 TEST(FixedZmp, ARegionOffTheFootIsRefused) {

@@ -630,8 +630,8 @@ void GaitPlan<Scalar>::balance_torso(const Model& model) {
                                   format_value(leg.heel.x() - leg.sole.x()) + " m to " +
                                   format_value(leg.toe.x() - leg.sole.x()) + " m from the ankle");
       }
-      const double t_single = d(t) - (s.step * params_.cycle_time + params_.double_support_time);
-      const double t_left = (s.step + 1) * params_.cycle_time - d(t);
+      const double t_single = d(t) - (d(bp_.step_begin(s.step)) + params_.double_support_time);
+      const double t_left = d(bp_.step_begin(s.step + 1)) - d(t);
       const double handover = std::min(zmp_handover_time, 0.25 * (params_.cycle_time - params_.double_support_time));
       tm.lo = lo * std::clamp(t_single / handover, 0.0, 1.0);
       tm.hi = length - (length - hi) * std::clamp(t_left / handover, 0.0, 1.0);
@@ -667,12 +667,11 @@ void GaitPlan<Scalar>::balance_torso(const Model& model) {
                           "walk (it would need at least " + format_value(range_lo) + " rad and at most " +
                               format_value(range_hi) + " rad)");
   std::vector<double> bounds;
-  const double tc = params_.cycle_time, td = params_.double_support_time;
   for (int k = 0; k < step_count(); ++k) {
-    bounds.push_back(k * tc);
-    bounds.push_back(k * tc + td);
+    if (k > 0) bounds.push_back(d(bp_.step_begin(k)));  // step 0's double support starts at 0
+    bounds.push_back(d(bp_.step_begin(k)) + params_.double_support_time);
   }
-  bounds.push_back(step_count() * tc);
+  bounds.push_back(d(bp_.step_begin(step_count())));
   TorsoBalance balance = solve_torso_balance(body, terms, torso_profile_breaks(bounds, d(duration())), range_lo,
                                              range_hi, params_.torso_pitch);
   const TorsoBalanceReport& r = balance.report;
@@ -683,7 +682,7 @@ void GaitPlan<Scalar>::balance_torso(const Model& model) {
         "zmp_region", region,
         "zmp_mode = fixed: no torso motion within [" + format_value(std::round(r.range_lo * 1000) / 1000) + ", " +
             format_value(std::round(r.range_hi * 1000) / 1000) + "] rad holds the ZMP in zmp_region = " + region +
-            ": at t = " + format_value(r.worst_time) + " s (step " + std::to_string(r.worst_step) + ", " +
+            ": at t = " + format_value(std::round(r.worst_time * 1e6) / 1e6) + " s (step " + std::to_string(r.worst_step) + ", " +
             phase_name(r.worst_phase) + " support) it stays " + format_value(std::round(out * 10000) / 10000) +
             " m " + where + " the region (" + format_value(std::round(r.worst_lo * 10000) / 10000) + " to " +
             format_value(std::round(r.worst_hi * 10000) / 10000) +
