@@ -5,8 +5,8 @@
 # human heel strike's 15-25 deg).
 # Why x_ed = x_sd = 0.20 m and H 0.57/0.59 m rather than the chapter's nominal hip (Table 1:
 # 0.23 m, 0.60/0.62 m): with the nominal hip no torso motion within its range keeps the ZMP on
-# the foot (it stays about 0.10 m behind the region as the first single support begins, 0.06 m in
-# later steps); with x = 0.20 m at H 0.60/0.62 m the legs cannot reach the step down the slope.
+# the foot (it stays about 0.06 m outside the region in single support, every step); with
+# x = 0.20 m at H 0.60/0.62 m the legs cannot reach the step down the slope.
 strike_angle: 0.3
 x_ed: 0.20
 x_sd: 0.20
