@@ -37,9 +37,10 @@ struct TerrainSegment {
 inline constexpr double default_stair_riser = 0.1;
 inline constexpr double default_stair_clearance = 0.15;
 
-/// The fixed-ZMP target region (zmp_mode: fixed): `automatic` picks a central part of each
-/// phase's support polygon; otherwise [min, max] is an interval along the stance sole, measured
-/// from the stance ankle's sole point forward, in [m].
+/// The fixed-ZMP target region (zmp_mode: fixed; torso_balance.hpp says how each phase uses it):
+/// `automatic` is the central 80 % of the stance sole in single support and the support polygon
+/// in double support; otherwise [min, max] is an interval along the stance sole, measured from
+/// the stance ankle's sole point forward, in [m].
 struct ZmpRegion {
   bool automatic = true;
   double min = 0;
@@ -64,7 +65,9 @@ struct GaitParams {
   /// q_f in [rad], the front foot's rotation about its heel at strike. Not in Table 1: 0.2 rad,
   /// like q_b, for a heel strike of the same size.
   double strike_angle = 0.2;
-  double torso_pitch = 0;             ///< q_torso in [rad], positive leans forward (moving ZMP)
+  /// q_torso in [rad], positive leans forward: the torso's constant pitch with the moving ZMP;
+  /// with the fixed ZMP the auto detector's starting point and faint preference.
+  double torso_pitch = 0;
   Interpolation interpolation = Interpolation::spline;
   ZmpMode zmp_mode = ZmpMode::moving;
   ZmpRegion zmp_region{};             ///< the target region of the fixed ZMP
