@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -86,6 +87,32 @@ TEST(CliTrajectory, WritesTheCsv) {
   EXPECT_TRUE(saw_single);
   EXPECT_NEAR(last_t, (0.9 - 0.18) + 4 * 0.9 + 0.18, 1e-12);  // t_start + N T_c + T_d
   EXPECT_EQ(rows, 4501);                                      // every 1 ms, both ends
+}
+
+TEST(CliTrajectory, TheFixedZmpTorsoPitchMovesAndStartsAndEndsAtRest) {
+  const fs::path out = scratch() / "fixed.csv";
+  const CliRun r = run(std::string("trajectory --config ") + BIPED7_SOURCE_DIR +
+                       "/scenarios/level-fixed-zmp.yaml --output " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(out);
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  ASSERT_EQ(split(line)[28], "torso_pitch");
+  double lo = 1e300, hi = -1e300;
+  std::vector<std::string> cells;
+  bool first = true;
+  while (std::getline(in, line)) {
+    cells = split(line);
+    const double pitch = std::stod(cells[28]);
+    lo = std::min(lo, pitch);
+    hi = std::max(hi, pitch);
+    if (first) {
+      EXPECT_NEAR(std::stod(cells[29]), 0.0, 1e-12);  // at rest: torso_pitchd
+    }
+    first = false;
+  }
+  EXPECT_NEAR(std::stod(cells[29]), 0.0, 1e-12);
+  EXPECT_GT(hi - lo, 0.05);
 }
 
 TEST(CliTrajectory, UnreachableStepExitsWithStatus4AndTheReach) {
