@@ -425,9 +425,7 @@ inline TorsoBalance solve_torso_balance(const TorsoBody& body, const std::vector
   const double lo = range_lo, hi = range_hi;
   const double start = std::clamp(reference, lo, hi);
   Eigen::VectorXd p = Eigen::VectorXd::Constant(np, start);
-  // Smoothness weights, from firm to faint: the first picks a calm profile, the later ones
-  // give the region priority when the first leaves the ZMP outside it.
-  const double pin = 1e-9;
+  const double pin = 1e-9;  // the pull towards `reference`, per control point [m²/rad²]
   int iterations = 0;
   Eigen::MatrixXd normal(np, np);
   Eigen::VectorXd gradient(np);
@@ -446,6 +444,9 @@ inline TorsoBalance solve_torso_balance(const TorsoBody& body, const std::vector
     }
     return true;
   };
+  // Smoothness weights [m² s³/rad²], from firm to faint: the first picks a calm profile, the
+  // later ones give the region priority when the first leaves the ZMP outside it; the fit stops
+  // at the first that holds the region.
   for (double smooth : {1e-4, 1e-6, 1e-8, 1e-10}) {
     double phi = objective(p, smooth, &normal, &gradient);
     double lambda = 1e-3;
