@@ -31,6 +31,8 @@ biped7_add_test(test_gait_objective)
 # The hip optimization (issue 6).
 biped7_add_test(test_optimize)
 biped7_add_test(test_gait_csv)
+# The fixed ZMP (issue 6): the torso's auto detector.
+biped7_add_test(test_torso_balance)
 # Motion (issue 3): one test per header.
 biped7_add_test(test_spline)
 biped7_add_test(test_vandermonde)
