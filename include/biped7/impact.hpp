@@ -71,4 +71,45 @@ bool heel_strike(const FloatingBaseParameters<Scalar>& par, Side stance, const E
   return true;
 }
 
+/// The rigid, perfectly inelastic impact onto any contact state (the general form of
+/// heel_strike): the feet's contact points of `contacts` are stopped in an instant,
+///   H (q̇⁺ − q̇⁻) = Jᵀ Λ,   J q̇⁺ = 0   ⇒   Λ = −(J H⁻¹ Jᵀ)⁻¹ J q̇⁻,
+/// with J the stacked constraints of `contacts` (contact_constraints row order). The closed-loop
+/// simulation (simulate.hpp) uses it at heel strike (stance foot flat and striking heel) and when
+/// a foot turning on its heel comes down flat. Returns false if H or J H⁻¹ Jᵀ is singular. No
+/// allocation.
+/// \param[out] qd_plus 9 post-impact velocities
+/// \param[out] impulse Λ, one per constraint row [N·s, N·m·s]
+/// \param[out] energy_lost ½ Δq̇ᵀ H Δq̇ ≥ 0 [J]
+template <class Scalar, class DQ, class DV>
+bool impact_map(const FloatingBaseParameters<Scalar>& par, const ContactState& contacts,
+                const Eigen::MatrixBase<DQ>& q, const Eigen::MatrixBase<DV>& qd_minus,
+                Vector9<Scalar>& qd_plus, Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1>& impulse,
+                Scalar& energy_lost) noexcept {
+  const Vector9<Scalar> qq(q), v(qd_minus);
+  ContactConstraints<Scalar> cc;
+  contact_constraints(par, contacts, qq, v, cc);
+  qd_plus = v;
+  impulse.resize(cc.rows);
+  energy_lost = Scalar(0);
+  if (cc.rows == 0) return true;
+  Matrix9<Scalar> H;
+  mass_matrix(par, qq, H);
+  const Eigen::LLT<Matrix9<Scalar>> llt(H);
+  if (llt.info() != Eigen::Success) return false;
+  using HinvJt = Eigen::Matrix<Scalar, 9, Eigen::Dynamic, 0, 9, 6>;
+  using MaxMat = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+  using MaxVec = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1>;
+  const HinvJt Y = llt.solve(cc.jacobian.transpose());
+  const MaxMat A = cc.jacobian * Y;
+  const Eigen::LLT<MaxMat> schur(A);
+  if (schur.info() != Eigen::Success) return false;
+  const MaxVec jv = cc.jacobian * v;
+  impulse = schur.solve(-jv);
+  const Vector9<Scalar> jump = Y * impulse;
+  qd_plus = v + jump;
+  energy_lost = Scalar(0.5) * jump.dot(H * jump);
+  return true;
+}
+
 }  // namespace biped7
