@@ -49,6 +49,8 @@ biped7_add_test(test_dynamics_no_malloc)
 # Real time (issue 7): every per-sample API noexcept and allocation-free, under Eigen's malloc
 # guard and a counting operator new.
 biped7_add_test(test_realtime)
+# Closed-loop simulation with adaptive control (issue 9).
+biped7_add_test(test_simulate)
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME dynamics_codegen_regeneration
