@@ -37,7 +37,8 @@ add_library(biped7
   src/gait_csv.cpp
   src/walk_csv.cpp
   src/trajectory.cpp
-  src/walk.cpp)
+  src/walk.cpp
+  src/simulate_csv.cpp)
 add_library(biped7::biped7 ALIAS biped7)
 
 configure_file(cmake/version.hpp.in "${PROJECT_BINARY_DIR}/include/biped7/version.hpp" @ONLY)

@@ -8,6 +8,7 @@ add_executable(biped7-cli
   biped7-cli/cmd_config.cpp
   biped7-cli/cmd_trajectory.cpp
   biped7-cli/cmd_walk.cpp
+  biped7-cli/cmd_simulate.cpp
   biped7-cli/cmd_dynamics.cpp
   biped7-cli/bundled_tools.cpp
   biped7-cli/cmd_plot.cpp

@@ -2,6 +2,7 @@
 // GaitParams, then validate(); and the inverse, to_yaml, in a fixed key order.
 #include "biped7/gait_config.hpp"
 
+#include <array>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -12,6 +13,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "biped7/control_config.hpp"
 #include "biped7/error.hpp"
 
 namespace biped7 {
@@ -128,6 +130,105 @@ class Parser {
     return r;
   }
 
+  bool flag(const std::string& key, const YAML::Node& node) const {
+    if (node.IsScalar()) {
+      const std::string& v = node.Scalar();
+      if (v == "true") return true;
+      if (v == "false") return false;
+    }
+    fail(key, node.IsScalar() ? "'" + node.Scalar() + "'" : node_text(node), "must be true or false");
+  }
+
+  std::array<double, joint_count> joint_list(const std::string& key, const YAML::Node& node) const {
+    if (!node.IsSequence() || node.size() != joint_count)
+      fail(key, node_text(node),
+           "must be a list of 6 numbers, one per joint in the order left_hip, left_knee, left_ankle, "
+           "right_hip, right_knee, right_ankle");
+    std::array<double, joint_count> v{};
+    for (std::size_t j = 0; j < joint_count; ++j) v[j] = number(key + "[" + std::to_string(j) + "]", node[j]);
+    return v;
+  }
+
+  // The control: section (control_config.hpp).
+  SimulationOptions control(const YAML::Node& node) const {
+    SimulationOptions o;
+    if (node.IsNull()) return o;
+    if (!node.IsMap()) fail("control", node_text(node), "must be a map of keys such as {controller: adaptive}");
+    auto num = [&](const char* key, double& field) {
+      return std::make_pair(std::string(key), std::function<void(const YAML::Node&)>([this, key, &field](
+                                                  const YAML::Node& n) { field = number(std::string("control.") + key, n); }));
+    };
+    StateError initial;
+    bool has_initial = false;
+    std::map<std::string, std::function<void(const YAML::Node&)>> keys = {
+        {"controller",
+         [&](const YAML::Node& n) {
+           o.controller = choice<ControllerKind>(
+               "control.controller", n,
+               {{"adaptive", ControllerKind::adaptive}, {"computed-torque", ControllerKind::computed_torque}});
+         }},
+        num("control_period", o.control_period),
+        {"substeps", [&](const YAML::Node& n) { o.substeps = whole_number("control.substeps", n); }},
+        num("kp", o.gains.kp),
+        num("kv", o.gains.kv),
+        num("lambda", o.gains.lambda),
+        num("kd", o.gains.kd),
+        num("gamma", o.gains.gamma),
+        {"projection", [&](const YAML::Node& n) { o.gains.projection = flag("control.projection", n); }},
+        {"mass_error",
+         [&](const YAML::Node& n) {
+           if (n.IsScalar()) {
+             o.mass_error.fill(number("control.mass_error", n));
+             return;
+           }
+           if (!n.IsMap())
+             fail("control.mass_error", node_text(n), "must be a number (every link) or a map of link names to numbers");
+           std::map<std::string, std::function<void(const YAML::Node&)>> links;
+           for (std::size_t i = 0; i < link_count; ++i)
+             links[link_names[i]] = [&, i](const YAML::Node& v) {
+               o.mass_error[i] = number(std::string("control.mass_error.") + link_names[i], v);
+             };
+           each_key("control.mass_error", n, links);
+         }},
+        {"initial_error",
+         [&](const YAML::Node& n) {
+           if (!n.IsMap()) fail("control.initial_error", node_text(n), "must be a map {q: [6 numbers], qd: [6 numbers]}");
+           has_initial = true;
+           each_key("control.initial_error", n,
+                    {{"q", [&](const YAML::Node& v) { initial.q = joint_list("control.initial_error.q", v); }},
+                     {"qd", [&](const YAML::Node& v) { initial.qd = joint_list("control.initial_error.qd", v); }}});
+         }},
+    };
+    each_key("control", node, keys);
+    if (has_initial) o.state_errors.push_back(initial);
+    try {
+      validate(o);
+    } catch (const Error& e) {
+      throw Error("control." + e.parameter(), e.value(), source_ + ": control." + e.what());
+    }
+    return o;
+  }
+
+  SimulationOptions parse_control(const std::string& text) const {
+    const YAML::Node root = load(text);
+    if (root.IsNull()) return SimulationOptions{};
+    if (!root.IsMap())
+      throw Error(source_, node_text(root),
+                  source_ + ": a gait configuration must be a map of keys such as step_length: 0.5");
+    const YAML::Node section = root["control"];
+    if (!section) return SimulationOptions{};
+    return control(section);
+  }
+
+  YAML::Node load(const std::string& text) const {
+    try {
+      return YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      throw Error(source_, "not YAML", source_ + ": not valid YAML: " + e.msg + " at line " +
+                                           std::to_string(e.mark.line + 1));
+    }
+  }
+
   GaitParams parse(const std::string& text) const {
     YAML::Node root;
     try {
@@ -174,6 +275,9 @@ class Parser {
                                         {{"moving", ZmpMode::moving}, {"fixed", ZmpMode::fixed}});
          }},
         {"zmp_region", [&](const YAML::Node& n) { p.zmp_region = zmp_region(n); }},
+        // The closed-loop simulation's section (control_config.hpp): checked here too, so that
+        // every subcommand reading the file rejects the same mistakes.
+        {"control", [&](const YAML::Node& n) { static_cast<void>(control(n)); }},
         {"terrain",
          [&](const YAML::Node& n) {
            if (!n.IsSequence())
@@ -196,6 +300,19 @@ class Parser {
 
 GaitParams parse_gait_config(const std::string& yaml_text, const std::string& source) {
   return Parser(source).parse(yaml_text);
+}
+
+SimulationOptions parse_control_config(const std::string& yaml_text, const std::string& source) {
+  return Parser(source).parse_control(yaml_text);
+}
+
+SimulationOptions load_control_config(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw Error("--config", path, "--config = " + path + ": cannot open the file for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_control_config(text.str(), path);
 }
 
 GaitParams load_gait_config(const std::string& path) {

@@ -51,6 +51,7 @@ biped7_add_test(test_dynamics_no_malloc)
 biped7_add_test(test_realtime)
 # Closed-loop simulation with adaptive control (issue 9).
 biped7_add_test(test_simulate)
+biped7_add_test(test_control_config)
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME dynamics_codegen_regeneration
@@ -60,6 +61,7 @@ endif()
 if(TARGET biped7-cli)
   biped7_add_test(test_cli)
   biped7_add_test(test_cli_trajectory)
+  biped7_add_test(test_cli_simulate)
   # Figures (issue 8): every panel of every scenario, a reference image, the errors; skipped
   # (exit 77) when no Python 3 here has matplotlib.
   if(Python3_Interpreter_FOUND)

@@ -128,8 +128,8 @@ TEST(Simulate, ImpactDisturbanceDecaysWithinTheFollowingSingleSupport) {
     SimulationOptions o = with(kind);
     StateError push;
     push.time = gait.cycle_time - 0.005;
-    push.qd(0) = -1.0;  // left hip: the swing leg (step 0 swings the left foot)
-    push.qd(1) = 1.5;   // left knee
+    push.qd[0] = -1.0;  // left hip: the swing leg (step 0 swings the left foot)
+    push.qd[1] = 1.5;   // left knee
     o.state_errors.push_back(push);
     const SimulationResult r = run_simulation(table1_model(), gait, o, [](const SimulationRow&) {});
     const StepSummary& s = r.steps[1];
@@ -366,8 +366,8 @@ TEST(Simulate, InitialStateErrorKeepsTheFeetHeld) {
   const GaitParams gait = level_walk(2);
   SimulationOptions o = with(ControllerKind::adaptive);
   StateError e;
-  e.q << 0.02, -0.03, 0.01, 0.01, 0.02, -0.01;
-  e.qd << 0.1, 0, 0, 0, -0.1, 0;
+  e.q = {0.02, -0.03, 0.01, 0.01, 0.02, -0.01};
+  e.qd = {0.1, 0, 0, 0, -0.1, 0};
   o.state_errors.push_back(e);
   const SimulationResult r = run_simulation(table1_model(), gait, o, [](const SimulationRow&) {});
   EXPECT_GT(r.steps[0].peak_error, 0.005);
@@ -412,7 +412,7 @@ TEST(Simulate, ControlStepAllocatesNothing) {
     SimulationOptions o = with(kind, 0.3);
     StateError push;
     push.time = 0.5;
-    push.qd(1) = 0.5;
+    push.qd[1] = 0.5;
     o.state_errors.push_back(push);
     Simulation sim(table1_model(), level_walk(2), o);
     SimulationRow row;

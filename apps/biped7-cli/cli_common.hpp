@@ -33,6 +33,7 @@ GaitParams load_gait(const CommonOptions& options);
 void register_model_command(CLI::App& app);
 void register_config_command(CLI::App& app);
 void register_walk_command(CLI::App& app);
+void register_simulate_command(CLI::App& app);
 void register_trajectory_command(CLI::App& app);
 void register_dynamics_command(CLI::App& app);
 void register_plot_command(CLI::App& app);

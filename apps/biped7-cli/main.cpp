@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   register_model_command(app);
   register_config_command(app);
   register_walk_command(app);
+  register_simulate_command(app);
   register_trajectory_command(app);
   register_dynamics_command(app);
   register_plot_command(app);

@@ -46,6 +46,7 @@
 #include <Eigen/LU>
 
 #include "biped7/contact_state.hpp"
+#include "biped7/control_config.hpp"
 #include "biped7/dynamics.hpp"
 #include "biped7/model.hpp"
 
@@ -71,26 +72,6 @@ struct JointReference {
   Vector6<Scalar> q = Vector6<Scalar>::Zero();    ///< q_d [rad]
   Vector6<Scalar> qd = Vector6<Scalar>::Zero();   ///< q̇_d [rad/s]
   Vector6<Scalar> qdd = Vector6<Scalar>::Zero();  ///< q̈_d [rad/s²]
-};
-
-/// Gains of both controllers.
-struct ControlGains {
-  // Computed torque (acceleration units: the model normalizes the inertia).
-  double kp = 400;  ///< K_p [1/s²]
-  double kv = 40;   ///< K_v [1/s]
-  // Slotine–Li.
-  double lambda = 20;  ///< Λ [1/s]: q̇_r = q̇_d − Λ (q − q_d)
-  /// κ [1/s] of the damping K_D = κ Ĥ₀(q) (adaptive_control.hpp): every admissible mode of s
-  /// decays at about κ, whatever the phase.
-  double kd = 100;
-  /// Adaptation gain γ [1/J]: Γ = γ diag(θ̂₀,k² + (0.01 σ_k)²), θ̂₀ the initial estimate and σ_k
-  /// a scale of parameter k (the total mass, times a thigh length per first moment, times its
-  /// square per inertia), so that γ is the relative rate at which parameter k moves per joule of
-  /// work its term does against s.
-  double gamma = 1;
-  /// Keep θ̂ within physical bounds (total mass and the lumped pitch inertias non-negative) by
-  /// projection after each update.
-  bool projection = true;
 };
 
 /// The feet held by the ground at one state: their kinematics, the stacked constraints and the

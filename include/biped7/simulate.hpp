@@ -46,6 +46,7 @@
 
 #include "biped7/adaptive_control.hpp"
 #include "biped7/contact_state.hpp"
+#include "biped7/control_config.hpp"
 #include "biped7/controller.hpp"
 #include "biped7/dynamics.hpp"
 #include "biped7/dynamics_parameters.hpp"
@@ -58,76 +59,6 @@
 #include "biped7/trajectory.hpp"
 
 namespace biped7 {
-
-/// The two controllers.
-enum class ControllerKind : int { adaptive = 0, computed_torque = 1 };
-
-/// "adaptive" or "computed-torque", as on the command line.
-inline const char* to_string(ControllerKind kind) noexcept {
-  return kind == ControllerKind::adaptive ? "adaptive" : "computed-torque";
-}
-
-/// A state error added at an instant (see the file comment).
-struct StateError {
-  double time = 0;                             ///< [s], applied at the first control instant ≥ time
-  Vector6<double> q = Vector6<double>::Zero();   ///< joint angle error [rad], joint_names order
-  Vector6<double> qd = Vector6<double>::Zero();  ///< joint velocity error [rad/s]
-};
-
-/// Everything that defines a simulation besides the robot and the gait.
-struct SimulationOptions {
-  ControllerKind controller = ControllerKind::adaptive;
-  ControlGains gains{};
-  double control_period = 0.001;  ///< controller period [s] (1 kHz)
-  int substeps = 1;               ///< RK4 steps per control period (integrator rate = substeps / period)
-  /// Relative error of each link's mass and pitch inertia in the controller's model, link_names
-  /// order (0.3: 30 % too heavy). Must be > −1.
-  std::array<double, link_count> mass_error{};
-  std::vector<StateError> state_errors;  ///< errors added to the state during the run
-};
-
-/// Throws biped7::Error naming the option, its value and the valid range.
-inline void validate(const SimulationOptions& o) {
-  const auto positive = [](const char* key, double v, const char* unit) {
-    if (!(v > 0) || !std::isfinite(v))
-      throw Error(key, format_value(v), std::string(key) + " = " + format_value(v) + unit + " must be positive");
-  };
-  const auto non_negative = [](const std::string& key, double v, const char* unit) {
-    if (!(v >= 0) || !std::isfinite(v))
-      throw Error(key, format_value(v), key + " = " + format_value(v) + unit + " must be zero or positive");
-  };
-  positive("control_period", o.control_period, " s");
-  if (o.control_period > 0.1)
-    throw Error("control_period", format_value(o.control_period),
-                "control_period = " + format_value(o.control_period) + " s must be at most 0.1 s");
-  if (o.substeps < 1 || o.substeps > 1000)
-    throw Error("substeps", std::to_string(o.substeps),
-                "substeps = " + std::to_string(o.substeps) + " must be a whole number from 1 to 1000");
-  const ControlGains& g = o.gains;
-  non_negative("kp", g.kp, " 1/s^2");
-  non_negative("kv", g.kv, " 1/s");
-  non_negative("lambda", g.lambda, " 1/s");
-  non_negative("kd", g.kd, " 1/s");
-  non_negative("gamma", g.gamma, " 1/J");
-  for (std::size_t i = 0; i < link_count; ++i)
-    if (!(o.mass_error[i] > -1) || !std::isfinite(o.mass_error[i])) {
-      const std::string key = std::string("mass_error.") + link_names[i];
-      throw Error(key, format_value(o.mass_error[i]),
-                  key + " = " + format_value(o.mass_error[i]) +
-                      " must be greater than -1 (the model's mass is (1 + error) times the true one)");
-    }
-  for (const StateError& e : o.state_errors) {
-    if (!(e.time >= 0) || !std::isfinite(e.time))
-      throw Error("initial_error.time", format_value(e.time),
-                  "state error time = " + format_value(e.time) + " s must be zero or positive");
-    for (Eigen::Index j = 0; j < 6; ++j)
-      if (!std::isfinite(e.q(j)) || !std::isfinite(e.qd(j)) || std::abs(e.q(j)) > 0.5)
-        throw Error("initial_error", format_value(e.q(j)),
-                    std::string("state error of ") + joint_names[static_cast<std::size_t>(j)] + ": q = " +
-                        format_value(e.q(j)) + " rad, qd = " + format_value(e.qd(j)) +
-                        " rad/s; |q| must be at most 0.5 rad and both finite");
-  }
-}
 
 /// The robot as the controller believes it: masses and inertias scaled by 1 + mass_error.
 inline Model model_with_mass_error(const Model& model, const std::array<double, link_count>& mass_error) {
@@ -520,7 +451,9 @@ class Simulation {
       if (e.time > t + 0.5 * period_ || e.time < -1) continue;
       e.time = -2;  // applied
       HeldFeet<double> held;
-      const Vector6<double> target = q_.tail<6>() + e.q;
+      const Vector6<double> dq = Eigen::Map<const Vector6<double>>(e.q.data());
+      const Vector6<double> dqd = Eigen::Map<const Vector6<double>>(e.qd.data());
+      const Vector6<double> target = q_.tail<6>() + dq;
       Eigen::Matrix<double, 6, 1> now;
       for (int it = 0; it < 20; ++it) {
         if (hold_feet(truth_, seg.contacts, q_, qd_, held) != ControlStatus::ok) return;
@@ -533,7 +466,7 @@ class Simulation {
       }
       if (hold_feet(truth_, seg.contacts, q_, qd_, held) != ControlStatus::ok) return;
       Vector9<double> v;
-      lift(held, Vector6<double>(qd_.tail<6>() + e.qd),
+      lift(held, Vector6<double>(qd_.tail<6>() + dqd),
            Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>::Zero(held.c.rows), v);
       qd_ = v;
     }

@@ -1,0 +1,101 @@
+// The control: section of the gait YAML (control_config.hpp): every key read, the defaults, the
+// gait parser accepting the section (so that walk reads the same files), and every bad case of
+// the shared table rejected with its one-line message by both parsers.
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "bad_inputs.hpp"
+#include "biped7/control_config.hpp"
+#include "biped7/error.hpp"
+#include "biped7/gait_config.hpp"
+
+namespace biped7 {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(ControlConfig, DefaultsWithoutTheSection) {
+  const SimulationOptions o = parse_control_config("step_length: 0.5\n", "gait.yaml");
+  const SimulationOptions d;
+  EXPECT_EQ(o.controller, ControllerKind::adaptive);
+  EXPECT_EQ(o.control_period, d.control_period);
+  EXPECT_EQ(o.substeps, 1);
+  EXPECT_EQ(o.gains.kd, d.gains.kd);
+  EXPECT_TRUE(o.state_errors.empty());
+  EXPECT_EQ(parse_control_config("", "gait.yaml").controller, ControllerKind::adaptive);
+}
+
+TEST(ControlConfig, ReadsEveryKey) {
+  const std::string yaml =
+      "step_length: 0.55\n"
+      "control:\n"
+      "  controller: computed-torque\n"
+      "  control_period: 0.0005\n"
+      "  substeps: 4\n"
+      "  kp: 900\n"
+      "  kv: 60\n"
+      "  lambda: 15\n"
+      "  kd: 80\n"
+      "  gamma: 0.5\n"
+      "  projection: false\n"
+      "  mass_error: {torso: 0.3, right_foot: -0.2}\n"
+      "  initial_error: {q: [0.01, 0.02, 0.03, 0.04, 0.05, 0.06], qd: [1, 0, 0, 0, 0, -1]}\n";
+  const SimulationOptions o = parse_control_config(yaml, "gait.yaml");
+  EXPECT_EQ(o.controller, ControllerKind::computed_torque);
+  EXPECT_EQ(o.control_period, 0.0005);
+  EXPECT_EQ(o.substeps, 4);
+  EXPECT_EQ(o.gains.kp, 900);
+  EXPECT_EQ(o.gains.kv, 60);
+  EXPECT_EQ(o.gains.lambda, 15);
+  EXPECT_EQ(o.gains.kd, 80);
+  EXPECT_EQ(o.gains.gamma, 0.5);
+  EXPECT_FALSE(o.gains.projection);
+  EXPECT_EQ(o.mass_error[0], 0.3);
+  EXPECT_EQ(o.mass_error[6], -0.2);
+  EXPECT_EQ(o.mass_error[1], 0);
+  ASSERT_EQ(o.state_errors.size(), 1u);
+  EXPECT_EQ(o.state_errors[0].time, 0);
+  EXPECT_EQ(o.state_errors[0].q[5], 0.06);
+  EXPECT_EQ(o.state_errors[0].qd[5], -1);
+  // The gait parser reads the same file (the section is not a gait key, and not an error).
+  EXPECT_EQ(parse_gait_config(yaml, "gait.yaml").step_length, 0.55);
+  // A scalar mass error applies to every link.
+  const SimulationOptions all = parse_control_config("control: {mass_error: 0.3}", "gait.yaml");
+  for (double e : all.mass_error) EXPECT_EQ(e, 0.3);
+}
+
+std::vector<testing::BadYaml> control_cases() {
+  std::vector<testing::BadYaml> c;
+  for (const testing::BadYaml& b : testing::bad_yamls())
+    if (std::string(b.yaml).rfind("control:", 0) == 0) c.push_back(b);
+  return c;
+}
+
+class ControlConfigErrors : public ::testing::TestWithParam<testing::BadYaml> {};
+
+TEST_P(ControlConfigErrors, NamesKeyValueAndValidRange) {
+  for (int parser = 0; parser < 2; ++parser) {
+    std::string message = "no error";
+    try {
+      if (parser == 0)
+        parse_control_config(GetParam().yaml, "gait.yaml");
+      else
+        parse_gait_config(GetParam().yaml, "gait.yaml");
+    } catch (const Error& e) {
+      message = e.what();
+    }
+    EXPECT_THAT(message, HasSubstr("gait.yaml: ")) << parser;
+    EXPECT_THAT(message, HasSubstr(GetParam().message)) << parser;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << "one line";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(BadInputs, ControlConfigErrors, ::testing::ValuesIn(control_cases()));
+
+TEST(ControlConfig, TheTableHasControlCases) { EXPECT_GE(control_cases().size(), 15u); }
+
+}  // namespace
+}  // namespace biped7
