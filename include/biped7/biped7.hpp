@@ -30,3 +30,9 @@
 #include "biped7/gait_csv.hpp"
 #include "biped7/walk_csv.hpp"
 #include "biped7/gait_objective.hpp"
+// Closed-loop simulation with adaptive control (issue 9)
+#include "biped7/control_config.hpp"
+#include "biped7/controller.hpp"
+#include "biped7/adaptive_control.hpp"
+#include "biped7/simulate.hpp"
+#include "biped7/simulate_csv.hpp"

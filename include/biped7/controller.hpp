@@ -95,20 +95,24 @@ ControlStatus hold_feet(const FloatingBaseParameters<Scalar>& par, const Contact
                         HeldFeet<Scalar>& out) noexcept {
   out.contacts = contacts;
   if (contacts.left == FootContact::free && contacts.right == FootContact::free) return ControlStatus::no_contact;
-  foot_kinematics(par, Side::left, q, qd, out.feet[0]);
-  foot_kinematics(par, Side::right, q, qd, out.feet[1]);
+  // Only the held feet's kinematics are needed.
+  if (contacts.left != FootContact::free) foot_kinematics(par, Side::left, q, qd, out.feet[0]);
+  if (contacts.right != FootContact::free) foot_kinematics(par, Side::right, q, qd, out.feet[1]);
   contact_constraints(contacts, out.feet, out.c);
   const int m = out.c.rows;
   if (m < 3) return ControlStatus::singular_constraints;  // a single heel or toe: base not held
+  out.jbtjb.noalias() = out.c.jacobian.leftCols(3).transpose() * out.c.jacobian.leftCols(3);
+  out.jbtjb_llt.compute(out.jbtjb);
+  if (out.jbtjb_llt.info() != Eigen::Success) return ControlStatus::singular_constraints;
+  // With three rows (a flat foot) J_b is square and the lift is direct (see lift); the KKT
+  // matrix is needed only in double support.
+  if (m == 3) return ControlStatus::ok;
   typename HeldFeet<Scalar>::Kkt k(9 + m, 9 + m);
   k.setZero();
   for (int j = 3; j < 9; ++j) k(j, j) = Scalar(1);
   k.block(0, 9, 9, m) = out.c.jacobian.transpose();
   k.block(9, 0, m, 9) = out.c.jacobian;
   out.lift_lu.compute(k);
-  out.jbtjb.noalias() = out.c.jacobian.leftCols(3).transpose() * out.c.jacobian.leftCols(3);
-  out.jbtjb_llt.compute(out.jbtjb);
-  if (out.jbtjb_llt.info() != Eigen::Success) return ControlStatus::singular_constraints;
   return ControlStatus::ok;
 }
 
@@ -118,6 +122,15 @@ template <class Scalar, class DJ, class DR>
 void lift(const HeldFeet<Scalar>& held, const Eigen::MatrixBase<DJ>& joints, const Eigen::MatrixBase<DR>& rhs,
           Vector9<Scalar>& x) noexcept {
   const int m = held.c.rows;
+  if (m == 3) {
+    // Single support: the joints are free, the base follows, x_b = J_b⁻¹ (rhs − J_j x_j).
+    x.template tail<6>() = joints;
+    Eigen::Matrix<Scalar, 3, 1> r = rhs;
+    r.noalias() -= held.c.jacobian.rightCols(6) * x.template tail<6>();
+    const Eigen::Matrix<Scalar, 3, 1> y = held.c.jacobian.leftCols(3).transpose() * r;
+    x.template head<3>() = held.jbtjb_llt.solve(y);
+    return;
+  }
   Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 15, 1> b(9 + m);
   b.template head<3>().setZero();
   b.template segment<6>(3) = joints;
@@ -137,9 +150,16 @@ void constraint_jdot(const FloatingBaseParameters<Scalar>& par, const ContactSta
                      const Eigen::MatrixBase<DW>& v,
                      Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1>& out) noexcept {
   const Vector9<Scalar> plus = qd + v, minus = qd - v;
+  FootKinematics<Scalar> fp[2], fm[2];
+  for (Side side : {Side::left, Side::right}) {
+    if ((side == Side::left ? contacts.left : contacts.right) == FootContact::free) continue;
+    const auto i = static_cast<std::size_t>(side);
+    foot_kinematics(par, side, q, plus, fp[i]);
+    foot_kinematics(par, side, q, minus, fm[i]);
+  }
   ContactConstraints<Scalar> cp, cm;
-  contact_constraints(par, contacts, q, plus, cp);
-  contact_constraints(par, contacts, q, minus, cm);
+  contact_constraints(contacts, fp, cp);
+  contact_constraints(contacts, fm, cm);
   out = Scalar(0.25) * (cp.jdot_qd - cm.jdot_qd);
 }
 

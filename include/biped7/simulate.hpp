@@ -194,7 +194,7 @@ struct StepSummary {
   double flat_energy_lost = 0;  ///< lost when the front foot came down flat [J]
   int pull_samples = 0;         ///< instants with a contact pulling on the ground
   int cop_outside_samples = 0;  ///< instants with a flat foot's centre of pressure off its sole
-  double max_constraint_drift = 0;  ///< largest drift of a held contact from where it was held [m, rad]
+  double max_constraint_drift = 0;  ///< largest drift of a held contact from where it was held, at the ends of the step's phases [m, rad]
 };
 
 /// The whole run.
@@ -327,6 +327,7 @@ class Simulation {
     ++result_.samples;
     ++k_;
     if (done()) {
+      record_drift(segment_);
       result_.theta_final = row.theta;
       result_.work = work_;
       return SimulationStatus::ok;
@@ -338,7 +339,9 @@ class Simulation {
     while (true) {
       const bool boundary = seg_index + 1 < schedule_.size() && schedule_[seg_index + 1].begin < t_next - 1e-9 * period_;
       const double b = boundary ? schedule_[seg_index + 1].begin : t_next;
-      if (!integrate(schedule_[seg_index].contacts, row.tau, a, b)) return SimulationStatus::dynamics_failed;
+      // The first RK4 stage at the current state is the forward dynamics just computed.
+      if (!integrate(schedule_[seg_index].contacts, row.tau, a, b, a == t ? &fd.qdd : nullptr))
+        return SimulationStatus::dynamics_failed;
       if (!boundary) break;
       ++seg_index;
       segment_ = seg_index;
@@ -404,7 +407,18 @@ class Simulation {
   void anchor() noexcept { contact_positions(schedule_[segment_].contacts, q_, anchor_); }
 
   // The event that begins segment_ (see the file comment).
+  // The drift of the held contacts of the segment before segment_ (which ends now) from where
+  // they were held; it grows with time, so its value at the segment's end is its largest.
+  void record_drift(std::size_t segment) noexcept {
+    const ScheduleSegment& seg = schedule_[segment];
+    Eigen::Matrix<double, 6, 1> now;
+    contact_positions(seg.contacts, q_, now);
+    StepSummary& s = result_.steps[static_cast<std::size_t>(seg.step)];
+    s.max_constraint_drift = std::max(s.max_constraint_drift, (now - anchor_).cwiseAbs().maxCoeff());
+  }
+
   void apply_event() noexcept {
+    record_drift(segment_ - 1);
     const ScheduleSegment& seg = schedule_[segment_];
     StepSummary& sum = result_.steps[static_cast<std::size_t>(seg.step)];
     if (seg.event == ScheduleSegment::Event::heel_strike) {
@@ -519,9 +533,6 @@ class Simulation {
       }
     if (row.pulls[0] || row.pulls[1]) ++s.pull_samples;
     if (row.cop_outside[0] || row.cop_outside[1]) ++s.cop_outside_samples;
-    Eigen::Matrix<double, 6, 1> now;
-    contact_positions(seg.contacts, row.q, now);
-    s.max_constraint_drift = std::max(s.max_constraint_drift, (now - anchor_).cwiseAbs().maxCoeff());
   }
 
  public:
@@ -534,7 +545,8 @@ class Simulation {
 
  private:
   // RK4 from a to b with fixed contacts and torques, in ⌈(b − a)/h⌉ equal steps.
-  bool integrate(const ContactState& contacts, const Vector6<double>& tau, double a, double b) noexcept {
+  bool integrate(const ContactState& contacts, const Vector6<double>& tau, double a, double b,
+                 const Vector9<double>* first_acceleration) noexcept {
     const double span = b - a;
     if (!(span > 0)) return true;
     const int n = std::max(1, static_cast<int>(std::ceil(span / h_ - 1e-9)));
@@ -548,7 +560,10 @@ class Simulation {
         return true;
       };
       k1v = qd_;
-      if (!accel(q_, qd_, k1a)) return false;
+      if (i == 0 && first_acceleration != nullptr)
+        k1a = *first_acceleration;
+      else if (!accel(q_, qd_, k1a))
+        return false;
       k2v = qd_ + 0.5 * h * k1a;
       if (!accel(Vector9<double>(q_ + 0.5 * h * k1v), k2v, k2a)) return false;
       k3v = qd_ + 0.5 * h * k2a;

@@ -1,0 +1,50 @@
+// The closed-loop simulation (issue 9): 10 steps of the Table 1 walk at 1 kHz control with RK4
+// (one integration step per control period), under each controller with a 30 % mass error, plan
+// and setup included, rows discarded (the CSV is the CLI's business); reported as the ratio of
+// simulated to computing time (target: at least 200× real time).
+#include <benchmark/benchmark.h>
+
+#include "biped7/simulate.hpp"
+#include "biped7/urdf_loader.hpp"
+
+namespace {
+
+void BM_Simulate10Steps(benchmark::State& state) {
+  const biped7::Model model = biped7::load_model(BIPED7_BENCH_URDF);
+  biped7::GaitParams gait;
+  gait.terrain[0].steps = 10;
+  biped7::SimulationOptions options;
+  options.controller = state.range(0) == 0 ? biped7::ControllerKind::adaptive : biped7::ControllerKind::computed_torque;
+  options.mass_error.fill(0.3);
+  double simulated = 0;
+  for (auto _ : state) {
+    const biped7::SimulationResult r = biped7::run_simulation(model, gait, options, [](const biped7::SimulationRow& row) {
+      benchmark::DoNotOptimize(row.tau.data());
+    });
+    simulated = r.duration;
+    benchmark::DoNotOptimize(r.steps.back().rms_error);
+  }
+  state.SetLabel(biped7::to_string(options.controller));
+  state.counters["simulated_s"] = simulated;
+  state.counters["x_real_time"] =
+      benchmark::Counter(simulated * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Simulate10Steps)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One control period alone (reference, controller, contact check, RK4), adaptive, in single support.
+void BM_SimulateControlStep(benchmark::State& state) {
+  const biped7::Model model = biped7::load_model(BIPED7_BENCH_URDF);
+  biped7::GaitParams gait;
+  gait.terrain[0].steps = 200;  // long enough that the loop never reaches the end
+  biped7::SimulationOptions options;
+  options.mass_error.fill(0.3);
+  biped7::Simulation sim(model, gait, options);
+  biped7::SimulationRow row;
+  for (auto _ : state) {
+    if (sim.step(row) != biped7::SimulationStatus::ok) state.SkipWithError("simulation stopped");
+    benchmark::DoNotOptimize(row.tau.data());
+  }
+}
+BENCHMARK(BM_SimulateControlStep)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
