@@ -2,6 +2,8 @@
 // (one integration step per control period), under each controller with a 30 % mass error, plan
 // and setup included, rows discarded (the CSV is the CLI's business); reported as the ratio of
 // simulated to computing time (target: at least 200× real time).
+#include <memory>
+
 #include <benchmark/benchmark.h>
 
 #include "biped7/simulate.hpp"
@@ -31,17 +33,23 @@ void BM_Simulate10Steps(benchmark::State& state) {
 }
 BENCHMARK(BM_Simulate10Steps)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// One control period alone (reference, controller, contact check, RK4), adaptive, in single support.
+// One control period alone (references, controller, contact check, RK4, events), adaptive, over
+// whole walks.
 void BM_SimulateControlStep(benchmark::State& state) {
   const biped7::Model model = biped7::load_model(BIPED7_BENCH_URDF);
   biped7::GaitParams gait;
-  gait.terrain[0].steps = 200;  // long enough that the loop never reaches the end
+  gait.terrain[0].steps = 20;
   biped7::SimulationOptions options;
   options.mass_error.fill(0.3);
-  biped7::Simulation sim(model, gait, options);
+  auto sim = std::make_unique<biped7::Simulation>(model, gait, options);
   biped7::SimulationRow row;
   for (auto _ : state) {
-    if (sim.step(row) != biped7::SimulationStatus::ok) state.SkipWithError("simulation stopped");
+    if (sim->done()) {  // a fresh walk, set up outside the timing
+      state.PauseTiming();
+      sim = std::make_unique<biped7::Simulation>(model, gait, options);
+      state.ResumeTiming();
+    }
+    if (sim->step(row) != biped7::SimulationStatus::ok) state.SkipWithError("simulation stopped");
     benchmark::DoNotOptimize(row.tau.data());
   }
 }
