@@ -95,16 +95,16 @@ TEST(CliSimulate, WritesTheCsvAndASummaryPerStep) {
   EXPECT_EQ(head[29], "theta_total_mass_true");
   EXPECT_EQ(head[71], "theta_right_foot_inertia_true");
   EXPECT_EQ(head[72], "lyapunov");
-  // 2 T_c + T_d = 1.98 s at 1 kHz: 1981 instants.
-  EXPECT_EQ(rows.size(), 1 + 1981u);
+  // The designed start (T_c − T_d) and 2 T_c + T_d: 2.7 s at 1 kHz, 2701 instants.
+  EXPECT_EQ(rows.size(), 1 + 2701u);
   for (std::size_t i = 1; i < rows.size(); ++i) ASSERT_EQ(rows[i].size(), head.size()) << "row " << i;
   const std::size_t m = column(head, "theta_total_mass"), mt = column(head, "theta_total_mass_true");
   EXPECT_DOUBLE_EQ(std::stod(rows[1][mt]), 81.0);
   EXPECT_NEAR(std::stod(rows[1][m]), 1.3 * 81.0, 1e-9);               // the wrong model at the start
   EXPECT_NE(std::stod(rows.back()[m]), std::stod(rows[1][m]));        // adapted
   EXPECT_EQ(rows[1][2], "double");
-  EXPECT_EQ(rows[400][2], "single");
-  EXPECT_EQ(std::stod(rows.back()[0]), 1.98);
+  EXPECT_EQ(rows[1201][2], "single");
+  EXPECT_EQ(std::stod(rows.back()[0]), 2.7);
   // Full precision: the reference of the first row is the plan's angle, not a rounded one.
   EXPECT_GT(rows[1][column(head, "q_left_knee_ref")].size(), 10u);
   EXPECT_THAT(r.err, HasSubstr("simulate: adaptive controller, 2 steps"));

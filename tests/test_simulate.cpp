@@ -90,6 +90,12 @@ double max_tracking_error(const std::vector<SimulationRow>& rows, double before)
 
 const char* kind_name(ControllerKind k) { return to_string(k); }
 
+// When step k begins (its heel strike for k ≥ 1) [s].
+double step_begin(const GaitParams& gait, int k) {
+  const GaitPlan<double> plan(table1_model(), gait);
+  return static_cast<double>(plan.breakpoints().step_begin(k));
+}
+
 // ---- exact parameters and state ---------------------------------------------------------------
 
 // With the exact model and initial state both controllers follow the plan; what is left is the
@@ -97,11 +103,13 @@ const char* kind_name(ControllerKind k) { return to_string(k); }
 // 1e-6 rad through the first double and single support up to the first heel strike.
 TEST(Simulate, ExactModelTracksThePlanUpToTheFirstHeelStrike) {
   const GaitParams gait = level_walk(2);
+  const double strike = step_begin(gait, 1);
+  ASSERT_GT(strike, 1.0);
   for (ControllerKind kind : {ControllerKind::computed_torque, ControllerKind::adaptive}) {
-    const std::vector<SimulationRow> rows = simulate_until(gait, with(kind, 0, 1e-4), gait.cycle_time);
-    ASSERT_GT(rows.size(), 9000u);
-    EXPECT_LT(max_tracking_error(rows, gait.cycle_time), 1e-6) << kind_name(kind);
-    EXPECT_GT(max_tracking_error(rows, gait.cycle_time), 0) << kind_name(kind);  // a real simulation
+    const std::vector<SimulationRow> rows = simulate_until(gait, with(kind, 0, 1e-4), strike);
+    ASSERT_GT(rows.size(), 10000u);
+    EXPECT_LT(max_tracking_error(rows, strike), 1e-6) << kind_name(kind);
+    EXPECT_GT(max_tracking_error(rows, strike), 0) << kind_name(kind);  // a real simulation
   }
 }
 
@@ -111,8 +119,9 @@ TEST(Simulate, ExactModelTracksThePlanUpToTheFirstHeelStrike) {
 TEST(Simulate, ZeroOrderHoldErrorIsSecondOrderInTheControlPeriod) {
   const GaitParams gait = level_walk(2);
   for (ControllerKind kind : {ControllerKind::computed_torque, ControllerKind::adaptive}) {
-    const double e1 = max_tracking_error(simulate_until(gait, with(kind, 0, 1e-3), 0.9), 0.9);
-    const double e2 = max_tracking_error(simulate_until(gait, with(kind, 0, 5e-4), 0.9), 0.9);
+    const double until = step_begin(gait, 1);
+    const double e1 = max_tracking_error(simulate_until(gait, with(kind, 0, 1e-3), until), until);
+    const double e2 = max_tracking_error(simulate_until(gait, with(kind, 0, 5e-4), until), until);
     EXPECT_GT(e1 / e2, 3.0) << kind_name(kind) << " " << e1 << " " << e2;
     EXPECT_LT(e1 / e2, 5.5) << kind_name(kind) << " " << e1 << " " << e2;
     EXPECT_LT(e1, 5e-5) << kind_name(kind);
@@ -127,7 +136,7 @@ TEST(Simulate, ImpactDisturbanceDecaysWithinTheFollowingSingleSupport) {
   for (ControllerKind kind : {ControllerKind::computed_torque, ControllerKind::adaptive}) {
     SimulationOptions o = with(kind);
     StateError push;
-    push.time = gait.cycle_time - 0.005;
+    push.time = step_begin(gait, 1) - 0.005;
     push.qd[0] = -1.0;  // left hip: the swing leg (step 0 swings the left foot)
     push.qd[1] = 1.5;   // left knee
     o.state_errors.push_back(push);
@@ -279,7 +288,7 @@ TEST(Simulate, SingleSupportControllerModelIsThePinnedStanceChain) {
   const Model& model = table1_model();
   const GaitParams gait = level_walk(2);
   const WalkEvaluator<double> walk(model, gait);
-  for (double t : {0.3, 0.55, 0.8, 1.3}) {
+  for (double t : {1.0, 1.3, 1.55, 2.0}) {
     WalkSample<double> s;
     ASSERT_EQ(walk.evaluate(t, s), WalkStatus::ok);
     ASSERT_EQ(s.plan.phase, Phase::single_support);
@@ -335,7 +344,7 @@ TEST(Simulate, ImpactMapMatchesHeelStrike) {
   const Model& model = table1_model();
   const WalkEvaluator<double> walk(model, level_walk(2));
   WalkSample<double> s;
-  ASSERT_EQ(walk.evaluate(0.9, s), WalkStatus::ok);
+  ASSERT_EQ(walk.evaluate(static_cast<double>(walk.plan().breakpoints().step_begin(1)), s), WalkStatus::ok);
   Vector9<double> v = s.qd;
   v(4) += 0.7;  // the left knee (the striking leg) moving
   v(3) -= 0.4;
@@ -379,20 +388,27 @@ TEST(Simulate, InitialStateErrorKeepsTheFeetHeld) {
 TEST(Simulate, ContactScheduleFollowsThePlan) {
   const WalkEvaluator<double> walk(table1_model(), level_walk(3));
   const std::vector<ScheduleSegment> s = contact_schedule(walk.plan());
-  ASSERT_EQ(s.size(), 7u);  // (double, single) × 3 and the final double support
-  EXPECT_EQ(s[0].contacts.left, FootContact::toe);
+  // The designed start (both feet flat, then the rear foot on its toe), (single, double) × 2,
+  // the last single support and the final double support.
+  ASSERT_EQ(s.size(), 8u);
+  EXPECT_EQ(s[0].begin, 0);
+  EXPECT_EQ(s[0].contacts.left, FootContact::flat);
   EXPECT_EQ(s[0].contacts.right, FootContact::flat);
-  EXPECT_EQ(s[1].contacts.left, FootContact::free);
+  EXPECT_EQ(s[1].contacts.left, FootContact::toe);
   EXPECT_EQ(s[1].contacts.right, FootContact::flat);
-  EXPECT_EQ(s[2].event, ScheduleSegment::Event::heel_strike);
-  EXPECT_EQ(s[2].striking, Side::left);
-  EXPECT_EQ(s[2].contacts.left, FootContact::heel);
-  EXPECT_EQ(s[2].contacts.right, FootContact::toe);
-  EXPECT_EQ(s[3].event, ScheduleSegment::Event::foot_flat);
+  EXPECT_EQ(s[1].event, ScheduleSegment::Event::none);
+  EXPECT_EQ(s[2].contacts.left, FootContact::free);
+  EXPECT_EQ(s[2].contacts.right, FootContact::flat);
+  EXPECT_EQ(s[3].event, ScheduleSegment::Event::heel_strike);
+  EXPECT_EQ(s[3].striking, Side::left);
+  EXPECT_EQ(s[3].contacts.left, FootContact::heel);
+  EXPECT_EQ(s[3].contacts.right, FootContact::toe);
+  EXPECT_EQ(s[4].event, ScheduleSegment::Event::foot_flat);
+  for (std::size_t i = 1; i < s.size(); ++i) EXPECT_EQ(s[i].begin, s[i - 1].end);
   // The last (third) swing is the left foot's: it lands on its heel beside the flat right foot.
-  EXPECT_EQ(s[6].contacts.left, FootContact::heel);
-  EXPECT_EQ(s[6].contacts.right, FootContact::flat);
-  EXPECT_DOUBLE_EQ(s[6].end, static_cast<double>(walk.plan().duration()));
+  EXPECT_EQ(s[7].contacts.left, FootContact::heel);
+  EXPECT_EQ(s[7].contacts.right, FootContact::flat);
+  EXPECT_DOUBLE_EQ(s[7].end, static_cast<double>(walk.plan().duration()));
   // The plan itself agrees: each held point is on the ground with zero velocity.
   for (const ScheduleSegment& seg : s) {
     WalkSample<double> w;

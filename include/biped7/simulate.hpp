@@ -5,13 +5,15 @@
 /// controller's model possibly wrong on purpose.
 ///
 /// The plant is the true floating-base model (dynamics.hpp) with the feet held by the ground:
-/// - the phases follow the plan's schedule (trajectory.hpp): in step k ≥ 1 the double support
-///   [k T_c, k T_c + T_d) holds the rear foot on its toe and the front foot on its heel (step 0:
-///   the front foot flat; the final double support after the last step: the rear foot flat);
+/// - the phases follow the plan's schedule (trajectory.hpp; step k begins at t_k =
+///   breakpoints().step_begin(k)): in step k ≥ 1 the double support [t_k, t_k + T_d) holds the
+///   rear foot on its toe and the front foot on its heel (step 0: both feet flat until its rear
+///   foot starts to turn, then that foot on its toe and the front foot flat; the final double
+///   support after the last step: the rear foot flat);
 ///   single support holds the stance foot flat; forward dynamics is the KKT system of
 ///   forward_dynamics, which also gives the contact forces;
-/// - at every heel strike (t = k T_c, k ≥ 1) the rigid inelastic impact of impact.hpp with the
-///   stance foot flat and the striking heel, and when the front foot comes down flat (t = k T_c +
+/// - at every heel strike (t = t_k, k ≥ 1) the rigid inelastic impact of impact.hpp with the
+///   stance foot flat and the striking heel, and when the front foot comes down flat (t = t_k +
 ///   T_d) the same impact map onto the flat foot; both are zero for the plan itself, whose heel
 ///   lands and whose foot comes flat at rest, and non-zero when tracking errors make the foot
 ///   arrive moving. The schedule is the plan's: a strike happens at the planned instant wherever
@@ -100,12 +102,15 @@ struct ScheduleSegment {
   Side striking = Side::left;   ///< heel_strike / foot_flat: the foot that lands / comes down
 };
 
-/// The plan's contact schedule (see the file comment).
+/// The plan's contact schedule (see the file comment). Step k begins at
+/// breakpoints().step_begin(k); the designed first double support holds both feet flat until
+/// step 0's swing foot starts turning about its toe, T_d before lift-off.
 template <class Scalar>
 std::vector<ScheduleSegment> contact_schedule(const GaitPlan<Scalar>& plan) {
   const GaitParams& p = plan.params();
   const int n = plan.step_count();
-  const double tc = p.cycle_time, td = p.double_support_time;
+  const double td = p.double_support_time;
+  const auto begin_of = [&](int k) { return static_cast<double>(plan.breakpoints().step_begin(k)); };
   const auto normal_of = [&](int foothold) {
     const double a = static_cast<double>(plan.terrain().foothold(foothold).angle);
     return Vector2<double>(-std::sin(a), std::cos(a));
@@ -116,8 +121,8 @@ std::vector<ScheduleSegment> contact_schedule(const GaitPlan<Scalar>& plan) {
     const Side swing = k < n ? plan.breakpoints().swings[static_cast<std::size_t>(k)].side
                              : other(plan.breakpoints().swings.back().side);
     ScheduleSegment ds;
-    ds.begin = k * tc;
-    ds.end = k < n ? k * tc + td : static_cast<double>(plan.duration());
+    ds.begin = begin_of(k);
+    ds.end = k < n ? begin_of(k) + td : static_cast<double>(plan.duration());
     ds.step = k;
     ds.phase = Phase::double_support;
     ds.support = other(swing);  // the front foot
@@ -130,11 +135,19 @@ std::vector<ScheduleSegment> contact_schedule(const GaitPlan<Scalar>& plan) {
       ds.event = ScheduleSegment::Event::heel_strike;
       ds.striking = other(swing);
     }
+    if (k == 0 && ds.begin > 0) {
+      // The designed start: both feet flat until the rear foot starts to turn.
+      ScheduleSegment stand = ds;
+      stand.begin = 0;
+      stand.end = ds.begin;
+      set(stand.contacts, swing, FootContact::flat);
+      s.push_back(stand);
+    }
     s.push_back(ds);
     if (k == n) break;
     ScheduleSegment ss;
-    ss.begin = k * tc + td;
-    ss.end = (k + 1) * tc;
+    ss.begin = begin_of(k) + td;
+    ss.end = begin_of(k + 1);
     ss.step = k;
     ss.phase = Phase::single_support;
     ss.support = other(swing);
@@ -237,8 +250,9 @@ class Simulation {
     for (std::size_t k = 0; k < result_.steps.size(); ++k) {
       StepSummary& s = result_.steps[k];
       s.step = static_cast<int>(k);
-      s.begin = static_cast<double>(k) * gait.cycle_time;
-      s.end = std::min(end_, static_cast<double>(k + 1) * gait.cycle_time);
+      const int kk = static_cast<int>(k);
+      s.begin = kk == 0 ? 0.0 : static_cast<double>(plan_.breakpoints().step_begin(kk));
+      s.end = kk >= plan_.step_count() ? end_ : static_cast<double>(plan_.breakpoints().step_begin(kk + 1));
     }
     // The initial state: the plan at t = 0.
     JointReference<double> ref;
