@@ -15,6 +15,7 @@
 #include <new>
 #include <vector>
 
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include "biped7/adaptive_control.hpp"
@@ -336,6 +337,39 @@ TEST(Simulate, SingleSupportControllerModelIsThePinnedStanceChain) {
     EXPECT_NEAR(s9.dot(H * s9), sc.dot(Hc * sc), 1e-9 * sc.dot(Hc * sc));
     EXPECT_GT(sc.norm(), 0.1);
   }
+}
+
+// The lift is the admissible motion nearest in its joint part: against the KKT system of that
+// least-squares problem solved densely, for every contact state of the walk.
+TEST(Simulate, LiftIsTheNearestAdmissibleMotion) {
+  const WalkEvaluator<double> walk(table1_model(), level_walk(2));
+  const std::vector<ScheduleSegment> schedule = contact_schedule(walk.plan());
+  int checked = 0;
+  for (const ScheduleSegment& seg : schedule) {
+    WalkSample<double> w;
+    ASSERT_EQ(walk.evaluate(0.5 * (seg.begin + seg.end), w), WalkStatus::ok);
+    HeldFeet<double> held;
+    ASSERT_EQ(hold_feet(walk.dynamics(), seg.contacts, w.q, w.qd, held), ControlStatus::ok);
+    const int m = held.c.rows;
+    Vector6<double> target;
+    target << 0.3, -0.2, 0.5, 0.1, 0.7, -0.4;
+    Eigen::VectorXd rhs(m);
+    for (int r = 0; r < m; ++r) rhs(r) = 0.1 * (r + 1);
+    Vector9<double> x;
+    lift(held, target, Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>(rhs), x);
+    Eigen::MatrixXd k = Eigen::MatrixXd::Zero(9 + m, 9 + m);
+    for (int j = 3; j < 9; ++j) k(j, j) = 1;
+    k.block(0, 9, 9, m) = held.c.jacobian.transpose();
+    k.block(9, 0, m, 9) = held.c.jacobian;
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(9 + m);
+    b.segment(3, 6) = target;
+    b.tail(m) = rhs;
+    const Eigen::VectorXd sol = k.fullPivLu().solve(b);
+    EXPECT_LT((x - sol.head(9)).cwiseAbs().maxCoeff(), 1e-10) << "rows " << m;
+    EXPECT_LT((held.c.jacobian * x - rhs).cwiseAbs().maxCoeff(), 1e-12) << "rows " << m;
+    ++checked;
+  }
+  EXPECT_EQ(checked, static_cast<int>(schedule.size()));
 }
 
 // impact_map onto {stance flat, striking heel} is heel_strike's impact; and it stops the

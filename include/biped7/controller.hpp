@@ -43,7 +43,8 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/LU>
+#include <Eigen/Householder>
+#include <Eigen/QR>
 
 #include "biped7/contact_state.hpp"
 #include "biped7/control_config.hpp"
@@ -75,16 +76,20 @@ struct JointReference {
 };
 
 /// The feet held by the ground at one state: their kinematics, the stacked constraints and the
-/// factorized lift (see the file comment). Filled by hold_feet once per control step.
+/// factorizations of the lift (see the file comment). Filled by hold_feet once per control step.
 template <class Scalar>
 struct HeldFeet {
-  using Kkt = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 15, 15>;
   ContactState contacts;
   FootKinematics<Scalar> feet[2];       ///< indexed by Side
   ContactConstraints<Scalar> c;         ///< J (rows × 9) and J̇ q̇
-  Eigen::PartialPivLU<Kkt> lift_lu;     ///< the lift's KKT matrix [W Jᵀ; J 0], W = diag(0, 0, 0, 1…1)
   Eigen::Matrix<Scalar, 3, 3> jbtjb;    ///< J_bᵀ J_b
   Eigen::LLT<Eigen::Matrix<Scalar, 3, 3>> jbtjb_llt;
+  /// Double support (rows m > 3): U, an orthonormal basis of the complement of range(J_b)
+  /// (m × (m − 3)); B = Uᵀ J_j, the conditions a joint motion must meet to be admissible; and
+  /// B Bᵀ factorized.
+  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 3> u;
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 6, 0, 3, 6> b;
+  Eigen::LLT<Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>> bbt_llt;
 };
 
 /// The constraints of the held feet at (q, q̇) and the factorizations of the lift and the torque
@@ -104,15 +109,22 @@ ControlStatus hold_feet(const FloatingBaseParameters<Scalar>& par, const Contact
   out.jbtjb.noalias() = out.c.jacobian.leftCols(3).transpose() * out.c.jacobian.leftCols(3);
   out.jbtjb_llt.compute(out.jbtjb);
   if (out.jbtjb_llt.info() != Eigen::Success) return ControlStatus::singular_constraints;
-  // With three rows (a flat foot) J_b is square and the lift is direct (see lift); the KKT
-  // matrix is needed only in double support.
+  // With three rows (a flat foot) J_b is square and the lift is direct (see lift).
   if (m == 3) return ControlStatus::ok;
-  typename HeldFeet<Scalar>::Kkt k(9 + m, 9 + m);
-  k.setZero();
-  for (int j = 3; j < 9; ++j) k(j, j) = Scalar(1);
-  k.block(0, 9, 9, m) = out.c.jacobian.transpose();
-  k.block(9, 0, m, 9) = out.c.jacobian;
-  out.lift_lu.compute(k);
+  // x_b is fixed by x_j through J_b's range; the rest of J x = rhs, projected on U, is what the
+  // joint part must satisfy: B x_j = Uᵀ (rhs − ...). U from a Householder QR of J_b.
+  using Jb = Eigen::Matrix<Scalar, Eigen::Dynamic, 3, 0, 6, 3>;
+  const Jb jb = out.c.jacobian.leftCols(3);
+  const Eigen::HouseholderQR<Jb> qr(jb);
+  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> qfull(m, m);
+  qfull.setIdentity();
+  qfull.applyOnTheLeft(qr.householderQ());
+  out.u = qfull.rightCols(m - 3);
+  out.b.noalias() = out.u.transpose() * out.c.jacobian.rightCols(6);
+  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3> bbt(m - 3, m - 3);
+  bbt.noalias() = out.b * out.b.transpose();
+  out.bbt_llt.compute(bbt);
+  if (out.bbt_llt.info() != Eigen::Success) return ControlStatus::singular_constraints;
   return ControlStatus::ok;
 }
 
@@ -122,21 +134,21 @@ template <class Scalar, class DJ, class DR>
 void lift(const HeldFeet<Scalar>& held, const Eigen::MatrixBase<DJ>& joints, const Eigen::MatrixBase<DR>& rhs,
           Vector9<Scalar>& x) noexcept {
   const int m = held.c.rows;
-  if (m == 3) {
-    // Single support: the joints are free, the base follows, x_b = J_b⁻¹ (rhs − J_j x_j).
-    x.template tail<6>() = joints;
-    Eigen::Matrix<Scalar, 3, 1> r = rhs;
+  // The joint part: x_j = joints + y with y the least-norm solution of B y = Uᵀ (rhs − J_j
+  // joints) (none needed with three rows: J_b is square and every joint motion admissible).
+  x.template tail<6>() = joints;
+  if (m > 3) {
+    Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1> r = rhs;
     r.noalias() -= held.c.jacobian.rightCols(6) * x.template tail<6>();
-    const Eigen::Matrix<Scalar, 3, 1> y = held.c.jacobian.leftCols(3).transpose() * r;
-    x.template head<3>() = held.jbtjb_llt.solve(y);
-    return;
+    const Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 3, 1> c = held.u.transpose() * r;
+    const Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 3, 1> w = held.bbt_llt.solve(c);
+    x.template tail<6>().noalias() += held.b.transpose() * w;
   }
-  Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 15, 1> b(9 + m);
-  b.template head<3>().setZero();
-  b.template segment<6>(3) = joints;
-  b.tail(m) = rhs;
-  const Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 15, 1> sol = held.lift_lu.solve(b);
-  x = sol.template head<9>();
+  // The base part: x_b = (J_bᵀ J_b)⁻¹ J_bᵀ (rhs − J_j x_j), exact since the rest is consistent.
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1> r = rhs;
+  r.noalias() -= held.c.jacobian.rightCols(6) * x.template tail<6>();
+  const Eigen::Matrix<Scalar, 3, 1> y = held.c.jacobian.leftCols(3).transpose() * r;
+  x.template head<3>() = held.jbtjb_llt.solve(y);
 }
 
 /// J̇(q, q̇) v for the held constraints, by polarization of the symmetric bilinear form
