@@ -48,6 +48,7 @@ add_library(biped7
   src/walk_csv.cpp
   src/trajectory.cpp
   src/walk.cpp
+  src/simulate_csv.cpp
   src/optimize.cpp)
 add_library(biped7::biped7 ALIAS biped7)
 
