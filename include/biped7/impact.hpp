@@ -31,6 +31,45 @@ struct ImpactReport {
   bool pulls = false;                 ///< the impulse would pull the heel into the air
 };
 
+namespace impact_detail {
+
+/// The pieces of one impact solve at (q, q̇⁻): H, the stacked constraints J, J q̇⁻, the
+/// impulse Λ and the velocity jump Δq̇ = H⁻¹ Jᵀ Λ. Fixed maximum sizes: no allocation.
+template <class Scalar>
+struct ImpactSolve {
+  using MaxVec = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1>;
+  Matrix9<Scalar> H;
+  ContactConstraints<Scalar> cc;
+  MaxVec jv, impulse;
+  Vector9<Scalar> jump{Vector9<Scalar>::Zero()};
+};
+
+/// Λ = −(J H⁻¹ Jᵀ)⁻¹ J q̇⁻ by two Cholesky factorizations; false if either matrix is singular.
+template <class Scalar>
+bool solve(const FloatingBaseParameters<Scalar>& par, const ContactState& contacts, const Vector9<Scalar>& q,
+           const Vector9<Scalar>& v, ImpactSolve<Scalar>& s) noexcept {
+  contact_constraints(par, contacts, q, v, s.cc);
+  mass_matrix(par, q, s.H);
+  s.jump.setZero();
+  s.jv.resize(s.cc.rows);
+  s.impulse.resize(s.cc.rows);
+  if (s.cc.rows == 0) return true;
+  const Eigen::LLT<Matrix9<Scalar>> llt(s.H);
+  if (llt.info() != Eigen::Success) return false;
+  using HinvJt = Eigen::Matrix<Scalar, 9, Eigen::Dynamic, 0, 9, 6>;
+  using MaxMat = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+  const HinvJt Y = llt.solve(s.cc.jacobian.transpose());
+  const MaxMat A = s.cc.jacobian * Y;
+  const Eigen::LLT<MaxMat> schur(A);
+  if (schur.info() != Eigen::Success) return false;
+  s.jv.noalias() = s.cc.jacobian * v;
+  s.impulse = schur.solve(-s.jv);
+  s.jump.noalias() = Y * s.impulse;
+  return true;
+}
+
+}  // namespace impact_detail
+
 /// The impact of the `striking` heel with the `stance` foot held flat, at floating-base state
 /// (q, q̇⁻). Returns false (and leaves `out` zero) if H or J H⁻¹ Jᵀ is singular. No allocation.
 /// \param surface_normal upward unit normal of the ground under the heel, to judge `pulls`
@@ -40,33 +79,20 @@ bool heel_strike(const FloatingBaseParameters<Scalar>& par, Side stance, const E
                  ImpactReport<Scalar>& out) noexcept {
   const Side striking = other(stance);
   out.striking = striking;
-  const Vector9<Scalar> qq(q), v(qd_minus);
-  Matrix9<Scalar> H;
-  generated::floating_base::mass_matrix<Scalar>(par.p, qq, H);
+  const Vector9<Scalar> v(qd_minus);
   ContactState contacts;
   (stance == Side::left ? contacts.left : contacts.right) = FootContact::flat;
   (striking == Side::left ? contacts.left : contacts.right) = FootContact::heel;
-  ContactConstraints<Scalar> cc;
-  contact_constraints(par, contacts, qq, v, cc);
-  const Eigen::LLT<Matrix9<Scalar>> llt(H);
-  if (llt.info() != Eigen::Success) return false;
-  using HinvJt = Eigen::Matrix<Scalar, 9, Eigen::Dynamic, 0, 9, 6>;
-  using MaxMat = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
-  using MaxVec = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1>;
-  const HinvJt Y = llt.solve(cc.jacobian.transpose());
-  const MaxMat A = cc.jacobian * Y;
-  const Eigen::LLT<MaxMat> schur(A);
-  if (schur.info() != Eigen::Success) return false;
-  const MaxVec jv = cc.jacobian * v;
-  const MaxVec lambda = schur.solve(-jv);
-  out.velocity_jump.noalias() = Y * lambda;
+  impact_detail::ImpactSolve<Scalar> s;
+  if (!impact_detail::solve(par, contacts, Vector9<Scalar>(q), v, s)) return false;
+  out.velocity_jump = s.jump;
   // Rows of the heel in the stacked constraints: the left foot's rows come first.
   const Eigen::Index heel_row = striking == Side::left ? 0 : 3;
-  out.heel_velocity = jv.template segment<2>(heel_row);
-  out.impulse = lambda.template segment<2>(heel_row);
+  out.heel_velocity = s.jv.template segment<2>(heel_row);
+  out.impulse = s.impulse.template segment<2>(heel_row);
   out.max_joint_velocity_jump = out.velocity_jump.template tail<6>().cwiseAbs().maxCoeff();
-  out.energy_before = Scalar(0.5) * v.dot(H * v);
-  out.energy_lost = Scalar(0.5) * out.velocity_jump.dot(H * out.velocity_jump);
+  out.energy_before = Scalar(0.5) * v.dot(s.H * v);
+  out.energy_lost = Scalar(0.5) * out.velocity_jump.dot(s.H * out.velocity_jump);
   out.pulls = out.impulse.dot(surface_normal) < Scalar(0);
   return true;
 }
@@ -86,29 +112,14 @@ bool impact_map(const FloatingBaseParameters<Scalar>& par, const ContactState& c
                 const Eigen::MatrixBase<DQ>& q, const Eigen::MatrixBase<DV>& qd_minus,
                 Vector9<Scalar>& qd_plus, Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1>& impulse,
                 Scalar& energy_lost) noexcept {
-  const Vector9<Scalar> qq(q), v(qd_minus);
-  ContactConstraints<Scalar> cc;
-  contact_constraints(par, contacts, qq, v, cc);
+  const Vector9<Scalar> v(qd_minus);
   qd_plus = v;
-  impulse.resize(cc.rows);
   energy_lost = Scalar(0);
-  if (cc.rows == 0) return true;
-  Matrix9<Scalar> H;
-  mass_matrix(par, qq, H);
-  const Eigen::LLT<Matrix9<Scalar>> llt(H);
-  if (llt.info() != Eigen::Success) return false;
-  using HinvJt = Eigen::Matrix<Scalar, 9, Eigen::Dynamic, 0, 9, 6>;
-  using MaxMat = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
-  using MaxVec = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1>;
-  const HinvJt Y = llt.solve(cc.jacobian.transpose());
-  const MaxMat A = cc.jacobian * Y;
-  const Eigen::LLT<MaxMat> schur(A);
-  if (schur.info() != Eigen::Success) return false;
-  const MaxVec jv = cc.jacobian * v;
-  impulse = schur.solve(-jv);
-  const Vector9<Scalar> jump = Y * impulse;
-  qd_plus = v + jump;
-  energy_lost = Scalar(0.5) * jump.dot(H * jump);
+  impact_detail::ImpactSolve<Scalar> s;
+  if (!impact_detail::solve(par, contacts, Vector9<Scalar>(q), v, s)) return false;
+  impulse = s.impulse;
+  qd_plus = v + s.jump;
+  energy_lost = Scalar(0.5) * s.jump.dot(s.H * s.jump);
   return true;
 }
 
