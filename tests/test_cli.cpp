@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "bad_inputs.hpp"
+#include "cli_run.hpp"
 
 namespace biped7 {
 namespace {
@@ -24,50 +25,13 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
+using testing::CliRun;
+using testing::expect_one_error_line;
 
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-fs::path scratch() {
-  static const fs::path dir = [] {
-    // One directory per process: ctest runs the cases in parallel.
-    const fs::path d = fs::temp_directory_path() / ("biped7_test_cli_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
-
-// Runs biped7-cli with `args` (shell words), capturing its streams and exit status.
-CliRun cli(const std::string& args) {
-  const fs::path out = scratch() / "stdout", err = scratch() / "stderr";
-  const std::string command = std::string("'") + BIPED7_CLI + "' " + args + " >'" + out.string() +
-                              "' 2>'" + err.string() + "' </dev/null";
-  const int raw = std::system(command.c_str());
-  CliRun run;
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  run.out = read(out);
-  run.err = read(err);
-  return run;
-}
-
-// CONVENTIONS.md: one line on standard error, "biped7-cli: error: ...".
-void expect_one_error_line(const CliRun& run, const std::string& text) {
-  EXPECT_THAT(run.err, StartsWith("biped7-cli: error: "));
-  EXPECT_THAT(run.err, HasSubstr(text));
-  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
-}
+std::string read(const fs::path& path) { return testing::read_file(path); }
+void write(const fs::path& path, const std::string& text) { testing::write_file(path, text); }
+fs::path scratch() { return testing::scratch_dir("biped7_test_cli_"); }
+CliRun cli(const std::string& args) { return testing::run_cli(BIPED7_CLI, args, scratch()); }
 
 TEST(Cli, VersionAndHelp) {
   const CliRun version = cli("--version");

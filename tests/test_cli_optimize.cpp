@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include "bad_inputs.hpp"
+#include "cli_run.hpp"
 
 namespace biped7 {
 namespace {
@@ -26,45 +27,12 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
+using testing::CliRun;
+using testing::expect_one_error_line;
 
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-fs::path scratch() {
-  static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("biped7_test_cli_optimize_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-CliRun cli(const std::string& args) {
-  const fs::path out = scratch() / "stdout", err = scratch() / "stderr";
-  const std::string command = std::string("'") + BIPED7_CLI + "' " + args + " >'" + out.string() + "' 2>'" +
-                              err.string() + "' </dev/null";
-  const int raw = std::system(command.c_str());
-  CliRun run;
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  run.out = read(out);
-  run.err = read(err);
-  return run;
-}
-
-void expect_one_error_line(const CliRun& run, const std::string& text) {
-  EXPECT_THAT(run.err, StartsWith("biped7-cli: error: "));
-  EXPECT_THAT(run.err, HasSubstr(text));
-  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
-}
+std::string read(const fs::path& path) { return testing::read_file(path); }
+fs::path scratch() { return testing::scratch_dir("biped7_test_cli_optimize_"); }
+CliRun cli(const std::string& args) { return testing::run_cli(BIPED7_CLI, args, scratch()); }
 
 double number_after(const std::string& text, const std::string& pattern) {
   std::smatch m;

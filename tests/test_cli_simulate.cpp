@@ -18,37 +18,18 @@
 #include <gtest/gtest.h>
 
 #include "bad_inputs.hpp"
+#include "cli_run.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-struct CliRun {
-  int status = -1;
-  std::string err;
-};
+using biped7::testing::CliRun;
 
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("biped7_cli_simulate_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-CliRun run(const std::string& args) {
-  const fs::path err = scratch() / "stderr.txt";
-  const std::string cmd = std::string(BIPED7_CLI) + " " + args + " 2> " + err.string();
-  const int raw = std::system(cmd.c_str());
-  CliRun r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream in(err);
-  std::ostringstream text;
-  text << in.rdbuf();
-  r.err = text.str();
-  return r;
-}
-
-void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+fs::path scratch() { return biped7::testing::scratch_dir("biped7_cli_simulate_"); }
+CliRun run(const std::string& args) { return biped7::testing::run_cli(BIPED7_CLI, args, scratch()); }
+void write(const fs::path& path, const std::string& text) { biped7::testing::write_file(path, text); }
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;

@@ -15,33 +15,16 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_run.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int status = -1;
-  std::string err;
-};
+using biped7::testing::CliRun;
 
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("biped7_cli_trajectory_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-CliRun run(const std::string& args) {
-  const fs::path err = scratch() / "stderr.txt";
-  const std::string cmd = std::string(BIPED7_CLI) + " " + args + " 2> " + err.string();
-  const int raw = std::system(cmd.c_str());
-  CliRun r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream in(err);
-  std::ostringstream text;
-  text << in.rdbuf();
-  r.err = text.str();
-  return r;
-}
+fs::path scratch() { return biped7::testing::scratch_dir("biped7_cli_trajectory_"); }
+CliRun run(const std::string& args) { return biped7::testing::run_cli(BIPED7_CLI, args, scratch()); }
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
