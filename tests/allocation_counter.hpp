@@ -1,8 +1,8 @@
 #pragma once
-// A counting global operator new for the allocation-free checks (test_realtime, test_simulate):
-// every heap allocation made while `counting` is set adds one to `allocations`. The replacement
-// functions are ordinary (not inline) definitions, so include this header in exactly one
-// translation unit of a test executable.
+// A counting global operator new for the allocation-free checks (test_realtime, test_simulate,
+// test_kinematics): every heap allocation made while `counting` is set adds one to
+// `allocations`. The replacement functions are ordinary (not inline) definitions, so include
+// this header in exactly one translation unit of a test executable.
 #include <atomic>
 #include <cstdlib>
 #include <new>
