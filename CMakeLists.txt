@@ -20,6 +20,14 @@ if(BIPED7_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${BIPED7_CCACHE}")
 endif()
 
+# The math functions as pure functions: without errno to set, GCC and Clang may merge sin and
+# cos of one angle into one sincos, reuse a repeated call, and inline sqrt. biped7 never reads
+# errno (bad input is checked before the math), so results are unchanged. For this project's
+# targets only; a consumer compiling the headers may add it too (README, performance).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-fno-math-errno)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
