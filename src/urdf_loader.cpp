@@ -255,6 +255,7 @@ class Loader {
     leg.heel = contact_point(side, "heel");
     leg.toe = contact_point(side, "toe");
     leg.sole = contact_point(side, "sole");
+    leg.update_ik_constants();
     if (!(leg.heel.x() < leg.toe.x()))
       fail("contact frame " + s + "_heel", format_value(leg.heel.x()),
            "contact frame '" + s + "_heel' at x = " + format_value(leg.heel.x()) +

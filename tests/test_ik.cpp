@@ -131,4 +131,29 @@ TEST(Ik, NewtonConvergesFromTheClosedFormInDoubleAndLongDouble) {
   }
 }
 
+// The loader caches each leg's constant lengths and hang angles (LegIkConstants); a leg edited
+// afterwards must not be solved with the stale ones.
+TEST(Ik, ALegEditedAfterLoadingIsSolvedWithItsNewGeometry) {
+  Leg leg = table1_model().leg(Side::left);
+  ASSERT_TRUE(leg.ik_constants.derived_from(leg.knee_origin, leg.ankle_origin));
+  leg.knee_origin = Vector2d(0.02, -0.35);  // longer, offset thigh
+  leg.ankle_origin = Vector2d(-0.01, -0.28);
+  const Vector2<double> hip(0, 0.55), ankle(0.12, 0.05);
+  const auto reached = [&](const LegIk<double>& r) {  // eqs. (14)-(15) evaluated by hand
+    const double c1 = std::cos(r.thigh_pitch), s1 = std::sin(r.thigh_pitch);
+    const double c2 = std::cos(r.shank_pitch), s2 = std::sin(r.shank_pitch);
+    const Vector2d k = leg.knee_origin, a = leg.ankle_origin;
+    return Vector2d(hip.x() + k.x() * c1 + k.y() * s1 + a.x() * c2 + a.y() * s2,
+                    hip.y() - k.x() * s1 + k.y() * c1 - a.x() * s2 + a.y() * c2);
+  };
+  const LegIk<double> stale = solve_leg_position<double>(leg, Side::left, 0.0, hip, ankle);
+  ASSERT_EQ(stale.status, IkStatus::ok);
+  EXPECT_NEAR(stale.reach, leg.knee_origin.norm() + leg.ankle_origin.norm(), 1e-15);
+  EXPECT_LT((reached(stale) - ankle).norm(), 1e-12);
+  leg.update_ik_constants();
+  const LegIk<double> cached = solve_leg_position<double>(leg, Side::left, 0.0, hip, ankle);
+  EXPECT_EQ(cached.thigh_pitch, stale.thigh_pitch);
+  EXPECT_EQ(cached.shank_pitch, stale.shank_pitch);
+}
+
 }  // namespace

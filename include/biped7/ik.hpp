@@ -117,8 +117,16 @@ LegIk<Scalar> solve_leg_position(const Leg& leg, Side side, const Scalar& time,
   r.time = time;
   const Vector2<Scalar> k = leg.knee_origin.cast<Scalar>();
   const Vector2<Scalar> a = leg.ankle_origin.cast<Scalar>();
-  const Scalar l1 = k.norm();
-  const Scalar l2 = a.norm();
+  // The leg's constant lengths and hang angles, computed once by the loader; recomputed here
+  // for a leg whose origins were edited since (LegIkConstants::derived_from).
+  LegIkConstants fresh;
+  const LegIkConstants* lc = &leg.ik_constants;
+  if (!lc->derived_from(leg.knee_origin, leg.ankle_origin)) {
+    fresh = LegIkConstants::of(leg.knee_origin, leg.ankle_origin);
+    lc = &fresh;
+  }
+  const Scalar l1 = Scalar(lc->thigh_length);
+  const Scalar l2 = Scalar(lc->shank_length);
   // Scalars rather than Vector2 temporaries throughout: a 16-byte load of a vector just
   // written as two 8-byte halves stalls on store forwarding, which dominated this function.
   const Scalar dx = Scalar(ankle.x()) - Scalar(hip.x());
@@ -145,7 +153,7 @@ LegIk<Scalar> solve_leg_position(const Leg& leg, Side side, const Scalar& time,
   // e^{iφ1'} = (u/r) e^{−iβ} with e^{iβ} = (l1 + l2 e^{iκ})/r: sines and cosines by algebra,
   // one atan2 per angle. γ from the link vector v = R(γ)(0, −l): sin γ = −v_x/l, cos γ = −v_z/l.
   // (Divisions by the same value are multiplications by its reciprocal: fewer divides.)
-  Scalar c = (dist * dist - l1 * l1 - l2 * l2) / (Scalar(2) * l1 * l2);
+  Scalar c = (dist * dist - Scalar(lc->sum_of_squares)) * Scalar(lc->inv_two_l1_l2);
   if (c > Scalar(1)) c = Scalar(1);
   if (c < Scalar(-1)) c = Scalar(-1);
   const Scalar sk = sqrt(Scalar(1) - c * c);  // sin κ ≥ 0: the knee-forward branch
@@ -158,14 +166,15 @@ LegIk<Scalar> solve_leg_position(const Leg& leg, Side side, const Scalar& time,
   const Scalar c1e = uz * cb + ux * sb;  // cos φ1'
   const Scalar s2e = s1e * c + c1e * sk;  // sin(φ1' + κ)
   const Scalar c2e = c1e * c - s1e * sk;  // cos(φ1' + κ)
-  const Scalar inv_l1 = Scalar(1) / l1, inv_l2 = Scalar(1) / l2;
-  const Scalar sg1 = -k.x() * inv_l1, cg1 = -k.y() * inv_l1;
-  const Scalar sg2 = -a.x() * inv_l2, cg2 = -a.y() * inv_l2;
+  const Scalar sg1 = Scalar(lc->thigh_sin_hang), cg1 = Scalar(lc->thigh_cos_hang);
+  const Scalar sg2 = Scalar(lc->shank_sin_hang), cg2 = Scalar(lc->shank_cos_hang);
   // φ = φ' − γ.
   Scalar s1 = s1e * cg1 - c1e * sg1, c1 = c1e * cg1 + s1e * sg1;
   Scalar s2 = s2e * cg2 - c2e * sg2, c2 = c2e * cg2 + s2e * sg2;
+  // φ2 − φ1 = κ + γ1 − γ2 (φ1' = φ1 + γ1, φ2' = φ1' + κ = φ2 + γ2): the knee's atan2 needs only
+  // c and sin κ, so it runs beside the chain to φ1 instead of after it.
   Scalar phi1 = atan2(s1, c1);
-  Scalar phi2 = phi1 + atan2(s2 * c1 - c2 * s1, c2 * c1 + s2 * s1);  // φ2 − φ1 continuous with κ
+  Scalar phi2 = phi1 + atan2(sk, c) + Scalar(lc->hang_difference);
   // Newton on eqs. (14)-(15): F(φ) = R(φ1) k + R(φ2) a − d, J = [R'(φ1) k, R'(φ2) a].
   for (int it = 0;; ++it) {
     const Scalar fx = k.x() * c1 + k.y() * s1 + a.x() * c2 + a.y() * s2 - dx;

@@ -9,6 +9,7 @@
 /// parent frame, so that a positive torso pitch leans the torso's z axis forward (+x).
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <string>
 
@@ -57,6 +58,44 @@ struct JointLimits {
   double velocity = 1e300; ///< largest |velocity| in [rad/s]
 };
 
+/// Constants of a leg's inverse kinematics (ik.hpp) that depend only on its knee and ankle
+/// origins: computing them once per model instead of once per sample takes two square roots
+/// and three divisions off each leg's IK.
+struct LegIkConstants {
+  Vector2d knee_origin{0, 0};   ///< the origins they were derived from (a staleness check)
+  Vector2d ankle_origin{0, 0};
+  double thigh_length = 0;      ///< l1 = |knee_origin| in [m]
+  double shank_length = 0;      ///< l2 = |ankle_origin| in [m]
+  double sum_of_squares = 0;    ///< l1² + l2² in [m²]
+  double inv_two_l1_l2 = 0;     ///< 1 / (2 l1 l2) in [1/m²]
+  /// sin γ and cos γ of each link vector's hang angle, v = R(γ) (0, −|v|): sin γ = −v_x/|v|,
+  /// cos γ = −v_z/|v|.
+  double thigh_sin_hang = 0, thigh_cos_hang = 1, shank_sin_hang = 0, shank_cos_hang = 1;
+  double hang_difference = 0;   ///< γ_thigh − γ_shank in [rad]
+
+  /// The constants of a leg with these knee and ankle origins (both non-zero).
+  static LegIkConstants of(const Vector2d& knee, const Vector2d& ankle) noexcept {
+    LegIkConstants c;
+    c.knee_origin = knee;
+    c.ankle_origin = ankle;
+    c.thigh_length = knee.norm();
+    c.shank_length = ankle.norm();
+    c.sum_of_squares = knee.squaredNorm() + ankle.squaredNorm();
+    c.inv_two_l1_l2 = 1.0 / (2.0 * c.thigh_length * c.shank_length);
+    c.thigh_sin_hang = -knee.x() / c.thigh_length;
+    c.thigh_cos_hang = -knee.y() / c.thigh_length;
+    c.shank_sin_hang = -ankle.x() / c.shank_length;
+    c.shank_cos_hang = -ankle.y() / c.shank_length;
+    c.hang_difference = std::atan2(c.thigh_sin_hang, c.thigh_cos_hang) - std::atan2(c.shank_sin_hang, c.shank_cos_hang);
+    return c;
+  }
+  /// Whether they were derived from exactly these origins.
+  bool derived_from(const Vector2d& knee, const Vector2d& ankle) const noexcept {
+    return knee_origin.x() == knee.x() && knee_origin.y() == knee.y() && ankle_origin.x() == ankle.x() &&
+           ankle_origin.y() == ankle.y();
+  }
+};
+
 /// One leg: three links (thigh, shank, foot) hung from the torso by hip, knee and ankle.
 ///
 /// Frames: the thigh frame sits at the hip joint centre, the shank frame at the knee, the foot
@@ -71,6 +110,13 @@ struct Leg {
   Vector2d toe{0, 0};           ///< toe contact point in the foot frame in [m]
   Vector2d sole{0, 0};          ///< sole point under the ankle in the foot frame in [m]
   std::array<JointLimits, 3> limits{};  ///< hip, knee, ankle
+  /// Derived from knee_origin and ankle_origin by update_ik_constants() (load_model calls it).
+  /// The IK uses them only while they match the origins, so a leg edited by hand stays correct,
+  /// only slower, until update_ik_constants() is called again.
+  LegIkConstants ik_constants;
+
+  /// Recomputes ik_constants from the current knee and ankle origins.
+  void update_ik_constants() noexcept { ik_constants = LegIkConstants::of(knee_origin, ankle_origin); }
 
   /// Thigh length (hip to knee) in [m].
   double thigh_length() const noexcept { return knee_origin.norm(); }
