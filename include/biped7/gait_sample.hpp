@@ -31,7 +31,22 @@ struct FootState {
   Scalar pitch{0};
   Scalar pitch_d{0};   ///< [rad/s]
   Scalar pitch_dd{0};  ///< [rad/s²]
+  /// cos and sin of pitch, kept with it by set_pitch (the plan has them at hand; the forward
+  /// kinematics of a sample reuses them instead of a second sine and cosine).
+  Scalar pitch_cos{1};
+  Scalar pitch_sin{0};
   bool on_ground = true;  ///< false while the foot is in the air (between lift-off and strike)
+
+  void set_pitch(const Scalar& value, const Scalar& cos_value, const Scalar& sin_value) noexcept {
+    pitch = value;
+    pitch_cos = cos_value;
+    pitch_sin = sin_value;
+  }
+  void set_pitch(const Scalar& value) noexcept {
+    using std::cos;
+    using std::sin;
+    set_pitch(value, cos(value), sin(value));
+  }
 };
 
 /// The motion of the base (the `torso` frame, at the hip joint centre), world frame.

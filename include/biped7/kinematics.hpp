@@ -223,8 +223,9 @@ void forward_kinematics(const Model& model, const BaseState<Scalar>& base,
 
 /// Forward kinematics of a gait sample and its IK (solve_ik succeeded): the same result as the
 /// overload above, but the thigh and shank pitches and their cosines and sines are those the IK
-/// found (JointMotion::legs), and the foot pitches those of the sample, so that only the torso
-/// and the two feet need a sine and cosine (3 instead of 7). No allocation.
+/// found (JointMotion::legs), and the foot pitches with their cosines and sines those of the
+/// sample (FootState::set_pitch), so that only the torso needs a sine and cosine (1 instead of
+/// 7). No allocation.
 template <class Scalar>
 void forward_kinematics(const Model& model, const GaitSample<Scalar>& sample,
                         const JointMotion<Scalar>& joints, RobotKinematics<Scalar>& out) noexcept {
@@ -244,8 +245,8 @@ void forward_kinematics(const Model& model, const GaitSample<Scalar>& sample,
     c[t + 1] = ik.shank_cos;
     s[t + 1] = ik.shank_sin;
     pitch[t + 2] = sample.foot(side).pitch;
-    c[t + 2] = cos(pitch[t + 2]);
-    s[t + 2] = sin(pitch[t + 2]);
+    c[t + 2] = sample.foot(side).pitch_cos;
+    s[t + 2] = sample.foot(side).pitch_sin;
   }
   detail::forward_kinematics_from_pitches(model, sample.base, pitch, c, s, joints.qd, joints.qdd,
                                           out);

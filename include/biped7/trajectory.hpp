@@ -156,6 +156,7 @@ class GaitPlan {
     PiecewisePolynomial<Scalar> theta, toe_x, toe_z, heel_x, heel_z;
     Scalar split{0};
     std::vector<TimedValue<Scalar>> ankle_z_points;
+    Scalar landed_cos{1}, landed_sin{0};  // of the landed foot's pitch −angle[3]
   };
 
   // `design`: the hip variables (HipDesign::of(params), or seeded for gradients). `balance`: with
@@ -215,7 +216,7 @@ class GaitPlan {
   std::vector<SwingCurves> swings_;
   PiecewisePolynomial<Scalar> hip_x_, hip_z_;
   std::array<Vector2<Scalar>, 2> initial_{};
-  std::array<Scalar, 2> initial_pitch_{};
+  std::array<Scalar, 2> initial_pitch_{}, initial_pitch_cos_{}, initial_pitch_sin_{};
   PiecewisePolynomial<Scalar> torso_;  // the fixed-ZMP torso pitch; empty: the constant torso_pitch
   std::optional<TorsoBalanceReport> balance_report_;
 };
@@ -316,6 +317,10 @@ GaitPlan<Scalar>::GaitPlan(const Model& model, const GaitParams& params, bool ch
     const Vector2<Scalar> sole = model.leg(side).sole.cast<Scalar>();
     initial_[static_cast<std::size_t>(side)] = f.sole + rotate_pitch(Scalar(-f.angle), Vector2<Scalar>(-sole));
     initial_pitch_[static_cast<std::size_t>(side)] = -f.angle;
+    using std::cos;
+    using std::sin;
+    initial_pitch_cos_[static_cast<std::size_t>(side)] = cos(Scalar(-f.angle));
+    initial_pitch_sin_[static_cast<std::size_t>(side)] = sin(Scalar(-f.angle));
   }
   if (checked) require_feasible(model);
   if (balance && params_.zmp_mode == ZmpMode::fixed) balance_torso(model);
@@ -425,6 +430,12 @@ void GaitPlan<Scalar>::build(const Model& model) {
         (half == 0 ? (axis == 0 ? c.toe_x : c.toe_z) : (axis == 0 ? c.heel_x : c.heel_z)) = std::move(curve);
       }
     }
+    {
+      using std::cos;
+      using std::sin;
+      c.landed_cos = cos(-w.angle[3]);
+      c.landed_sin = sin(-w.angle[3]);
+    }
     swings_.push_back(std::move(c));
   }
   for (const HipBlock<Scalar>& b : bp_.hip) {
@@ -450,18 +461,18 @@ void GaitPlan<Scalar>::evaluate_foot(Side side, int k, const Scalar& t, FootStat
     // before its first swing (or, in the designed first double support, before it starts to
     // turn about its toe): standing where it started
     f.ankle = initial_[s];
-    f.pitch = initial_pitch_[s];
+    f.set_pitch(initial_pitch_[s], initial_pitch_cos_[s], initial_pitch_sin_[s]);
     return;
   }
   const SwingBreakpoints<Scalar>& w = bp_.swings[static_cast<std::size_t>(k)];
   const SwingCurves& c = swings_[static_cast<std::size_t>(k)];
   if (t >= w.time[4]) {  // landed and flat
     f.ankle = w.ankle[4];
-    f.pitch = -w.angle[3];
+    f.set_pitch(-w.angle[3], c.landed_cos, c.landed_sin);
     return;
   }
   const CurvePoint<Scalar> th = c.theta.evaluate(t);
-  f.pitch = -th.value;
+  f.set_pitch(-th.value);  // one sincos, which ankle_from's rotations share
   f.pitch_d = -th.first;
   f.pitch_dd = -th.second;
   const Vector2<Scalar> zero = Vector2<Scalar>::Zero();
