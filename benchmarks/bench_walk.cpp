@@ -4,12 +4,17 @@
 // stays flat as the walk grows because the CSV is streamed in fixed blocks.
 #include <sys/resource.h>
 
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <random>
 #include <string>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 
 #include "biped7/gait_config.hpp"
+#include "biped7/gait_csv.hpp"
 #include "biped7/urdf_loader.hpp"
 #include "biped7/walk_csv.hpp"
 
@@ -40,6 +45,41 @@ void BM_WalkWithCsv(benchmark::State& state) {
   state.counters["peak_rss_MB"] = peak_rss_mb();
 }
 BENCHMARK(BM_WalkWithCsv)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One number of the gait CSV (gait_csv.hpp's append_number, ~40 % of `walk`'s CPU): a fixed,
+// seeded mix like a walk's columns, mostly log-uniform magnitudes 1e-3 … 1e3 of both signs
+// (the %.17g integer path), with some exact zeros and small integers (t, forces in the air).
+// items_per_second is numbers per second; per_number its inverse, the cost of one number.
+void BM_AppendNumber(benchmark::State& state) {
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> decade(-3.0, 3.0);
+  std::uniform_int_distribution<int> kind(0, 15), small(0, 20);
+  std::vector<double> values(4096);
+  for (double& v : values) {
+    const int k = kind(rng);
+    if (k == 0) {
+      v = 0;
+    } else if (k == 1) {
+      v = small(rng);
+    } else {
+      v = std::pow(10.0, decade(rng));
+      if (k % 2 == 0) v = -v;
+    }
+  }
+  std::vector<char> buffer(32 * values.size());
+  for (auto _ : state) {
+    char* at = buffer.data();
+    for (double v : values) at = biped7::append_number(at, v);
+    benchmark::DoNotOptimize(at);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(values.size()));
+  // A rate of numbers per second, inverted: seconds per number (shown as e.g. "12.3ns").
+  state.counters["per_number"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * static_cast<double>(values.size()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_AppendNumber);
 
 // The fixed ZMP (torso_balance.hpp): building the plan of a fixed-ZMP scenario, the torso's
 // auto detector included (6 steps, 6301 samples); the moving-ZMP plan of the same gait beside it.
