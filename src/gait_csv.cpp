@@ -1,6 +1,7 @@
 // The gait CSV writer. Rows are formatted into a stack buffer and handed to stdio in one fwrite.
 // Numbers of magnitude 1e-4 to 1e15 (nearly all of a walk's) are written as printf's "%.17g"
-// would (CONVENTIONS.md allows it) by exact 128-bit integer arithmetic, about four times faster
+// would (CONVENTIONS.md allows it) by exact integer arithmetic, one 64 × 64-bit product a
+// number, and SSE2 for the digits: ~9 ns a number (BM_AppendNumber), about six times faster
 // than a shortest round-trip formatter; the rest go through fmt's compiled "{}" (Dragonbox:
 // shortest round trip, locale-independent, no allocation), ~51 ns a double on this machine.
 #include "biped7/gait_csv.hpp"
@@ -8,6 +9,10 @@
 #include <charconv>
 #include <cstdint>
 #include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include <fmt/compile.h>
 #include <fmt/format.h>
@@ -33,116 +38,199 @@ std::vector<std::string> gait_csv_required_columns() {
 namespace {
 
 __extension__ typedef unsigned __int128 u128;  // GCC and Clang; -Wpedantic otherwise objects
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "digits are stored 8 at a time, the first lowest");
 
-constexpr std::uint64_t pow10_u64(int n) noexcept {
+constexpr std::uint64_t pow5(int n) noexcept {
   std::uint64_t p = 1;
-  while (n-- > 0) p *= 10;
+  while (n-- > 0) p *= 5;
   return p;
 }
 
-// 10^p for p = 0 … 19; 10^20 (67 bits) is 10^19 · 10.
-constexpr std::uint64_t pow10_table[20] = {
-    pow10_u64(0),  pow10_u64(1),  pow10_u64(2),  pow10_u64(3),  pow10_u64(4),  pow10_u64(5),  pow10_u64(6),
-    pow10_u64(7),  pow10_u64(8),  pow10_u64(9),  pow10_u64(10), pow10_u64(11), pow10_u64(12), pow10_u64(13),
-    pow10_u64(14), pow10_u64(15), pow10_u64(16), pow10_u64(17), pow10_u64(18), pow10_u64(19)};
-constexpr std::uint64_t ten16 = pow10_u64(16), ten17 = pow10_u64(17);
-
-inline u128 pow10_u128(int p) noexcept {
-  return p <= 19 ? u128(pow10_table[p]) : u128(pow10_table[19]) * 10;
+// The bits of a positive normal double, in a constant expression (std::bit_cast is C++20):
+// halving and doubling are exact, and so is the scaled significand.
+constexpr std::uint64_t bits_of(double x) noexcept {
+  int e = 0;
+  for (; x >= 2; ++e) x /= 2;
+  for (; x < 1; --e) x *= 2;
+  return (static_cast<std::uint64_t>(e + 1023) << 52) | static_cast<std::uint64_t>((x - 1) * 0x1p52);
 }
+static_assert(bits_of(1.0) == 0x3FF0000000000000 && bits_of(0.1) == 0x3FB999999999999A, "bits_of");
 
-constexpr char digit_pairs[] =
-    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
-    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
-    "8081828384858687888990919293949596979899";
-
-// The correctly rounded (half to even, as glibc's printf) 17-digit significand of
-// m · 2^-k · 10^p, with m < 2^53, k ≤ 66 and p ≤ 20 (the product stays below 2^120).
-std::uint64_t scaled_rounded(std::uint64_t m, int k, int p) noexcept {
-  const u128 product = u128(m) * pow10_u128(p);
-  std::uint64_t q = static_cast<std::uint64_t>(product >> k);
-  const u128 rest = product & ((u128(1) << k) - 1);
-  const u128 half = u128(1) << (k - 1);
-  if (rest > half || (rest == half && (q & 1) != 0)) ++q;
-  return q;
-}
-
-// Writes the 8 decimal digits of v < 10^8 at `out`, as two independent halves.
-inline void write8(char* out, std::uint32_t v) noexcept {
-  const std::uint32_t high = v / 10000, low = v % 10000;
-  std::memcpy(out, digit_pairs + 2 * (high / 100), 2);
-  std::memcpy(out + 2, digit_pairs + 2 * (high % 100), 2);
-  std::memcpy(out + 4, digit_pairs + 2 * (low / 100), 2);
-  std::memcpy(out + 6, digit_pairs + 2 * (low % 100), 2);
-}
-
-// 10^e as a double for e = −4 … 15 (the nearest double where not exact), to pick X.
+// 10^n as a double for n = −4 … 15 (the nearest double where not exact). Each is also the
+// smallest double whose 17-digit rounding reaches 10^n (the double below each rounds below
+// it: checked exactly, with rationals, for all twenty), so comparing with it gives printf's
+// exponent X, the one after rounding, with no correction afterwards.
 constexpr double pow10_double[20] = {1e-4, 1e-3, 1e-2, 1e-1, 1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
                                      1e6,  1e7,  1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
 
-// printf("%.17g") for 1e-4 ≤ |value| < 1e15: fixed notation with 17 significant digits,
-// trailing zeros (and a bare point) removed. Returns nullptr outside that range.
-char* append_17g_fixed(char* at, double value) noexcept {
-  const double magnitude = value < 0 ? -value : value;
-  if (!(magnitude >= 1e-4 && magnitude < 1e15)) return nullptr;
-  std::uint64_t bits;
-  std::memcpy(&bits, &magnitude, sizeof bits);
-  const int biased = static_cast<int>(bits >> 52);
-  const std::uint64_t m = (bits & ((std::uint64_t(1) << 52) - 1)) | (std::uint64_t(1) << 52);
-  const int k = 1075 - biased;  // |value| = m · 2^-k, 3 ≤ k ≤ 66 in this range
-  // X = floor(log10 |value|): floor(e log10 2) for 2^e ≤ |value| < 2^(e+1) (1233 / 4096 is
-  // log10 2 to 4e-5), or one more; a comparison picks it, and the digit count of the result
-  // corrects it where the nearest double of 10^X misleads the comparison.
-  int x = ((52 - k) * 1233 + 4096 * 8) / 4096 - 8;
-  x = x < -4 ? -4 : (x > 14 ? 14 : x);
-  if (x < 14 && magnitude >= pow10_double[x + 5]) ++x;
-  std::uint64_t d = 0;
-  for (;;) {
-    d = scaled_rounded(m, k, 16 - x);
-    if (d >= ten17) {
-      ++x;
-    } else if (d < ten16) {
-      --x;
-    } else {
-      break;
+// |value| is in [1e-4, 1e15) iff the bits of |value| minus fixed_lowest are below fixed_span
+// (unsigned: below 1e-4 wraps around); zero, infinities and NaN fall outside too.
+constexpr std::uint64_t fixed_lowest = bits_of(1e-4), fixed_span = bits_of(1e15) - bits_of(1e-4);
+constexpr int lowest_biased = static_cast<int>(fixed_lowest >> 52);  // 1009; the highest is 1072
+
+// What one binary exponent needs: in [2^e, 2^(e+1)), X = floor(log10 |value|) is x or x + 1,
+// x + 1 from 10^(x+1) on. With |value| = m · 2^-k (k = 1075 − biased, 2^52 ≤ m < 2^53),
+// |value| · 10^(16 − X) = m · c / 2^59 exactly for the integer c = 5^(16−X) · 2^(biased − X − 1000):
+// that shift is 14 … 58 here, and c < 2^64 because the 17-digit significand m · c / 2^59 is
+// below 10^17 while m ≥ 2^52. So the binary point of the one 64 × 64 product that scales the
+// value always falls at bit 59, and the rounding needs only the low word.
+struct Binade {
+  std::uint64_t ten_bits;  // bits of the double 10^(x+1); all ones when out of range
+  std::uint64_t c[2];      // c for X = x and for X = x + 1
+  int x;                   // floor(e log10 2)
+};
+
+struct BinadeTable {
+  Binade at[64];
+  constexpr BinadeTable() noexcept : at() {
+    for (int i = 0; i < 64; ++i) {
+      const int biased = lowest_biased + i;
+      // floor(e log10 2): 1233 / 4096 is log10 2 to 4e-5, exact for every e here; the offset
+      // keeps the division's operand positive (it would round toward zero).
+      const int x = ((biased - 1023) * 1233 + 4096 * 8) / 4096 - 8;
+      at[i].x = x;
+      at[i].ten_bits = x + 1 <= 15 ? bits_of(pow10_double[x + 5]) : ~std::uint64_t(0);
+      at[i].c[0] = pow5(16 - x) << (biased - x - 1000);
+      at[i].c[1] = pow5(15 - x) << (biased - x - 1001);
     }
   }
-  // Fixed-size copies (the caller's 32 free bytes allow them) instead of length-dependent
-  // ones, which would call memmove.
-  char digits[32] = {};
-  digits[0] = static_cast<char>('0' + d / ten16);
-  const std::uint64_t rest = d % ten16;
-  write8(digits + 1, static_cast<std::uint32_t>(rest / 100000000));
-  write8(digits + 9, static_cast<std::uint32_t>(rest % 100000000));
-  int last = 16;  // the last significant digit after removing trailing zeros
-  while (last > 0 && digits[last] == '0') --last;
-  if (value < 0) *at++ = '-';
+};
+constexpr BinadeTable binades;
+
+inline void store8(char* out, std::uint64_t bytes) noexcept { std::memcpy(out, &bytes, 8); }
+
+// digits16(hi8, lo8): the 16 digits hi8 · 10^8 + lo8 (each < 10^8) as text, its first 8 and
+// last 8 characters (high(), low(): the first character in the lowest byte), and `last`, the
+// index 1 … 16 of the last nonzero digit in the 17 (the first, never 0, is index 0).
+#if defined(__SSE2__) && !defined(BIPED7_GAIT_CSV_SCALAR)
+// SSE2 (every x86-64): both halves at once, and on the vector units, so that the integer
+// units go on with the next number meanwhile; the scalar version below, the same arithmetic
+// in 64-bit words, takes about 1.6 times as long a number here. Per 8-digit lane: the 4 + 4
+// split, then each half times 4, copied to four 16-bit lanes, and divided by 1000, 100, 10, 1
+// with fixed-point reciprocals (w · 8389 >> 23 = w / 1000 for w < 10^4, and so on; the second
+// multiply-high is the shift); a lane minus 10 times its left neighbour is then one digit.
+struct Digits16 {
+  __m128i text;
+  int last;
+  std::uint64_t high() const noexcept { return static_cast<std::uint64_t>(_mm_cvtsi128_si64(text)); }
+  std::uint64_t low() const noexcept {
+    return static_cast<std::uint64_t>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(text, text)));
+  }
+  void store(char* out) const noexcept { _mm_storeu_si128(reinterpret_cast<__m128i*>(out), text); }
+};
+
+inline Digits16 digits16(std::uint32_t hi8, std::uint32_t lo8) noexcept {
+  const __m128i v = _mm_unpacklo_epi64(_mm_cvtsi32_si128(static_cast<int>(hi8)), _mm_cvtsi32_si128(static_cast<int>(lo8)));
+  const __m128i high4 = _mm_srli_epi64(_mm_mul_epu32(v, _mm_set1_epi64x(3518437209)), 45);  // / 10^4
+  const __m128i low4 = _mm_sub_epi32(v, _mm_mul_epu32(high4, _mm_set1_epi64x(10000)));
+  const __m128i quads = _mm_slli_epi32(_mm_or_si128(high4, _mm_slli_epi64(low4, 32)), 2);
+  const __m128i spread = _mm_shufflehi_epi16(_mm_shufflelo_epi16(quads, 0xA0), 0xA0);
+  const __m128i reciprocal = _mm_setr_epi16(8389, 5243, 13108, -32768, 8389, 5243, 13108, -32768);
+  const __m128i shift = _mm_setr_epi16(1 << 7, 1 << 11, 1 << 13, -32768, 1 << 7, 1 << 11, 1 << 13, -32768);
+  const __m128i a = _mm_mulhi_epu16(_mm_mulhi_epu16(_mm_unpacklo_epi32(spread, spread), reciprocal), shift);
+  const __m128i b = _mm_mulhi_epu16(_mm_mulhi_epu16(_mm_unpackhi_epi32(spread, spread), reciprocal), shift);
+  const __m128i ten = _mm_set1_epi16(10);
+  const __m128i digits = _mm_packus_epi16(_mm_sub_epi16(a, _mm_slli_epi64(_mm_mullo_epi16(a, ten), 16)),
+                                          _mm_sub_epi16(b, _mm_slli_epi64(_mm_mullo_epi16(b, ten), 16)));
+  const unsigned zero = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(digits, _mm_setzero_si128())));
+  // A branch (most numbers do not end in 0) rather than arithmetic, so that the next
+  // number's position does not wait for the digits.
+  int last = 16;
+  if (__builtin_expect((zero & 0x8000) != 0, 0)) {
+    const unsigned nonzero = ~zero & 0xFFFF;
+    last = nonzero != 0 ? 32 - __builtin_clz(nonzero) : 0;
+  }
+  return {_mm_add_epi8(digits, _mm_set1_epi8('0')), last};
+}
+#else
+// The 8 decimal digits of v < 10^8 as one byte each (0 … 9), the most significant lowest:
+// the two halves of 4, then the 2 + 2 of each half, then the 1 + 1 of each pair are split in
+// all lanes at once by a multiply with a fixed-point reciprocal (w / 100 = w · 10486 >> 20
+// for w < 43 699, w / 10 = w · 103 >> 10 for w < 179; no lane's product reaches the next).
+inline std::uint64_t digits8(std::uint32_t v) noexcept {
+  const std::uint64_t quads = (v / 10000) | (std::uint64_t(v % 10000) << 32);
+  const std::uint64_t hundreds = ((quads * 10486) >> 20) & 0x0000007F0000007F;
+  const std::uint64_t pairs = hundreds | ((quads - hundreds * 100) << 16);
+  const std::uint64_t tens = ((pairs * 103) >> 10) & 0x000F000F000F000F;
+  return tens | ((pairs - tens * 10) << 8);
+}
+
+struct Digits16 {
+  std::uint64_t high_text, low_text;
+  int last;
+  std::uint64_t high() const noexcept { return high_text; }
+  std::uint64_t low() const noexcept { return low_text; }
+  void store(char* out) const noexcept {
+    store8(out, high_text);
+    store8(out + 8, low_text);
+  }
+};
+
+inline Digits16 digits16(std::uint32_t hi8, std::uint32_t lo8) noexcept {
+  const std::uint64_t high = digits8(hi8), low = digits8(lo8);
+  int last = 16;  // the zero digits at the end are the zero bytes at the top
+  if (__builtin_expect((low >> 56) == 0, 0))
+    last = low != 0 ? 16 - (__builtin_clzll(low) >> 3) : (high != 0 ? 8 - (__builtin_clzll(high) >> 3) : 0);
+  constexpr std::uint64_t zeros = 0x3030303030303030;  // '0' in every byte
+  return {high + zeros, low + zeros, last};
+}
+#endif
+
+// printf("%.17g") for 1e-4 ≤ |value| < 1e15, `bits` being those of value: fixed notation
+// with 17 significant digits, trailing zeros (and a bare point) removed.
+char* append_17g_fixed(char* at, std::uint64_t bits) noexcept {
+  const std::uint64_t magnitude = bits & ~(std::uint64_t(1) << 63);
+  const int biased = static_cast<int>(magnitude >> 52);
+  const std::uint64_t m = (magnitude & ((std::uint64_t(1) << 52) - 1)) | (std::uint64_t(1) << 52);
+  const Binade& binade = binades.at[biased - lowest_biased];
+  const bool above = magnitude >= binade.ten_bits;  // positive doubles order as their bits
+  const int x = binade.x + above;
+  // d = round(|value| · 10^(16 − X)), in [10^16, 10^17) by the choice of X.
+  const u128 product = u128(m) * binade.c[above];
+  std::uint64_t d = static_cast<std::uint64_t>(product >> 59);
+  const std::uint64_t rest = static_cast<std::uint64_t>(product) & ((std::uint64_t(1) << 59) - 1);
+  // Half to even, as glibc's printf: a tie rounds up when d is odd. No branch: it would be a
+  // coin toss.
+  d += static_cast<std::uint64_t>(rest + (d & 1) > (std::uint64_t(1) << 58));
+  const std::uint64_t upper = d / 100000000;  // d = first · 10^16 + hi8 · 10^8 + lo8
+  const std::uint32_t first = static_cast<std::uint32_t>(upper / 100000000);
+  const Digits16 digits = digits16(static_cast<std::uint32_t>(upper - std::uint64_t(first) * 100000000),
+                                   static_cast<std::uint32_t>(d - upper * 100000000));
+  // Only fixed-size stores (the caller's 32 free bytes allow them), later ones overwriting
+  // earlier ones, and no read of what was just written (which would stall on store forwarding).
+  *at = '-';
+  at += bits >> 63;
   if (x >= 0) {
-    const int whole = x + 1;  // digits before the point (≤ 15)
-    std::memcpy(at, digits, 16);
-    at += whole;
-    if (last >= whole) {
-      *at = '.';
-      std::memcpy(at + 1, digits + whole, 16);
-      at += last + 2 - whole;
+    const int whole = x + 1;  // digits before the point (1 … 15)
+    at[0] = static_cast<char>('0' + first);
+    digits.store(at + 1);
+    // The digits from `whole` on move one place right to make room for the point.
+    if (whole <= 8) {
+      store8(at + whole + 1, digits.high() >> (8 * (whole - 1)));
+      store8(at + 10, digits.low());
+    } else {
+      store8(at + whole + 1, digits.low() >> (8 * (whole - 9)));
     }
-  } else {
-    std::memcpy(at, "0.000000", 8);  // "0." and −X − 1 zeros (X ≥ −4)
-    at += 1 - x;
-    std::memcpy(at, digits, 17);
-    at += last + 1;
+    at[whole] = '.';
+    return at + (digits.last >= whole ? digits.last + 2 : whole);
   }
-  return at;
+  store8(at, 0x3030303030302E30);  // "0.000000": "0." and −X − 1 zeros (X ≥ −4)
+  at += 1 - x;
+  at[0] = static_cast<char>('0' + first);
+  digits.store(at + 1);
+  return at + digits.last + 1;
 }
 
 }  // namespace
 
 char* append_number(char* at, double value) noexcept {
+  std::uint64_t bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  if ((bits & ~(std::uint64_t(1) << 63)) - fixed_lowest < fixed_span) return append_17g_fixed(at, bits);
   if (value == 0) {  // also -0: no "-0"
     *at = '0';
     return at + 1;
   }
-  if (char* end = append_17g_fixed(at, value)) return end;
   return fmt::format_to(at, FMT_COMPILE("{}"), value);
 }
 
