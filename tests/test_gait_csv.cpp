@@ -3,8 +3,11 @@
 // where the fast formatter writes it; a foot in the air has zero force
 // and an empty centre of pressure; extra columns follow the required ones.
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
@@ -140,6 +143,94 @@ TEST(GaitCsv, NumbersAreExactlyPrintf17gInTheirRangeAndRoundTripEverywhere) {
   EXPECT_EQ(number_text(0.5), "0.5");
   EXPECT_EQ(number_text(-1234.0), "-1234");
   EXPECT_EQ(number_text(0.1), "0.10000000000000001");  // as %.17g writes it
+}
+
+TEST(GaitCsv, NumbersAreExactlyPrintf17gAtTheFormattersEdges) {
+  // The cases that reach each branch of the integer path: the choice of the exponent at and
+  // around every power of ten and every binary exponent of the range, the half-to-even
+  // rounding, 17-digit carries, the point at each of the 15 places, and the trailing zeros
+  // of every length, each with both signs.
+  std::vector<double> values;
+  auto neighbours = [&values](double v, int n) {
+    double below = v, above = v;
+    for (int i = 0; i < n; ++i) {
+      below = std::nextafter(below, 0.0);
+      above = std::nextafter(above, 1e300);
+      values.push_back(below);
+      values.push_back(above);
+    }
+    values.push_back(v);
+  };
+  for (int e = -4; e <= 15; ++e) {
+    const double p = std::pow(10.0, e);
+    neighbours(p, 40);
+    neighbours(9.9999999999999995 * p, 4);  // 17 nines, and where they carry into 10^(e+1)
+    neighbours(9.99999999999999999 * p, 4);
+    for (int k = 1; k <= 9; ++k) values.push_back(k * p);  // 16 trailing zeros
+  }
+  values.push_back(9.99999999999999999e5);
+  for (int e = -14; e <= 50; ++e) neighbours(std::ldexp(1.0, e), 4);  // each binary exponent's ends
+  // Ties: doubles whose exact decimal expansion has 18 significant digits, the last a 5, so
+  // that only half to even decides the 17th (an odd one rounds up, an even one stays).
+  std::mt19937_64 rng(11);
+  int ties = 0;
+  for (int j = 3; j <= 40; ++j)
+    for (int tries = 0; tries < 20000 && ties < 25 * (j - 2); ++tries) {
+      const int mantissa_bits = 1 + static_cast<int>(rng() % 53);
+      const std::uint64_t a = (rng() >> (64 - mantissa_bits)) | 1;
+      const double v = std::ldexp(static_cast<double>(a), -j);
+      char exact[80];
+      std::snprintf(exact, sizeof exact, "%.40e", v);  // d.ddd…e±x, exact for these
+      std::string mantissa(exact, std::strchr(exact, 'e'));
+      mantissa.erase(mantissa.find_last_not_of('0') + 1);
+      if (mantissa.size() != 19 || mantissa.back() != '5' || !(v >= 1e-4 && v < 1e15)) continue;
+      values.push_back(v);
+      ++ties;
+    }
+  EXPECT_GT(ties, 400);
+  // Every length of trailing zeros, and the point at each place (1 … 15 digits before it).
+  for (int whole = 1; whole <= 15; ++whole)
+    for (int fraction = 0; fraction <= 17 - whole; ++fraction) {
+      std::string text = "1";
+      for (int i = 1; i < whole; ++i) text += static_cast<char>('0' + i % 10);
+      text += '.';
+      for (int i = 0; i < fraction; ++i) text += static_cast<char>('1' + i % 9);
+      values.push_back(std::strtod(text.c_str(), nullptr));
+    }
+  for (int zeros = 0; zeros <= 3; ++zeros)
+    for (int digits = 1; digits <= 17; ++digits) {
+      std::string text = "0.";
+      text.append(static_cast<std::size_t>(zeros), '0');
+      for (int i = 0; i < digits; ++i) text += static_cast<char>('1' + (i * 7) % 9);
+      values.push_back(std::strtod(text.c_str(), nullptr));
+    }
+  for (double v : {0.5, 0.25, 0.125, 0.001, 0.002, 0.0001, 0.1 + 0.2, 1.0 / 3.0, 2.0 / 3.0, 100.0, 800.0,
+                   123456789012345.0, 999999999999999.875, 99999999.999999985, 0.00010000000000000001})
+    values.push_back(v);
+  int compared = 0;
+  for (double magnitude : values)
+    for (double v : {magnitude, -magnitude}) {
+      const double a = std::abs(v);
+      if (!(a >= 1e-4 && a < 1e15)) continue;
+      ASSERT_EQ(number_text(v), printf_17g(v)) << std::hexfloat << v;
+      ++compared;
+    }
+  EXPECT_GT(compared, 6000);
+  // Outside the range, fmt's shortest round trip: subnormal, tiny, huge, just outside the edges.
+  for (double v : {4.9e-324, 2.2250738585072009e-308, 2.2250738585072014e-308, 1e-300, 1e-200, 9.9999999999999991e-5,
+                   std::nextafter(1e-4, 0.0), 1e15, std::nextafter(1e15, 1e300), 1e16, 1e100, 1.7976931348623157e308})
+    for (double s : {v, -v}) {
+      const std::string text = number_text(s);
+      EXPECT_EQ(std::strtod(text.c_str(), nullptr), s) << text;
+      EXPECT_LE(text.size(), 24u) << text;  // the shortest form, not 17 digits padded out
+    }
+  EXPECT_EQ(number_text(-4.9e-324), "-5e-324");
+  EXPECT_EQ(number_text(std::numeric_limits<double>::infinity()), "inf");
+  EXPECT_EQ(number_text(-std::numeric_limits<double>::infinity()), "-inf");
+  EXPECT_EQ(number_text(std::nan("")), "nan");
+  EXPECT_EQ(number_text(-800.0), "-800");
+  EXPECT_EQ(number_text(-0.001), "-0.001");
+  EXPECT_EQ(number_text(123456789012345.0), "123456789012345");
 }
 
 TEST(GaitCsv, FootInTheAirHasNoForceAndAnEmptyCentreOfPressure) {
