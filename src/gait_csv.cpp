@@ -58,8 +58,9 @@ static_assert(bits_of(1.0) == 0x3FF0000000000000 && bits_of(0.1) == 0x3FB9999999
 
 // 10^n as a double for n = −4 … 15 (the nearest double where not exact). Each is also the
 // smallest double whose 17-digit rounding reaches 10^n (the double below each rounds below
-// it: checked exactly, with rationals, for all twenty), so comparing with it gives printf's
-// exponent X, the one after rounding, with no correction afterwards.
+// it: checked exactly, with rationals, for all twenty; test_gait_csv compares ±40 doubles
+// around each with printf), so comparing with it gives printf's exponent X, the one after
+// rounding, with no correction afterwards.
 constexpr double pow10_double[20] = {1e-4, 1e-3, 1e-2, 1e-1, 1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
                                      1e6,  1e7,  1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
 
@@ -71,7 +72,7 @@ constexpr int lowest_biased = static_cast<int>(fixed_lowest >> 52);  // 1009; th
 // What one binary exponent needs: in [2^e, 2^(e+1)), X = floor(log10 |value|) is x or x + 1,
 // x + 1 from 10^(x+1) on. With |value| = m · 2^-k (k = 1075 − biased, 2^52 ≤ m < 2^53),
 // |value| · 10^(16 − X) = m · c / 2^59 exactly for the integer c = 5^(16−X) · 2^(biased − X − 1000):
-// that shift is 14 … 58 here, and c < 2^64 because the 17-digit significand m · c / 2^59 is
+// that shift is 13 … 58 here, and c < 2^64 because the 17-digit significand m · c / 2^59 is
 // below 10^17 while m ≥ 2^52. So the binary point of the one 64 × 64 product that scales the
 // value always falls at bit 59, and the rounding needs only the low word.
 struct Binade {
