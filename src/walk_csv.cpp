@@ -5,14 +5,15 @@
 
 #include <algorithm>
 #include <array>
+#include <deque>
 #include <exception>
-#include <thread>
+#include <future>
 #include <vector>
 
 namespace biped7 {
 namespace {
 
-constexpr std::size_t block_samples = 2048;
+constexpr std::size_t block_samples = 1024;
 
 struct Block {
   std::vector<char> text;     // formatted rows
@@ -41,24 +42,39 @@ WalkSummary write_walk_csv(const WalkEvaluator<double>& walk, std::FILE* stream,
   const WalkTimes times(walk);
   GaitCsvWriter csv(stream, detail ? detail_columns() : std::vector<std::string>{});
   threads = std::max(1u, threads);
-  std::vector<Block> blocks(threads);
-  for (Block& b : blocks) b.text.resize(block_samples * csv.max_row_length());
+  // `threads` blocks are in flight on their own threads while this one writes the oldest
+  // finished block and merges its summary: the workers never wait for the writing or for each
+  // other (a block is ~2 ms of work). Written blocks' buffers are reused, so memory stays at
+  // threads + 1 blocks.
+  std::deque<std::future<Block>> in_flight;
+  std::vector<std::vector<char>> spare;
+  std::size_t next = 0;
+  const auto launch = [&] {
+    Block block;
+    if (spare.empty()) {
+      block.text.resize(block_samples * csv.max_row_length());
+    } else {
+      block.text = std::move(spare.back());
+      spare.pop_back();
+    }
+    const std::size_t begin = next, end = std::min(next + block_samples, times.count);
+    next = end;
+    in_flight.push_back(std::async(std::launch::async, [&walk, &times, &csv, detail, begin, end,
+                                                        b = std::move(block)]() mutable {
+      run_block(walk, times, csv, detail, begin, end, b);
+      return std::move(b);
+    }));
+  };
   WalkSummary summary;
-  for (std::size_t first = 0; first < times.count; first += threads * block_samples) {
-    std::vector<std::thread> workers;
-    for (unsigned k = 1; k < threads; ++k) {
-      const std::size_t begin = first + k * block_samples;
-      if (begin >= times.count) break;
-      workers.emplace_back(run_block, std::cref(walk), std::cref(times), std::cref(csv), detail, begin,
-                           std::min(begin + block_samples, times.count), std::ref(blocks[k]));
-    }
-    run_block(walk, times, csv, detail, first, std::min(first + block_samples, times.count), blocks[0]);
-    for (std::thread& w : workers) w.join();
-    for (std::size_t k = 0; k <= workers.size(); ++k) {
-      if (blocks[k].error) std::rethrow_exception(blocks[k].error);
-      std::fwrite(blocks[k].text.data(), 1, blocks[k].length, stream);
-      merge(summary, blocks[k].summary);
-    }
+  while (in_flight.size() < threads && next < times.count) launch();
+  while (!in_flight.empty()) {
+    Block block = in_flight.front().get();
+    in_flight.pop_front();
+    if (block.error) std::rethrow_exception(block.error);  // the futures left wait in their destructors
+    if (next < times.count) launch();
+    std::fwrite(block.text.data(), 1, block.length, stream);
+    merge(summary, block.summary);
+    spare.push_back(std::move(block.text));
   }
   finish_summary(walk, summary);
   return summary;
