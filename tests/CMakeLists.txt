@@ -31,6 +31,12 @@ biped7_add_test(test_gait_objective)
 # The hip optimization (issue 6).
 biped7_add_test(test_optimize)
 biped7_add_test(test_gait_csv)
+# The same tests on the number formatter's portable fallback (no SSE2): this copy of
+# src/gait_csv.cpp, built with BIPED7_GAIT_CSV_SCALAR, takes the place of the library's.
+add_executable(test_gait_csv_scalar_fallback test_gait_csv.cpp ${PROJECT_SOURCE_DIR}/src/gait_csv.cpp)
+target_link_libraries(test_gait_csv_scalar_fallback PRIVATE biped7::biped7 fmt::fmt GTest::gmock GTest::gtest_main)
+target_compile_definitions(test_gait_csv_scalar_fallback PRIVATE BIPED7_GAIT_CSV_SCALAR)
+gtest_discover_tests(test_gait_csv_scalar_fallback DISCOVERY_TIMEOUT 60 TEST_PREFIX "ScalarFallback.")
 # The fixed ZMP (issue 6): the torso's auto detector.
 biped7_add_test(test_torso_balance)
 # Motion (issue 3): one test per header.
