@@ -363,4 +363,36 @@ std::string to_yaml(const GaitParams& p) {
   return out.str();
 }
 
+std::string to_yaml(const SimulationOptions& o) {
+  std::ostringstream out;
+  auto line = [&](const char* key, double value, const char* comment) {
+    out << "  " << key << ": " << format_value(value) << "  # " << comment << "\n";
+  };
+  const auto list = [](const std::array<double, joint_count>& v) {
+    std::string text = "[";
+    for (std::size_t j = 0; j < joint_count; ++j) text += (j ? ", " : "") + format_value(v[j]);
+    return text + "]";
+  };
+  out << "control:\n";
+  out << "  controller: " << to_string(o.controller) << "\n";
+  line("control_period", o.control_period, "[s]");
+  out << "  substeps: " << o.substeps << "  # RK4 steps per control period\n";
+  line("kp", o.gains.kp, "computed torque K_p [1/s^2]");
+  line("kv", o.gains.kv, "computed torque K_v [1/s]");
+  line("lambda", o.gains.lambda, "Slotine-Li Lambda [1/s]");
+  line("kd", o.gains.kd, "Slotine-Li K_D = kd H0(q) [1/s]");
+  line("gamma", o.gains.gamma, "adaptation gain [1/J]");
+  out << "  projection: " << (o.gains.projection ? "true" : "false") << "\n";
+  out << "  mass_error: {";
+  for (std::size_t i = 0; i < link_count; ++i)
+    out << (i ? ", " : "") << link_names[i] << ": " << format_value(o.mass_error[i]);
+  out << "}\n";
+  for (const StateError& e : o.state_errors)
+    if (e.time == 0) {
+      out << "  initial_error: {q: " << list(e.q) << ", qd: " << list(e.qd) << "}  # [rad], [rad/s]\n";
+      break;
+    }
+  return out.str();
+}
+
 }  // namespace biped7

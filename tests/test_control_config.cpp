@@ -95,6 +95,49 @@ TEST_P(ControlConfigErrors, NamesKeyValueAndValidRange) {
 
 INSTANTIATE_TEST_SUITE_P(BadInputs, ControlConfigErrors, ::testing::ValuesIn(control_cases()));
 
+void expect_same(const SimulationOptions& a, const SimulationOptions& b) {
+  EXPECT_EQ(a.controller, b.controller);
+  EXPECT_EQ(a.control_period, b.control_period);
+  EXPECT_EQ(a.substeps, b.substeps);
+  EXPECT_EQ(a.gains.kp, b.gains.kp);
+  EXPECT_EQ(a.gains.kv, b.gains.kv);
+  EXPECT_EQ(a.gains.lambda, b.gains.lambda);
+  EXPECT_EQ(a.gains.kd, b.gains.kd);
+  EXPECT_EQ(a.gains.gamma, b.gains.gamma);
+  EXPECT_EQ(a.gains.projection, b.gains.projection);
+  EXPECT_EQ(a.mass_error, b.mass_error);
+  ASSERT_EQ(a.state_errors.size(), b.state_errors.size());
+  for (std::size_t i = 0; i < a.state_errors.size(); ++i) {
+    EXPECT_EQ(a.state_errors[i].time, b.state_errors[i].time);
+    EXPECT_EQ(a.state_errors[i].q, b.state_errors[i].q);
+    EXPECT_EQ(a.state_errors[i].qd, b.state_errors[i].qd);
+  }
+}
+
+// to_yaml's section, after a gait, reads back to the same options, and writes the same text
+// again: the defaults, and every key set away from its default (values that need all 17 digits
+// too).
+TEST(ControlConfig, ToYamlReadsBackToTheSameOptions) {
+  SimulationOptions changed;
+  changed.controller = ControllerKind::computed_torque;
+  changed.control_period = 0.0005;
+  changed.substeps = 3;
+  changed.gains = {123.5, 7.25, 0.1 + 0.2, 55, 1.0 / 3.0, false};
+  for (std::size_t i = 0; i < link_count; ++i) changed.mass_error[i] = -0.1 * static_cast<double>(i) + 0.05;
+  StateError initial;
+  initial.q = {0.02, 0, -0.01, 0, 0, 1e-3};
+  initial.qd = {0, 0.5, 0, 0, -0.25, 0};
+  changed.state_errors.push_back(initial);
+  for (const SimulationOptions& options : {SimulationOptions{}, changed}) {
+    const std::string text = to_yaml(GaitParams{}) + to_yaml(options);
+    const SimulationOptions back = parse_control_config(text, "test.yaml");
+    expect_same(back, options);
+    EXPECT_EQ(to_yaml(back), to_yaml(options));
+    EXPECT_NO_THROW(parse_gait_config(text, "test.yaml"));  // the gait parser accepts the section
+  }
+  EXPECT_THAT(to_yaml(changed), HasSubstr("  controller: computed-torque\n"));
+}
+
 TEST(ControlConfig, TheTableHasControlCases) { EXPECT_GE(control_cases().size(), 15u); }
 
 }  // namespace

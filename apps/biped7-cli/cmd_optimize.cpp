@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "biped7/atomic_file.hpp"
+#include "biped7/control_config.hpp"
 #include "biped7/error.hpp"
 #include "biped7/gait_config.hpp"
 #include "biped7/optimize.hpp"
@@ -162,7 +163,10 @@ void register_optimize_command(CLI::App& app) {
                             "optimize: " + result.message);
     }
     AtomicFile file(o->output);
-    const std::string yaml = to_yaml(result.params);
+    // The input's control: section goes along, so that `simulate` on the optimum runs as on
+    // the start.
+    const std::string yaml =
+        to_yaml(result.params) + to_yaml(o->config.empty() ? SimulationOptions{} : load_control_config(o->config));
     std::fputs(yaml.c_str(), file.stream());
     file.commit();
     if (!o->quiet) std::fputs(table(result, settings).c_str(), o->output == "-" ? stderr : stdout);

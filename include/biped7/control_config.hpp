@@ -134,4 +134,10 @@ SimulationOptions parse_control_config(const std::string& yaml_text, const std::
 /// As parse_control_config, from a file.
 SimulationOptions load_control_config(const std::string& path);
 
+/// The options as a `control:` section, every key in the order above, so that appended to a
+/// gait YAML it reads back (parse_control_config) to the same options. Of the state errors only
+/// one at t = 0 has a key (initial_error); later ones, which only the library can set, are
+/// left out.
+std::string to_yaml(const SimulationOptions& options);
+
 }  // namespace biped7
