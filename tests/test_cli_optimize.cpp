@@ -50,10 +50,13 @@ const std::string level = std::string(BIPED7_SOURCE_DIR) + "/scenarios/level.yam
 // the margin no worse than Table 1's -0.2967 m and without the bundled ankle limits that Table 1
 // itself exceeds; then `walk` on the written YAML.
 TEST(CliOptimize, WritesAYamlThatWalkConfirms) {
-  const fs::path yaml = scratch() / "opt.yaml";
-  const CliRun run = cli("optimize --config '" + level + "' --min-margin -0.2967 --no-joint-limits --output '" +
-                         yaml.string() + "'");
+  const fs::path yaml = scratch() / "opt.yaml", input = scratch() / "level-with-control.yaml";
+  // A control: section in the input goes along to the optimum's YAML.
+  testing::write_file(input, read(level) + "control:\n  controller: computed-torque\n");
+  const CliRun run = cli("optimize --config '" + input.string() +
+                         "' --min-margin -0.2967 --no-joint-limits --output '" + yaml.string() + "'");
   ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_THAT(read(yaml), HasSubstr("\ncontrol:\n  controller: computed-torque\n"));
   // The table: every objective, the margin and the peak torque of every joint, before and after.
   for (const char* row : {"knee-peak [N m]", "knee-rms [N m]", "energy [J]", "min margin [m]", "x_ed [m]",
                           "hip_height_max [m]", "peak |tau| left_hip [N m]", "peak |tau| right_ankle [N m]"})
