@@ -1,5 +1,6 @@
 // Atomic output: mkstemp beside the target, stream, fsync, rename(2). rename within one
-// directory is atomic on POSIX, so readers see either the old file or the whole new one.
+// directory is atomic on POSIX, so readers see either the old file or the whole new one. A
+// target that exists and is not a regular file (a device, a named pipe) is written in place.
 #include "biped7/atomic_file.hpp"
 
 #include <array>
@@ -74,8 +75,18 @@ AtomicFile::AtomicFile(std::string path, std::string parameter)
   if (path_.empty() || path_.back() == '/')
     throw Error(parameter_, path_, parameter_ + " = '" + path_ + "' must name a file");
   struct stat target {};
-  if (::stat(path_.c_str(), &target) == 0 && S_ISDIR(target.st_mode))
+  const bool exists = ::stat(path_.c_str(), &target) == 0;
+  if (exists && S_ISDIR(target.st_mode))
     throw Error(parameter_, path_, parameter_ + " = " + path_ + " is a directory, must name a file");
+  if (exists && !S_ISREG(target.st_mode)) {
+    // A device, a named pipe or a socket (/dev/null, a FIFO a script reads): written in place.
+    // Renaming a temporary over it would replace the device by a regular file (as root, even
+    // /dev/null), and there is no old content to keep.
+    stream_ = std::fopen(path_.c_str(), "wb");
+    if (!stream_) throw Error(parameter_, path_, parameter_ + " = " + path_ + ": " + std::strerror(errno));
+    direct_ = true;
+    return;
+  }
   std::string pattern = directory_of(path_) + "/." + file_name_of(path_) + ".tmp.XXXXXX";
   const int fd = ::mkstemp(pattern.data());
   if (fd < 0)
@@ -103,6 +114,10 @@ AtomicFile::~AtomicFile() {
     std::fflush(stdout);
     return;
   }
+  if (direct_) {
+    if (!committed_ && stream_) std::fclose(stream_);
+    return;
+  }
   if (!committed_) {
     if (stream_) std::fclose(stream_);
     ::unlink(temporary_.c_str());
@@ -121,6 +136,16 @@ void AtomicFile::commit() {
     if (std::fflush(stdout) != 0)
       throw Error(parameter_, path_, parameter_ + " = -: write to standard output failed");
     committed_ = true;
+    return;
+  }
+  if (direct_) {
+    const bool written = std::fflush(stream_) == 0 && !std::ferror(stream_);
+    const int saved = errno;
+    const bool closed = std::fclose(stream_) == 0;
+    stream_ = nullptr;
+    committed_ = true;
+    if (!written || !closed)
+      throw Error(parameter_, path_, parameter_ + " = " + path_ + ": write failed: " + std::strerror(written ? errno : saved));
     return;
   }
   const bool flushed = std::fflush(stream_) == 0 && ::fsync(::fileno(stream_)) == 0 &&

@@ -6,6 +6,10 @@
 #include <sstream>
 #include <string>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -79,6 +83,30 @@ TEST(AtomicFile, UnwritableDirectoryIsAnErrorNamingTheParameter) {
     EXPECT_EQ(e.parameter(), "--output");
     EXPECT_THAT(e.what(), ::testing::HasSubstr("--output = /nonexistent-dir/out.csv: cannot write in directory /nonexistent-dir"));
   }
+}
+
+// A named pipe stands for /dev/null and other devices (testing /dev/null itself would, if this
+// broke, replace the machine's /dev/null by a file when run as root): it is written in place and
+// stays a pipe, with no temporary beside it. The test holds the pipe's reading end open (without
+// blocking), so the write does not wait, and a broken version ends with nothing read, not a hang.
+TEST(AtomicFile, ANamedPipeIsWrittenInPlaceAndStaysAPipe) {
+  const fs::path dir = scratch_dir("fifo");
+  const fs::path fifo = dir / "out.fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(reader, 0);
+  {
+    AtomicFile file(fifo.string());
+    EXPECT_TRUE(file.temporary_path().empty());
+    file.write("t,step\n0,0\n");
+    file.commit();
+  }
+  char buffer[64] = {};
+  const ssize_t n = ::read(reader, buffer, sizeof buffer);
+  ::close(reader);
+  EXPECT_EQ(std::string(buffer, n > 0 ? static_cast<std::size_t>(n) : 0), "t,step\n0,0\n");
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_EQ(entries(dir), 1u);
 }
 
 TEST(AtomicFile, DirectoryAsTargetIsAnError) {

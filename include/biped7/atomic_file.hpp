@@ -11,7 +11,9 @@ namespace biped7 {
 
 /// A file being written. Stream into `stream()`, then call commit(); if commit() is never
 /// reached (an exception, an early return) the destructor deletes the temporary file and the
-/// target stays as it was. The path "-" writes to standard output instead, directly.
+/// target stays as it was. The path "-" writes to standard output instead, directly, and so
+/// does an existing target that is not a regular file (/dev/null, a named pipe): renaming a
+/// file over it would replace the device or the pipe.
 class AtomicFile {
  public:
   /// Creates the temporary file next to `path`. Throws biped7::Error naming `parameter`
@@ -31,7 +33,9 @@ class AtomicFile {
 
   /// The target path.
   const std::string& path() const noexcept { return path_; }
-  /// The temporary path (empty for standard output).
+  /// The temporary path (empty for standard output, and for a target that exists and is not a
+  /// regular file, such as /dev/null or a named pipe: that is written in place, since renaming
+  /// over it would replace the device or pipe by a file).
   const std::string& temporary_path() const noexcept { return temporary_; }
 
   /// Installs SIGINT/SIGTERM/SIGHUP handlers that delete the temporary files of every open
@@ -45,6 +49,7 @@ class AtomicFile {
   std::string temporary_;
   std::FILE* stream_ = nullptr;
   bool committed_ = false;
+  bool direct_ = false;  // the target is a device or a pipe: written in place, no temporary
 };
 
 /// Writes `text` to `path` atomically ("-" for standard output).
