@@ -1,12 +1,14 @@
 // Atomic output: mkstemp beside the target, stream, fsync, rename(2). rename within one
 // directory is atomic on POSIX, so readers see either the old file or the whole new one. A
-// target that exists and is not a regular file (a device, a named pipe) is written in place.
+// target that exists and is not a regular file (a device, a named pipe) is written in place; a
+// symbolic link to a file has the file replaced, not the link.
 #include "biped7/atomic_file.hpp"
 
 #include <array>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -87,11 +89,21 @@ AtomicFile::AtomicFile(std::string path, std::string parameter)
     direct_ = true;
     return;
   }
-  std::string pattern = directory_of(path_) + "/." + file_name_of(path_) + ".tmp.XXXXXX";
+  // Through a symbolic link to a file: the temporary goes beside the file it names and replaces
+  // that file, so that the link stays a link.
+  destination_ = path_;
+  struct stat link {};
+  if (exists && ::lstat(path_.c_str(), &link) == 0 && S_ISLNK(link.st_mode)) {
+    if (char* resolved = ::realpath(path_.c_str(), nullptr)) {
+      destination_ = resolved;
+      std::free(resolved);
+    }
+  }
+  std::string pattern = directory_of(destination_) + "/." + file_name_of(destination_) + ".tmp.XXXXXX";
   const int fd = ::mkstemp(pattern.data());
   if (fd < 0)
     throw Error(parameter_, path_,
-                parameter_ + " = " + path_ + ": cannot write in directory " + directory_of(path_) +
+                parameter_ + " = " + path_ + ": cannot write in directory " + directory_of(destination_) +
                     ": " + std::strerror(errno));
   temporary_ = pattern;
   register_temporary(temporary_);
@@ -159,7 +171,7 @@ void AtomicFile::commit() {
     throw Error(parameter_, path_,
                 parameter_ + " = " + path_ + ": write failed: " + std::strerror(flushed ? errno : saved));
   }
-  if (std::rename(temporary_.c_str(), path_.c_str()) != 0) {
+  if (std::rename(temporary_.c_str(), destination_.c_str()) != 0) {
     const int rename_error = errno;
     ::unlink(temporary_.c_str());
     unregister_temporary(temporary_);

@@ -109,6 +109,20 @@ TEST(AtomicFile, ANamedPipeIsWrittenInPlaceAndStaysAPipe) {
   EXPECT_EQ(entries(dir), 1u);
 }
 
+// Through a symbolic link: the file it names gets the new content, the link stays a link.
+TEST(AtomicFile, ASymbolicLinkStaysALinkAndItsFileIsReplaced) {
+  const fs::path dir = scratch_dir("link");
+  const fs::path real = dir / "real.csv", link = dir / "link.csv";
+  {
+    std::ofstream(real) << "old\n";
+  }
+  fs::create_symlink(real.filename(), link);  // relative, as `ln -s real.csv link.csv`
+  write_file_atomically(link.string(), "new\n");
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(read(real), "new\n");
+  EXPECT_EQ(entries(dir), 2u);  // no temporary left
+}
+
 TEST(AtomicFile, DirectoryAsTargetIsAnError) {
   const fs::path dir = scratch_dir("dir");
   EXPECT_THROW(AtomicFile file(dir.string()), Error);

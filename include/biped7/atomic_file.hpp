@@ -13,7 +13,8 @@ namespace biped7 {
 /// reached (an exception, an early return) the destructor deletes the temporary file and the
 /// target stays as it was. The path "-" writes to standard output instead, directly, and so
 /// does an existing target that is not a regular file (/dev/null, a named pipe): renaming a
-/// file over it would replace the device or the pipe.
+/// file over it would replace the device or the pipe. Through a symbolic link the file it names
+/// is replaced, and the link stays.
 class AtomicFile {
  public:
   /// Creates the temporary file next to `path`. Throws biped7::Error naming `parameter`
@@ -47,6 +48,7 @@ class AtomicFile {
   std::string path_;
   std::string parameter_;
   std::string temporary_;
+  std::string destination_;  // the file renamed onto: path_, or the file a symbolic link names
   std::FILE* stream_ = nullptr;
   bool committed_ = false;
   bool direct_ = false;  // the target is a device or a pipe: written in place, no temporary
