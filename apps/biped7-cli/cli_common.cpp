@@ -22,4 +22,9 @@ GaitParams load_gait(const CommonOptions& options) {
   return load_gait_config(options.config);
 }
 
+SimulationOptions load_control(const CommonOptions& options) {
+  if (options.config.empty()) return SimulationOptions{};
+  return load_control_config(options.config);
+}
+
 }  // namespace biped7::cli

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "biped7/control_config.hpp"
 #include "biped7/gait_params.hpp"
 #include "biped7/model.hpp"
 
@@ -28,6 +29,9 @@ Model load_robot(const CommonOptions& options);
 
 /// The gait named by --config, or Table 1.
 GaitParams load_gait(const CommonOptions& options);
+
+/// The control: section of --config (control_config.hpp), or its defaults.
+SimulationOptions load_control(const CommonOptions& options);
 
 /// Registers a subcommand: each cmd_*.cpp defines one of these.
 void register_model_command(CLI::App& app);

@@ -19,8 +19,7 @@ void register_config_command(CLI::App& app) {
   // The control: section too (control_config.hpp), with its defaults where the file has none.
   command->callback([options] {
     const std::string gait = to_yaml(load_gait(*options));
-    const SimulationOptions control = options->config.empty() ? SimulationOptions{} : load_control_config(options->config);
-    write_file_atomically(options->output, gait + to_yaml(control));
+    write_file_atomically(options->output, gait + to_yaml(load_control(*options)));
   });
 }
 

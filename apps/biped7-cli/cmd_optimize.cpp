@@ -166,7 +166,7 @@ void register_optimize_command(CLI::App& app) {
     // The input's control: section goes along, so that `simulate` on the optimum runs as on
     // the start.
     const std::string yaml =
-        to_yaml(result.params) + to_yaml(o->config.empty() ? SimulationOptions{} : load_control_config(o->config));
+        to_yaml(result.params) + to_yaml(load_control(*o));
     std::fputs(yaml.c_str(), file.stream());
     file.commit();
     if (!o->quiet) std::fputs(table(result, settings).c_str(), o->output == "-" ? stderr : stdout);

@@ -75,7 +75,7 @@ void register_simulate_command(CLI::App& app) {
   command->callback([options] {
     const Model model = load_robot(*options);
     const GaitParams gait = load_gait(*options);
-    SimulationOptions sim = options->config.empty() ? SimulationOptions{} : load_control_config(options->config);
+    SimulationOptions sim = load_control(*options);
     if (!options->controller.empty())
       sim.controller = options->controller == "adaptive" ? ControllerKind::adaptive : ControllerKind::computed_torque;
     if (!std::isnan(options->mass_error)) {
