@@ -175,11 +175,21 @@ class GaitPlan {
   static void ankle_from(const CurvePoint<Scalar>& theta, const Vector2<Scalar>& offset, const Vector2<Scalar>& c,
                          const Vector2<Scalar>& cv, const Vector2<Scalar>& ca, Vector2<Scalar>& pos,
                          Vector2<Scalar>& vel, Vector2<Scalar>& acc) noexcept {
+    using std::cos;
+    using std::sin;
     const Scalar p = -theta.value;
+    ankle_from(theta, cos(p), sin(p), offset, c, cv, ca, pos, vel, acc);
+  }
+  // The same with cos p and sin p given (the foot state has them: one sincos a foot).
+  static void ankle_from(const CurvePoint<Scalar>& theta, const Scalar& cos_p, const Scalar& sin_p,
+                         const Vector2<Scalar>& offset, const Vector2<Scalar>& c, const Vector2<Scalar>& cv,
+                         const Vector2<Scalar>& ca, Vector2<Scalar>& pos, Vector2<Scalar>& vel,
+                         Vector2<Scalar>& acc) noexcept {
     const Scalar pd = -theta.first;
     const Scalar pdd = -theta.second;
-    const Vector2<Scalar> r = rotate_pitch(p, offset);
-    const Vector2<Scalar> rd = rotate_pitch_derivative(p, offset);
+    // R(p) o and dR/dp o = ((R o)_z, −(R o)_x), as rotate_pitch and rotate_pitch_derivative.
+    const Vector2<Scalar> r(offset.x() * cos_p + offset.y() * sin_p, -offset.x() * sin_p + offset.y() * cos_p);
+    const Vector2<Scalar> rd(r.y(), -r.x());
     pos = c + r;
     vel = cv + rd * pd;
     acc = ca + rd * pdd - r * (pd * pd);
@@ -472,23 +482,23 @@ void GaitPlan<Scalar>::evaluate_foot(Side side, int k, const Scalar& t, FootStat
     return;
   }
   const CurvePoint<Scalar> th = c.theta.evaluate(t);
-  f.set_pitch(-th.value);  // one sincos, which ankle_from's rotations share
+  f.set_pitch(-th.value);  // one sincos, which ankle_from's rotations below share
   f.pitch_d = -th.first;
   f.pitch_dd = -th.second;
   const Vector2<Scalar> zero = Vector2<Scalar>::Zero();
   if (t <= w.time[1]) {  // on the toe: rigid rotation about it
-    ankle_from(th, w.ankle_from_toe, w.toe_pivot, zero, zero, f.ankle, f.ankle_d, f.ankle_dd);
+    ankle_from(th, f.pitch_cos, f.pitch_sin, w.ankle_from_toe, w.toe_pivot, zero, zero, f.ankle, f.ankle_d, f.ankle_dd);
     return;
   }
   if (t >= w.time[3]) {  // on the heel
-    ankle_from(th, w.ankle_from_heel, w.heel_pivot, zero, zero, f.ankle, f.ankle_d, f.ankle_dd);
+    ankle_from(th, f.pitch_cos, f.pitch_sin, w.ankle_from_heel, w.heel_pivot, zero, zero, f.ankle, f.ankle_d, f.ankle_dd);
     return;
   }
   f.on_ground = false;
   const bool toe = t <= c.split;
   const CurvePoint<Scalar> x = (toe ? c.toe_x : c.heel_x).evaluate(t);
   const CurvePoint<Scalar> z = (toe ? c.toe_z : c.heel_z).evaluate(t);
-  ankle_from(th, toe ? w.ankle_from_toe : w.ankle_from_heel, Vector2<Scalar>(x.value, z.value),
+  ankle_from(th, f.pitch_cos, f.pitch_sin, toe ? w.ankle_from_toe : w.ankle_from_heel, Vector2<Scalar>(x.value, z.value),
              Vector2<Scalar>(x.first, z.first), Vector2<Scalar>(x.second, z.second), f.ankle, f.ankle_d,
              f.ankle_dd);
 }
