@@ -126,14 +126,12 @@ AtomicFile::~AtomicFile() {
     std::fflush(stdout);
     return;
   }
-  if (direct_) {
-    if (!committed_ && stream_) std::fclose(stream_);
-    return;
-  }
   if (!committed_) {
     if (stream_) std::fclose(stream_);
-    ::unlink(temporary_.c_str());
-    unregister_temporary(temporary_);
+    if (!direct_) {
+      ::unlink(temporary_.c_str());
+      unregister_temporary(temporary_);
+    }
   }
 }
 
@@ -150,26 +148,24 @@ void AtomicFile::commit() {
     committed_ = true;
     return;
   }
-  if (direct_) {
-    const bool written = std::fflush(stream_) == 0 && !std::ferror(stream_);
-    const int saved = errno;
-    const bool closed = std::fclose(stream_) == 0;
-    stream_ = nullptr;
-    committed_ = true;
-    if (!written || !closed)
-      throw Error(parameter_, path_, parameter_ + " = " + path_ + ": write failed: " + std::strerror(written ? errno : saved));
-    return;
-  }
-  const bool flushed = std::fflush(stream_) == 0 && ::fsync(::fileno(stream_)) == 0 &&
+  // A device or a pipe written in place has nothing to sync (fsync fails on /dev/null) and
+  // nothing to rename.
+  const bool flushed = std::fflush(stream_) == 0 && (direct_ || ::fsync(::fileno(stream_)) == 0) &&
                        !std::ferror(stream_);
   const int saved = errno;
   const bool closed = std::fclose(stream_) == 0;
   stream_ = nullptr;
   if (!flushed || !closed) {
-    ::unlink(temporary_.c_str());
-    unregister_temporary(temporary_);
+    if (!direct_) {
+      ::unlink(temporary_.c_str());
+      unregister_temporary(temporary_);
+    }
     throw Error(parameter_, path_,
                 parameter_ + " = " + path_ + ": write failed: " + std::strerror(flushed ? errno : saved));
+  }
+  if (direct_) {
+    committed_ = true;
+    return;
   }
   if (std::rename(temporary_.c_str(), destination_.c_str()) != 0) {
     const int rename_error = errno;
