@@ -40,6 +40,7 @@ gtest_discover_tests(test_gait_csv_scalar_fallback DISCOVERY_TIMEOUT 60 TEST_PRE
 # The fixed ZMP (issue 6): the torso's auto detector.
 biped7_add_test(test_torso_balance)
 # Motion (issue 3): one test per header.
+biped7_add_test(test_atan2_pair)
 biped7_add_test(test_spline)
 biped7_add_test(test_vandermonde)
 biped7_add_test(test_breakpoints)

@@ -21,9 +21,11 @@
 
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 
 #include <Eigen/Core>
 
+#include "biped7/atan2_pair.hpp"
 #include "biped7/gait_sample.hpp"
 #include "biped7/model.hpp"
 #include "biped7/planar.hpp"
@@ -173,8 +175,15 @@ LegIk<Scalar> solve_leg_position(const Leg& leg, Side side, const Scalar& time,
   Scalar s2 = s2e * cg2 - c2e * sg2, c2 = c2e * cg2 + s2e * sg2;
   // φ2 − φ1 = κ + γ1 − γ2 (φ1' = φ1 + γ1, φ2' = φ1' + κ = φ2 + γ2): the knee's atan2 needs only
   // c and sin κ, so it runs beside the chain to φ1 instead of after it.
-  Scalar phi1 = atan2(s1, c1);
-  Scalar phi2 = phi1 + atan2(sk, c) + Scalar(lc->hang_difference);
+  // In double both atan2 share one SSE2 register (atan2_pair.hpp).
+  Scalar phi1, knee;
+  if constexpr (std::is_same_v<Scalar, double>) {
+    atan2_pair(s1, c1, sk, c, phi1, knee);
+  } else {
+    phi1 = atan2(s1, c1);
+    knee = atan2(sk, c);
+  }
+  Scalar phi2 = phi1 + knee + Scalar(lc->hang_difference);
   // Newton on eqs. (14)-(15): F(φ) = R(φ1) k + R(φ2) a − d, J = [R'(φ1) k, R'(φ2) a].
   for (int it = 0;; ++it) {
     const Scalar fx = k.x() * c1 + k.y() * s1 + a.x() * c2 + a.y() * s2 - dx;
