@@ -43,9 +43,8 @@ struct FootState {
     pitch_sin = sin_value;
   }
   void set_pitch(const Scalar& value) noexcept {
-    using std::cos;
-    using std::sin;
-    set_pitch(value, cos(value), sin(value));
+    pitch = value;
+    sin_cos(value, pitch_sin, pitch_cos);
   }
 };
 

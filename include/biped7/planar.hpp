@@ -23,6 +23,25 @@ auto scalar_value(const Scalar& x) noexcept -> decltype(static_cast<double>(x.va
   return static_cast<double>(x.value());
 }
 
+/// The sine and cosine of one angle [rad]. In double with glibc it is one sincos call: GCC
+/// merges sin(x) and cos(x) into it only sometimes (not for the foot pitch −θ, whose sine it
+/// first rewrites as −sin θ), and the two calls cost twice as much.
+inline void sin_cos(double x, double& s, double& c) noexcept {
+#if defined(__GLIBC__)
+  ::sincos(x, &s, &c);
+#else
+  s = std::sin(x);
+  c = std::cos(x);
+#endif
+}
+template <class Scalar>
+void sin_cos(const Scalar& x, Scalar& s, Scalar& c) noexcept {
+  using std::cos;
+  using std::sin;
+  s = sin(x);
+  c = cos(x);
+}
+
 /// A point or vector (x, z) in the sagittal plane of scalar type `Scalar`, in [m] or [m/s^k].
 template <class Scalar>
 using Vector2 = Eigen::Matrix<Scalar, 2, 1>;
