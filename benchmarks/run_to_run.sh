@@ -1,0 +1,30 @@
+#!/bin/bash
+# The three timed targets (issues 3, 5 and 9) again and again: this machine's speed changes
+# from minute to minute, so one run says little about a figure near its target. Prints one
+# line per round (UTC time, then the median of 3 repetitions of each) and, at the end, how
+# many rounds met each target. Build the bench preset first.
+#   benchmarks/run_to_run.sh [ROUNDS [PAUSE_SECONDS]]      (default 10 rounds, 30 s apart)
+set -euo pipefail
+rounds=${1:-10}
+pause=${2:-30}
+bench=${BENCH:-build/bench/benchmarks/bench}
+# The median of 3 repetitions of one benchmark, as CSV: real time, then (if it has one) the
+# x_real_time counter, the CSV's last column.
+median() {
+  "$bench" --benchmark_filter="$1" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+    --benchmark_format=csv 2>/dev/null | grep -E '_median"' | awk -F, '{ print $3 "," $NF }'
+}
+printf '%-8s %20s %26s %30s\n' "UTC" "motion sample [ns]" "walk, 100 steps [ms] (x)" "simulate, 10 steps [ms] (x)"
+met=(0 0 0)
+for ((i = 1; i <= rounds; ++i)); do
+  IFS=, read -r m _ <<<"$(median 'BM_MotionSample$')"
+  IFS=, read -r w wx <<<"$(median 'BM_WalkWithCsv/100/')"
+  IFS=, read -r s sx <<<"$(median 'BM_Simulate10Steps/0/')"
+  printf '%-8s %20.0f %19.1f (%4.0f) %23.1f (%4.0f)\n' "$(date -u +%H:%M:%S)" "$m" "$w" "$wx" "$s" "$sx"
+  # The targets: at most 300 ns; at least 1000 and 200 times faster than real time.
+  awk -v v="$m" 'BEGIN { exit !(v <= 300) }' && met[0]=$((met[0] + 1))
+  awk -v v="$wx" 'BEGIN { exit !(v >= 1000) }' && met[1]=$((met[1] + 1))
+  awk -v v="$sx" 'BEGIN { exit !(v >= 200) }' && met[2]=$((met[2] + 1))
+  ((i < rounds)) && sleep "$pause"
+done
+echo "targets met in $rounds rounds: motion sample ${met[0]}, walk ${met[1]}, simulate ${met[2]}"
