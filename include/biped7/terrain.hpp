@@ -141,25 +141,36 @@ class Terrain {
     return best;
   }
 
-  /// How far the straight sole segment from `heel` to `toe` (world, heel.x < toe.x) is above
-  /// the ground, in [m]: the least vertical gap at its ends and at every ground vertex between
-  /// them (a stair nosing under the foot). Negative when the foot cuts into the ground.
+  /// The vertical gaps of a straight sole from `heel` to `toe` (world, heel.x < toe.x) above
+  /// the ground, in [m]: at the heel, at the toe, and the least over the sole, which also
+  /// counts every ground vertex between them (a stair nosing under the foot). Negative where
+  /// the foot cuts into the ground.
+  struct SoleGaps {
+    Scalar heel{0}, toe{0}, least{0};
+  };
   template <class DerivedA, class DerivedB>
-  Scalar clearance(const Eigen::MatrixBase<DerivedA>& heel, const Eigen::MatrixBase<DerivedB>& toe) const noexcept {
-    Scalar gap = heel.y() - height(heel.x());
-    const Scalar g2 = toe.y() - height(toe.x());
-    if (g2 < gap) gap = g2;
+  SoleGaps sole_gaps(const Eigen::MatrixBase<DerivedA>& heel, const Eigen::MatrixBase<DerivedB>& toe) const noexcept {
+    SoleGaps g;
+    g.heel = heel.y() - height(heel.x());
+    g.toe = toe.y() - height(toe.x());
+    g.least = g.toe < g.heel ? g.toe : g.heel;
     const Scalar dx = toe.x() - heel.x();
-    if (!(dx > Scalar(0))) return gap;
+    if (!(dx > Scalar(0))) return g;
     // Only the vertices strictly between heel and toe matter: binary-search the first of them
     // (the profile runs forward), so a long walk's terrain costs log(vertices) per query.
     auto v = std::upper_bound(vertices_.begin(), vertices_.end(), heel.x(),
                               [](const Scalar& at, const Vector2<Scalar>& p) { return at < p.x(); });
     for (; v != vertices_.end() && v->x() < toe.x(); ++v) {
       const Scalar z = heel.y() + (toe.y() - heel.y()) * (v->x() - heel.x()) / dx;
-      if (z - v->y() < gap) gap = z - v->y();
+      if (z - v->y() < g.least) g.least = z - v->y();
     }
-    return gap;
+    return g;
+  }
+
+  /// The least of sole_gaps: how far the sole is above the ground, in [m].
+  template <class DerivedA, class DerivedB>
+  Scalar clearance(const Eigen::MatrixBase<DerivedA>& heel, const Eigen::MatrixBase<DerivedB>& toe) const noexcept {
+    return sole_gaps(heel, toe).least;
   }
 
  private:

@@ -130,8 +130,9 @@ class WalkEvaluator {
   bool impact(int step, ImpactReport<Scalar>& out) const noexcept;
 
  private:
-  // Which of each foot's heel and toe touch the terrain; the polygon and its line.
-  bool find_contacts(WalkSample<Scalar>& out) const noexcept;
+  // Which of each foot's heel and toe touch the terrain (by the soles' gaps, indexed by
+  // Side); the polygon and its line.
+  bool find_contacts(const typename Terrain<Scalar>::SoleGaps (&gaps)[2], WalkSample<Scalar>& out) const noexcept;
 
   // Single support on a flat foot: the unique wrench of the held-foot dynamics. The base rows
   // of H q̈ + C q̇ + G = Sᵀτ + J_soleᵀ (f_x, f_z) + J_pitchᵀ n_y carry no torque, and their
@@ -163,16 +164,21 @@ template <class Scalar>
 WalkStatus WalkEvaluator<Scalar>::evaluate(const Scalar& t, WalkSample<Scalar>& out) const noexcept {
   plan_.evaluate(t, out.plan);
   if (solve_ik(model_, out.plan, out.joints) != IkStatus::ok) return WalkStatus::ik_failed;
-  for (Side side : {Side::left, Side::right})
-    if (plan_.foot_clearance(model_, out.plan.foot(side), side) < -Scalar(ground_tolerance))
-      return WalkStatus::foot_below_ground;
   // The links' motion, reusing the IK's sines and cosines of the thigh and shank pitches.
   forward_kinematics(model_, out.plan, out.joints, out.kinematics);
+  // Each sole's gaps above the ground, at its heel and toe from the kinematics (the IK's
+  // 1e-12 m from the plan's): one terrain query for the check and for the contacts.
+  typename Terrain<Scalar>::SoleGaps gaps[2];
+  for (Side side : {Side::left, Side::right}) {
+    const auto s = static_cast<std::size_t>(side);
+    gaps[s] = plan_.terrain().sole_gaps(out.kinematics.heel[s], out.kinematics.toe[s]);
+    if (gaps[s].least < -Scalar(ground_tolerance)) return WalkStatus::foot_below_ground;
+  }
   const BaseState<Scalar>& b = out.plan.base;
   out.q << b.position.x(), b.position.y(), b.pitch, out.joints.q;
   out.qd << b.velocity.x(), b.velocity.y(), b.pitch_d, out.joints.qd;
   out.qdd << b.acceleration.x(), b.acceleration.y(), b.pitch_dd, out.joints.qdd;
-  if (!find_contacts(out)) return WalkStatus::no_contact;
+  if (!find_contacts(gaps, out)) return WalkStatus::no_contact;
 
   // The ZMP of eq. (30) on the polygon line, from the links' motion alone.
   LinkAccelerations<Scalar> links;
@@ -236,7 +242,8 @@ bool WalkEvaluator<Scalar>::impact(int step, ImpactReport<Scalar>& out) const no
 }
 
 template <class Scalar>
-bool WalkEvaluator<Scalar>::find_contacts(WalkSample<Scalar>& out) const noexcept {
+bool WalkEvaluator<Scalar>::find_contacts(const typename Terrain<Scalar>::SoleGaps (&gaps)[2],
+                                          WalkSample<Scalar>& out) const noexcept {
   using std::abs;
   constexpr double tolerance = 1e-7;  // [m]: far above the IK's 1e-12, far below any lift
   Vector2<Scalar> points[4];
@@ -251,8 +258,8 @@ bool WalkEvaluator<Scalar>::find_contacts(WalkSample<Scalar>& out) const noexcep
     if (out.plan.phase == Phase::single_support && side != out.plan.support) continue;
     const Vector2<Scalar>& heel = out.kinematics.heel[s];
     const Vector2<Scalar>& toe = out.kinematics.toe[s];
-    f.heel_down = abs(heel.y() - plan_.terrain().height(heel.x())) < Scalar(tolerance);
-    f.toe_down = abs(toe.y() - plan_.terrain().height(toe.x())) < Scalar(tolerance);
+    f.heel_down = abs(gaps[s].heel) < Scalar(tolerance);
+    f.toe_down = abs(gaps[s].toe) < Scalar(tolerance);
     f.in_contact = f.heel_down || f.toe_down;
     if (f.heel_down) points[n++] = heel;
     if (f.toe_down) points[n++] = toe;
