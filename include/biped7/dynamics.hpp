@@ -38,6 +38,7 @@
 #include "biped7/generated/stance_chain_dynamics.hpp"
 #include "biped7/generated/stance_chain_regressor.hpp"
 #include "biped7/model.hpp"
+#include "biped7/planar.hpp"
 
 namespace biped7 {
 
@@ -282,17 +283,39 @@ void dynamics_terms_and_feet(const FloatingBaseParameters<Scalar>& par,
 
 /// The generalized forces b = H q̈ + C q̇ + G (9) and the contact-point kinematics of both feet
 /// (indexed by Side), in one generated call without forming H: what the walk's held-foot
-/// inverse dynamics needs per sample.
+/// inverse dynamics needs per sample. This overload takes the cosines and sines of the seven
+/// link pitches, which a caller with the links' kinematics already has: th0 = q2 (torso),
+/// th1, th2, th3 = q2 + q3, + q4, + q5 (left thigh, shank, foot), th4, th5, th6 (right).
+template <class Scalar, class DQ, class DV, class DA>
+void generalized_forces_and_feet(const FloatingBaseParameters<Scalar>& par,
+                                 const Eigen::MatrixBase<DQ>& q, const Eigen::MatrixBase<DV>& qd,
+                                 const Eigen::MatrixBase<DA>& qdd, const Scalar (&cos_th)[7],
+                                 const Scalar (&sin_th)[7], Vector9<Scalar>& b,
+                                 FootKinematics<Scalar> (&feet)[2]) noexcept {
+  generated::floating_base::fast::inverse_dynamics_terms_and_feet<Scalar>(
+      par.k, dynamics_detail::fixed_vector<Scalar, 9>(q),
+      dynamics_detail::fixed_vector<Scalar, 9>(qd), dynamics_detail::fixed_vector<Scalar, 9>(qdd),
+      cos_th, sin_th, b, feet[0].position, feet[0].jacobian, feet[0].jdot_qd, feet[1].position,
+      feet[1].jacobian, feet[1].jdot_qd);
+}
+
+/// The same, with the link pitches' cosines and sines computed from q.
 template <class Scalar, class DQ, class DV, class DA>
 void generalized_forces_and_feet(const FloatingBaseParameters<Scalar>& par,
                                  const Eigen::MatrixBase<DQ>& q, const Eigen::MatrixBase<DV>& qd,
                                  const Eigen::MatrixBase<DA>& qdd, Vector9<Scalar>& b,
                                  FootKinematics<Scalar> (&feet)[2]) noexcept {
-  generated::floating_base::fast::inverse_dynamics_terms_and_feet<Scalar>(
-      par.k, dynamics_detail::fixed_vector<Scalar, 9>(q),
-      dynamics_detail::fixed_vector<Scalar, 9>(qd), dynamics_detail::fixed_vector<Scalar, 9>(qdd),
-      b, feet[0].position, feet[0].jacobian, feet[0].jdot_qd, feet[1].position, feet[1].jacobian,
-      feet[1].jdot_qd);
+  Scalar cos_th[7], sin_th[7];
+  const Scalar torso = Scalar(q[2]);
+  sin_cos(torso, sin_th[0], cos_th[0]);
+  for (int leg = 0; leg < 2; ++leg) {
+    Scalar pitch = torso;
+    for (int j = 0; j < 3; ++j) {
+      pitch += Scalar(q[3 + 3 * leg + j]);
+      sin_cos(pitch, sin_th[1 + 3 * leg + j], cos_th[1 + 3 * leg + j]);
+    }
+  }
+  generalized_forces_and_feet(par, q, qd, qdd, cos_th, sin_th, b, feet);
 }
 
 /// The constraint rows of one foot's contact (appended to `out`), from its kinematics.

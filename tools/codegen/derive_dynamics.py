@@ -935,13 +935,14 @@ def hoist(e, state, table):
 
 
 def emit_fast_function(name, doc, args, primitives, outputs, th_exprs, w_exprs, names,
-                       table, extra_defs=(), stage2=()):
+                       table, extra_defs=(), stage2=(), trig_args=False):
     """primitives: list of (symbol, expression in th, w, vb, xb, P); outputs: list of
     (c++ name, c++ type, doc, Matrix in primitive symbols, symmetric). extra_defs: list of
     (symbol, c++ text) printed before the primitives (e.g. primitive accelerations); stage2:
     list of (symbol, expression in primitive symbols) computed between the primitives and the
     outputs (e.g. the primitive forces M_u u'' + c_u + g_u, so that B^T maps them with partial
-    sums)."""
+    sums). trig_args: the cosines and sines of the seven link pitches th are arguments
+    (cos_th, sin_th) instead of being computed from q, for a caller that has them already."""
     prim_syms = [s for s, _ in primitives]
     raw = [e for _, e in primitives]
     th_syms = [s for s in TH if any(x.has(s) for x in raw)]
@@ -988,20 +989,24 @@ def emit_fast_function(name, doc, args, primitives, outputs, th_exprs, w_exprs, 
     lines = [f"/// {doc}"]
     for oname, _, odoc, _, _ in outputs:
         lines.append(f"/// \\param[out] {oname} {odoc}")
+    if trig_args:
+        args = list(args) + ["const Scalar (&cos_th)[7]", "const Scalar (&sin_th)[7]"]
     decl = ",\n    ".join(args)
     out_decl = ",\n    ".join(f"{otype}& {oname}" for oname, otype, _, _, _ in outputs)
     lines.append("template <class Scalar>")
     lines.append(f"inline void {name}(\n    {decl},\n    {out_decl}) noexcept {{")
-    lines.append("  using std::cos;")
-    lines.append("  using std::sin;")
+    if not trig_args:
+        lines.append("  using std::cos;")
+        lines.append("  using std::sin;")
     for a, s in enumerate(TH):
-        if s in used or csym.get(s) in used or ssym.get(s) in used:
+        needed_for_trig = not trig_args and (csym.get(s) in used or ssym.get(s) in used)
+        if s in used or needed_for_trig:
             lines.append(f"  const Scalar {s.name} = {printer.doprint(th_exprs[a])};")
     for a, s in enumerate(TH):
         if csym.get(s) in used:
-            lines.append(f"  const Scalar c{a} = cos({s.name});")
+            lines.append(f"  const Scalar c{a} = " + (f"cos_th[{a}];" if trig_args else f"cos({s.name});"))
         if ssym.get(s) in used:
-            lines.append(f"  const Scalar s{a} = sin({s.name});")
+            lines.append(f"  const Scalar s{a} = " + (f"sin_th[{a}];" if trig_args else f"sin({s.name});"))
     for a, s in enumerate(W):
         if s in used:
             lines.append(f"  const Scalar {s.name} = {printer.doprint(w_exprs[a])};")
@@ -1221,12 +1226,13 @@ def gen_floating_base_fast():
     fns.append(emit_fast_function(
         "inverse_dynamics_terms_and_feet",
         "H(q) q'' + C(q, q') q' + G(q) (without forming H) and the kinematics of both feet's "
-        "contact points, from the constants k.",
+        "contact points, from the constants k and the cosines and sines of the link pitches "
+        "th0 = q2 (torso), th1..th3 = q2 + q3 ... (left thigh, shank, foot), th4..th6 (right).",
         [K_ARG, Q_ARG, QD_ARG, "const Eigen::Matrix<Scalar, 9, 1>& qdd"],
         prims_M + prims_c + prims_g + foot_prims,
         [("b", V9, "9, H q'' + C q' + G [N, N m]", b, False)] + foot_outs,
         th_exprs, w_exprs, names, table, extra_defs=ud_defs,
-        stage2=[(fu[i], fu_exprs[i]) for i in range(nu)]))
+        stage2=[(fu[i], fu_exprs[i]) for i in range(nu)], trig_args=True))
     fns.append(emit_ltdl(Hq))
     # the constants
     kexprs = table.exprs

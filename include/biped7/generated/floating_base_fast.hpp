@@ -1465,7 +1465,7 @@ inline void inverse_dynamics_terms(
   right_sole_J(1, 8) = right_ju5_8;
 }
 
-/// H(q) q'' + C(q, q') q' + G(q) (without forming H) and the kinematics of both feet's contact points, from the constants k.
+/// H(q) q'' + C(q, q') q' + G(q) (without forming H) and the kinematics of both feet's contact points, from the constants k and the cosines and sines of the link pitches th0 = q2 (torso), th1..th3 = q2 + q3 ... (left thigh, shank, foot), th4..th6 (right).
 /// \param[out] b 9, H q'' + C q' + G [N, N m]
 /// \param[out] left_pos 6: left heel, toe, sole (x, z) [m]
 /// \param[out] left_J 6x9: their Jacobian
@@ -1479,6 +1479,8 @@ inline void inverse_dynamics_terms_and_feet(
     const Eigen::Matrix<Scalar, 9, 1>& q,
     const Eigen::Matrix<Scalar, 9, 1>& qd,
     const Eigen::Matrix<Scalar, 9, 1>& qdd,
+    const Scalar (&cos_th)[7],
+    const Scalar (&sin_th)[7],
     Eigen::Matrix<Scalar, 9, 1>& b,
     Eigen::Matrix<Scalar, 6, 1>& left_pos,
     Eigen::Matrix<Scalar, 6, 9>& left_J,
@@ -1486,29 +1488,20 @@ inline void inverse_dynamics_terms_and_feet(
     Eigen::Matrix<Scalar, 6, 1>& right_pos,
     Eigen::Matrix<Scalar, 6, 9>& right_J,
     Eigen::Matrix<Scalar, 6, 1>& right_jdqd) noexcept {
-  using std::cos;
-  using std::sin;
-  const Scalar th0 = q(2);
-  const Scalar th1 = q(2) + q(3);
-  const Scalar th2 = q(2) + q(3) + q(4);
-  const Scalar th3 = q(2) + q(3) + q(4) + q(5);
-  const Scalar th4 = q(2) + q(6);
-  const Scalar th5 = q(2) + q(6) + q(7);
-  const Scalar th6 = q(2) + q(6) + q(7) + q(8);
-  const Scalar c0 = cos(th0);
-  const Scalar s0 = sin(th0);
-  const Scalar c1 = cos(th1);
-  const Scalar s1 = sin(th1);
-  const Scalar c2 = cos(th2);
-  const Scalar s2 = sin(th2);
-  const Scalar c3 = cos(th3);
-  const Scalar s3 = sin(th3);
-  const Scalar c4 = cos(th4);
-  const Scalar s4 = sin(th4);
-  const Scalar c5 = cos(th5);
-  const Scalar s5 = sin(th5);
-  const Scalar c6 = cos(th6);
-  const Scalar s6 = sin(th6);
+  const Scalar c0 = cos_th[0];
+  const Scalar s0 = sin_th[0];
+  const Scalar c1 = cos_th[1];
+  const Scalar s1 = sin_th[1];
+  const Scalar c2 = cos_th[2];
+  const Scalar s2 = sin_th[2];
+  const Scalar c3 = cos_th[3];
+  const Scalar s3 = sin_th[3];
+  const Scalar c4 = cos_th[4];
+  const Scalar s4 = sin_th[4];
+  const Scalar c5 = cos_th[5];
+  const Scalar s5 = sin_th[5];
+  const Scalar c6 = cos_th[6];
+  const Scalar s6 = sin_th[6];
   const Scalar w0 = qd(2);
   const Scalar w1 = qd(2) + qd(3);
   const Scalar w2 = qd(2) + qd(3) + qd(4);
