@@ -2,7 +2,9 @@
 // on x86-64, 113-bit on AArch64): every result must lie within 2 units in the last place of the
 // double nearest the true angle, across the quadrants, magnitudes and the method's two splits
 // (|y| = |x| and a/b = 1/2), with C's signed zeros and axes exact.
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <random>
 #include <utility>
@@ -77,6 +79,18 @@ TEST(Atan2Pair, WithinTwoUlpAtTheMethodsSplits) {
       points.emplace_back(sign * x * ratio * (1 + 1e-9 * unit(random)), x);
     }
   }
+  EXPECT_LE(worst_ulps(points), 2.0);
+}
+
+TEST(Atan2Pair, WithinTwoUlpForSubnormalAndHugeArguments) {
+  // Subnormal a and b (where 0.5 b would round) and magnitudes up to 1e300.
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  std::vector<std::pair<double, double>> points;
+  for (double y : {1.0, 2.0, 3.0, 5.0, -7.0, 1e3})
+    for (double x : {1.0, 3.0, -2.0, 4.0, 1e3}) points.emplace_back(y * tiny, x * tiny);
+  std::mt19937_64 random(17);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int i = 0; i < 1000; ++i) points.emplace_back(1e300 * unit(random), 1e300 * unit(random));
   EXPECT_LE(worst_ulps(points), 2.0);
 }
 

@@ -579,6 +579,21 @@ TEST(Dynamics, FastPathEqualsTheDirectFormAndTheWitness) {
       const double scale = std::max(1.0, witness.norm());
       EXPECT_LT((gf - witness).norm(), 1e-10 * scale);
       EXPECT_LT((gf2 - witness).norm(), 1e-10 * scale);
+      // The overload that takes the seven link pitches' cosines and sines (the walk's, from its
+      // kinematics): torso, left thigh, shank, foot, right thigh, shank, foot.
+      const double th[7] = {q[2],        q[2] + q[3],        q[2] + q[3] + q[4], q[2] + q[3] + q[4] + q[5],
+                            q[2] + q[6], q[2] + q[6] + q[7], q[2] + q[6] + q[7] + q[8]};
+      double cos_th[7], sin_th[7];
+      for (int i = 0; i < 7; ++i) {
+        cos_th[i] = std::cos(th[i]);
+        sin_th[i] = std::sin(th[i]);
+      }
+      biped7::Vector9<double> gf3;
+      biped7::FootKinematics<double> feet3[2];
+      biped7::generalized_forces_and_feet(par, q, qd, qdd, cos_th, sin_th, gf3, feet3);
+      EXPECT_LT((gf3 - witness).norm(), 1e-10 * scale);
+      EXPECT_LT((feet3[1].position - feet2[1].position).norm(), 1e-12);
+      EXPECT_LT((feet3[0].jdot_qd - feet2[0].jdot_qd).norm(), 1e-11 * std::max(1.0, feet2[0].jdot_qd.norm()));
       EXPECT_LT((t.H * qdd + t.cqd + t.G - witness).norm(), 1e-10 * scale);
       for (Side s : {Side::left, Side::right}) {
         biped7::FootKinematics<double> ref;

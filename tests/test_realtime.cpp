@@ -199,6 +199,8 @@ double per_sample_calls(const Setup& s, double t) {
   static_assert(noexcept(dynamics_terms_and_feet(s.fb, q, q, terms, feet)));
   static_assert(noexcept(generalized_forces(s.fb, q, q, q, f)));
   static_assert(noexcept(generalized_forces_and_feet(s.fb, q, q, q, f, feet)));
+  const double trig[7] = {1, 1, 1, 1, 1, 1, 1};
+  static_assert(noexcept(generalized_forces_and_feet(s.fb, q, q, q, trig, trig, f, feet)));
   static_assert(noexcept(foot_kinematics(s.fb, Side::left, q, q, feet[0])));
   static_assert(noexcept(contact_constraints(s.fb, ContactState{}, q, q, cc)));
   static_assert(noexcept(inverse_dynamics_single_support(s.fb, Side::left, q, q, q, tau, wrench)));

@@ -4,12 +4,13 @@
 /// SSE2 register. glibc's atan2 is four of the motion sample's ~270 ns (issue 3); this does
 /// two for the price of about one, with no call and no branch.
 ///
-/// Method, per lane, for finite y and x:
+/// Method, per lane, for finite y and x with |x| + |y| finite (below about 1.8e308):
 ///  1. First octant: with a = min(|x|, |y|), b = max(|x|, |y|), atan2(|y|, |x|) is atan(a/b)
 ///     or π/2 − atan(a/b) when |y| > |x|.
 ///  2. Where a/b > 1/2, atan(a/b) = π/4 + atan((a − b)/(a + b)), so the argument t of the
 ///     polynomial always has |t| ≤ 1/2. Both cases take one division, and a − b is exact
-///     there (Sterbenz), which keeps the error near the split as small as elsewhere.
+///     there (Sterbenz), which keeps the error near the split as small as elsewhere. The split
+///     is told by a + a > b, exact also for subnormal a and b (0.5 b would round).
 ///  3. atan(t) = t + t z P(z), z = t², with P of degree 11 fitted by
 ///     tools/atan_coefficients.py; its error adds 2e-17 relative, 1/6 of an ulp. P is
 ///     evaluated by Estrin's scheme: a short dependency chain (the lanes run in parallel but
@@ -20,14 +21,15 @@
 ///     about once.
 /// Results are within 2 ulp of the exact angle (tests/test_atan2_pair.cpp, against the long
 /// double atan2); glibc's double atan2 is within 1.
-/// atan2(±0, +0) = ±0 and atan2(±0, −0) = ±π as in C; infinities and NaN are not handled
-/// (the IK's arguments are finite sines and cosines).
+/// atan2(±0, +0) = ±0 and atan2(±0, −0) = ±π as in C; infinities, NaN and |x| + |y| beyond the
+/// largest double are not handled (the IK's arguments are sines and cosines, at most 1).
 ///
-/// Without SSE2 (or with BIPED7_ATAN2_SCALAR defined) it is two calls of std::atan2.
+/// Without SSE2 (GCC and Clang's __SSE2__, MSVC's x64), or with BIPED7_ATAN2_SCALAR defined, it
+/// is two calls of std::atan2.
 
 #include <cmath>
 
-#if defined(__SSE2__) && !defined(BIPED7_ATAN2_SCALAR)
+#if (defined(__SSE2__) || defined(_M_X64)) && !defined(BIPED7_ATAN2_SCALAR)
 #include <emmintrin.h>
 #define BIPED7_ATAN2_PAIR_SSE2 1
 #endif
@@ -35,7 +37,7 @@
 namespace biped7 {
 
 #if defined(BIPED7_ATAN2_PAIR_SSE2)
-namespace detail {
+namespace detail::atan2_sse2 {
 // P(z) from tools/atan_coefficients.py, lowest degree first.
 constexpr double kAtanP[12] = {-0.33333333333333326,  0.199999999999916,    -0.14285714284106285,
                                0.11111110990139533,   -0.09090904370311348, 0.07692198451257941,
@@ -51,13 +53,13 @@ inline __m128d select(__m128d mask, __m128d if_set, __m128d if_clear) noexcept {
   return _mm_or_pd(_mm_and_pd(mask, if_set), _mm_andnot_pd(mask, if_clear));
 }
 inline __m128d splat(double v) noexcept { return _mm_set1_pd(v); }
-}  // namespace detail
+}  // namespace detail::atan2_sse2
 #endif
 
 /// atan2(y0, x0) and atan2(y1, x1) in [rad], for finite arguments.
 inline void atan2_pair(double y0, double x0, double y1, double x1, double& angle0, double& angle1) noexcept {
 #if defined(BIPED7_ATAN2_PAIR_SSE2)
-  using namespace detail;
+  using namespace detail::atan2_sse2;
   const __m128d y = _mm_set_pd(y1, y0), x = _mm_set_pd(x1, x0);
   const __m128d sign_bit = splat(-0.0);
   const __m128d ax = _mm_andnot_pd(sign_bit, x), ay = _mm_andnot_pd(sign_bit, y);
@@ -65,7 +67,7 @@ inline void atan2_pair(double y0, double x0, double y1, double x1, double& angle
   const __m128d swapped = _mm_cmpgt_pd(ay, ax);
   const __m128d a = _mm_min_pd(ax, ay), b = _mm_max_pd(ax, ay);
   // 2. Above 1/2: π/4 + atan((a − b)/(a + b)). b = 0 only at the origin: divide by 1.
-  const __m128d upper = _mm_cmpgt_pd(a, _mm_mul_pd(splat(0.5), b));
+  const __m128d upper = _mm_cmpgt_pd(_mm_add_pd(a, a), b);
   const __m128d num = select(upper, _mm_sub_pd(a, b), a);
   __m128d den = select(upper, _mm_add_pd(a, b), b);
   den = select(_mm_cmpeq_pd(den, _mm_setzero_pd()), splat(1.0), den);
@@ -109,3 +111,5 @@ inline void atan2_pair(double y0, double x0, double y1, double x1, double& angle
 }
 
 }  // namespace biped7
+
+#undef BIPED7_ATAN2_PAIR_SSE2
