@@ -24,8 +24,8 @@ auto scalar_value(const Scalar& x) noexcept -> decltype(static_cast<double>(x.va
 }
 
 /// The sine and cosine of one angle [rad]. In double with glibc it is one sincos call: GCC
-/// merges sin(x) and cos(x) into it only sometimes (not for the foot pitch −θ, whose sine it
-/// first rewrites as −sin θ), and the two calls cost twice as much.
+/// merges sin(x) and cos(x) into it only sometimes (GCC 12 did not for the foot pitch in
+/// GaitPlan::evaluate_foot), and the two calls cost twice as much.
 inline void sin_cos(double x, double& s, double& c) noexcept {
 #if defined(__GLIBC__)
   ::sincos(x, &s, &c);
