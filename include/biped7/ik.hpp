@@ -92,15 +92,6 @@ struct JointMotion {
   }
 };
 
-namespace detail {
-/// Pitch offset γ of a link vector v: v = R(γ) (0, −|v|).
-template <class Scalar>
-Scalar hang_angle(const Vector2d& v) {
-  using std::atan2;
-  return Scalar(atan2(-v.x(), -v.y()));
-}
-}  // namespace detail
-
 /// Solves the positions of one leg: thigh and shank pitches such that the ankle joint reaches
 /// `ankle` from the hip joint at `hip` (both world (x, z) in [m]). No allocation.
 template <class Scalar, class DerivedH, class DerivedA>
@@ -109,7 +100,6 @@ LegIk<Scalar> solve_leg_position(const Leg& leg, Side side, const Scalar& time,
                                  const Eigen::MatrixBase<DerivedA>& ankle,
                                  const IkSettings& settings = {}) noexcept {
   using std::abs;
-  using std::acos;
   using std::atan2;
   using std::cos;
   using std::sin;

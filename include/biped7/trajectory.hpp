@@ -156,7 +156,7 @@ class GaitPlan {
     PiecewisePolynomial<Scalar> theta, toe_x, toe_z, heel_x, heel_z;
     Scalar split{0};
     std::vector<TimedValue<Scalar>> ankle_z_points;
-    Scalar landed_cos{1}, landed_sin{0};  // of the landed foot's pitch −angle[3]
+    FootState<Scalar> landed;  // after the strike: flat at ankle[4], pitch −angle[3], at rest
   };
 
   // `design`: the hip variables (HipDesign::of(params), or seeded for gradients). `balance`: with
@@ -225,8 +225,7 @@ class GaitPlan {
   GaitBreakpoints<Scalar> bp_;
   std::vector<SwingCurves> swings_;
   PiecewisePolynomial<Scalar> hip_x_, hip_z_;
-  std::array<Vector2<Scalar>, 2> initial_{};
-  std::array<Scalar, 2> initial_pitch_{}, initial_pitch_cos_{}, initial_pitch_sin_{};
+  std::array<FootState<Scalar>, 2> standing_{};  // each foot where the walk starts, at rest
   PiecewisePolynomial<Scalar> torso_;  // the fixed-ZMP torso pitch; empty: the constant torso_pitch
   std::optional<TorsoBalanceReport> balance_report_;
 };
@@ -325,12 +324,9 @@ GaitPlan<Scalar>::GaitPlan(const Model& model, const GaitParams& params, bool ch
   for (Side side : {Side::left, Side::right}) {
     const Foothold<Scalar>& f = bp_.terrain.foothold(side == Side::left ? 0 : 1);
     const Vector2<Scalar> sole = model.leg(side).sole.cast<Scalar>();
-    initial_[static_cast<std::size_t>(side)] = f.sole + rotate_pitch(Scalar(-f.angle), Vector2<Scalar>(-sole));
-    initial_pitch_[static_cast<std::size_t>(side)] = -f.angle;
-    using std::cos;
-    using std::sin;
-    initial_pitch_cos_[static_cast<std::size_t>(side)] = cos(Scalar(-f.angle));
-    initial_pitch_sin_[static_cast<std::size_t>(side)] = sin(Scalar(-f.angle));
+    FootState<Scalar>& standing = standing_[static_cast<std::size_t>(side)];
+    standing.ankle = f.sole + rotate_pitch(Scalar(-f.angle), Vector2<Scalar>(-sole));
+    standing.set_pitch(Scalar(-f.angle));
   }
   if (checked) require_feasible(model);
   if (balance && params_.zmp_mode == ZmpMode::fixed) balance_torso(model);
@@ -440,12 +436,8 @@ void GaitPlan<Scalar>::build(const Model& model) {
         (half == 0 ? (axis == 0 ? c.toe_x : c.toe_z) : (axis == 0 ? c.heel_x : c.heel_z)) = std::move(curve);
       }
     }
-    {
-      using std::cos;
-      using std::sin;
-      c.landed_cos = cos(-w.angle[3]);
-      c.landed_sin = sin(-w.angle[3]);
-    }
+    c.landed.ankle = w.ankle[4];
+    c.landed.set_pitch(-w.angle[3]);
     swings_.push_back(std::move(c));
   }
   for (const HipBlock<Scalar>& b : bp_.hip) {
@@ -461,26 +453,20 @@ void GaitPlan<Scalar>::build(const Model& model) {
 
 template <class Scalar>
 void GaitPlan<Scalar>::evaluate_foot(Side side, int k, const Scalar& t, FootState<Scalar>& f) const noexcept {
-  const auto s = static_cast<std::size_t>(side);
-  f.ankle_d.setZero();
-  f.ankle_dd.setZero();
-  f.pitch_d = Scalar(0);
-  f.pitch_dd = Scalar(0);
-  f.on_ground = true;
   if (k < 0 || t < bp_.swings[static_cast<std::size_t>(k)].time[0]) {
     // before its first swing (or, in the designed first double support, before it starts to
     // turn about its toe): standing where it started
-    f.ankle = initial_[s];
-    f.set_pitch(initial_pitch_[s], initial_pitch_cos_[s], initial_pitch_sin_[s]);
+    f = standing_[static_cast<std::size_t>(side)];
     return;
   }
   const SwingBreakpoints<Scalar>& w = bp_.swings[static_cast<std::size_t>(k)];
   const SwingCurves& c = swings_[static_cast<std::size_t>(k)];
   if (t >= w.time[4]) {  // landed and flat
-    f.ankle = w.ankle[4];
-    f.set_pitch(-w.angle[3], c.landed_cos, c.landed_sin);
+    f = c.landed;
     return;
   }
+  // Turning on the toe, swinging or turning on the heel: ankle_from sets the ankle's motion.
+  f.on_ground = true;
   const CurvePoint<Scalar> th = c.theta.evaluate(t);
   f.set_pitch(-th.value);  // one sincos, which ankle_from's rotations below share
   f.pitch_d = -th.first;
