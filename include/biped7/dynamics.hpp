@@ -284,8 +284,9 @@ void dynamics_terms_and_feet(const FloatingBaseParameters<Scalar>& par,
 /// The generalized forces b = H q̈ + C q̇ + G (9) and the contact-point kinematics of both feet
 /// (indexed by Side), in one generated call without forming H: what the walk's held-foot
 /// inverse dynamics needs per sample. This overload takes the cosines and sines of the seven
-/// link pitches, which a caller with the links' kinematics already has: th0 = q2 (torso),
-/// th1, th2, th3 = q2 + q3, + q4, + q5 (left thigh, shank, foot), th4, th5, th6 (right).
+/// link pitches in LinkId order (link_pitches), which a caller with the links' kinematics
+/// already has: th0 = q2 (torso), th1, th2, th3 = q2 + q3, + q4, + q5 (left thigh, shank,
+/// foot), th4, th5, th6 (right).
 template <class Scalar, class DQ, class DV, class DA>
 void generalized_forces_and_feet(const FloatingBaseParameters<Scalar>& par,
                                  const Eigen::MatrixBase<DQ>& q, const Eigen::MatrixBase<DV>& qd,
@@ -305,16 +306,9 @@ void generalized_forces_and_feet(const FloatingBaseParameters<Scalar>& par,
                                  const Eigen::MatrixBase<DQ>& q, const Eigen::MatrixBase<DV>& qd,
                                  const Eigen::MatrixBase<DA>& qdd, Vector9<Scalar>& b,
                                  FootKinematics<Scalar> (&feet)[2]) noexcept {
-  Scalar cos_th[7], sin_th[7];
-  const Scalar torso = Scalar(q[2]);
-  sin_cos(torso, sin_th[0], cos_th[0]);
-  for (int leg = 0; leg < 2; ++leg) {
-    Scalar pitch = torso;
-    for (int j = 0; j < 3; ++j) {
-      pitch += Scalar(q[3 + 3 * leg + j]);
-      sin_cos(pitch, sin_th[1 + 3 * leg + j], cos_th[1 + 3 * leg + j]);
-    }
-  }
+  Scalar th[link_count], cos_th[link_count], sin_th[link_count];
+  link_pitches(Scalar(q[2]), q.template tail<6>(), th);
+  for (std::size_t i = 0; i < link_count; ++i) sin_cos(th[i], sin_th[i], cos_th[i]);
   generalized_forces_and_feet(par, q, qd, qdd, cos_th, sin_th, b, feet);
 }
 

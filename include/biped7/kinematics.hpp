@@ -206,14 +206,7 @@ void forward_kinematics(const Model& model, const BaseState<Scalar>& base,
   using std::cos;
   using std::sin;
   Scalar pitch[link_count], c[link_count], s[link_count];
-  pitch[0] = base.pitch;
-  for (Side side : {Side::left, Side::right}) {
-    Scalar p = base.pitch;
-    for (std::size_t j = 0; j < 3; ++j) {
-      p += Scalar(q[static_cast<Eigen::Index>(joint_index(side, j))]);
-      pitch[static_cast<std::size_t>(leg_link(side, static_cast<int>(j)))] = p;
-    }
-  }
+  link_pitches(base.pitch, q, pitch);
   for (std::size_t i = 0; i < link_count; ++i) {
     c[i] = cos(pitch[i]);
     s[i] = sin(pitch[i]);

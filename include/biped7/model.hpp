@@ -167,6 +167,22 @@ inline constexpr LinkId leg_link(Side side, int segment) noexcept {
   return static_cast<LinkId>(1 + 3 * static_cast<int>(side) + segment);
 }
 
+/// The absolute pitch [rad] of every link, in LinkId order, from the base pitch and the six
+/// joint angles (joint_names order): a leg's link has the base pitch plus the angles of the
+/// joints from the hip down to it.
+template <class Scalar, class DQ>
+void link_pitches(const Scalar& base_pitch, const Eigen::MatrixBase<DQ>& joints,
+                  Scalar (&pitch)[link_count]) noexcept {
+  pitch[0] = base_pitch;
+  for (Side side : {Side::left, Side::right}) {
+    Scalar p = base_pitch;
+    for (std::size_t j = 0; j < 3; ++j) {
+      p += Scalar(joints[static_cast<Eigen::Index>(joint_index(side, j))]);
+      pitch[static_cast<std::size_t>(leg_link(side, static_cast<int>(j)))] = p;
+    }
+  }
+}
+
 /// Mass properties of a link.
 inline const LinkInertia& link_inertia(const Model& model, LinkId link) noexcept {
   if (link == LinkId::torso) return model.torso;

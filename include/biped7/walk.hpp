@@ -195,18 +195,13 @@ WalkStatus WalkEvaluator<Scalar>::evaluate(const Scalar& t, WalkSample<Scalar>& 
   // feet's contact kinematics, in one generated call that never forms H.
   Vector9<Scalar> demand;
   FootKinematics<Scalar> feet[2];
-  // The link pitches' cosines and sines from the kinematics (the IK's and the plan's): th0 the
-  // torso, th1–th3 the left thigh, shank and foot, th4–th6 the right ones.
-  Scalar cos_th[7], sin_th[7];
-  cos_th[0] = out.kinematics.links[0].cos_pitch;
-  sin_th[0] = out.kinematics.links[0].sin_pitch;
-  for (Side side : {Side::left, Side::right})
-    for (int j = 0; j < 3; ++j) {
-      const LinkState<Scalar>& l = out.kinematics.link(leg_link(side, j));
-      const int th = 1 + 3 * static_cast<int>(side) + j;
-      cos_th[th] = l.cos_pitch;
-      sin_th[th] = l.sin_pitch;
-    }
+  // The link pitches' cosines and sines from the kinematics (the IK's and the plan's), in
+  // LinkId order as the generated code takes them.
+  Scalar cos_th[link_count], sin_th[link_count];
+  for (std::size_t i = 0; i < link_count; ++i) {
+    cos_th[i] = out.kinematics.links[i].cos_pitch;
+    sin_th[i] = out.kinematics.links[i].sin_pitch;
+  }
   generalized_forces_and_feet(dynamics_, out.q, out.qd, out.qdd, cos_th, sin_th, demand, feet);
 
   const int touching = int(out.feet[0].in_contact) + int(out.feet[1].in_contact);
