@@ -74,6 +74,13 @@ if(TARGET biped7-cli)
   biped7_add_test(test_cli_trajectory)
   biped7_add_test(test_cli_optimize)
   biped7_add_test(test_cli_simulate)
+  # Behaviour kept: every bundled scenario's outputs against their recorded hashes
+  # (tests/golden/bundled_outputs.cmake says how to record them anew).
+  add_test(NAME bundled_outputs_unchanged
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:biped7-cli> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/bundled_outputs.cmake
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(bundled_outputs_unchanged PROPERTIES TIMEOUT 300)
   # Figures (issue 8): every panel of every scenario, a reference image, the errors; skipped
   # (exit 77) when no Python 3 here has matplotlib.
   if(Python3_Interpreter_FOUND)

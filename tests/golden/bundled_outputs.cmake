@@ -1,0 +1,68 @@
+# The bundled scenarios' outputs against recorded SHA-256 hashes: every scenario's walk (with
+# --detail) and trajectory CSV, the closed-loop simulation of both controllers, the default
+# optimize's YAML, and every summary that goes to standard error. A refactoring that is meant
+# to leave behaviour unchanged must leave every byte of these unchanged.
+#
+#   check:  cmake -DCLI=build/release/biped7-cli -DSOURCE_DIR=. -P tests/golden/bundled_outputs.cmake
+#   record: the same with -DRECORD=ON (rewrites tests/golden/bundled_outputs.sha256)
+cmake_minimum_required(VERSION 3.22)
+foreach(var CLI SOURCE_DIR)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "bundled_outputs.cmake: pass -D${var}=...")
+  endif()
+endforeach()
+get_filename_component(SOURCE_DIR "${SOURCE_DIR}" ABSOLUTE)
+set(hashes_file "${SOURCE_DIR}/tests/golden/bundled_outputs.sha256")
+string(RANDOM LENGTH 12 tag)
+set(work "${CMAKE_CURRENT_BINARY_DIR}/biped7_golden_${tag}")
+file(MAKE_DIRECTORY "${work}")
+
+set(results "")
+# run(NAME args...): runs the CLI, records the hashes of its output file and its standard error.
+function(run name)
+  execute_process(COMMAND "${CLI}" ${ARGN} --output "${work}/${name}.out"
+                  RESULT_VARIABLE status ERROR_VARIABLE err OUTPUT_QUIET)
+  if(NOT status EQUAL 0)
+    file(REMOVE_RECURSE "${work}")
+    message(FATAL_ERROR "${name}: biped7-cli ${ARGN} exited ${status}: ${err}")
+  endif()
+  file(SHA256 "${work}/${name}.out" out_hash)
+  string(SHA256 err_hash "${err}")
+  set(results "${results}${name}.out ${out_hash}\n${name}.stderr ${err_hash}\n" PARENT_SCOPE)
+endfunction()
+
+file(GLOB scenarios RELATIVE "${SOURCE_DIR}/scenarios" "${SOURCE_DIR}/scenarios/*.yaml")
+list(SORT scenarios)
+foreach(yaml IN LISTS scenarios)
+  string(REPLACE ".yaml" "" s "${yaml}")
+  run(walk-${s} walk --config "${SOURCE_DIR}/scenarios/${yaml}" --detail)
+  run(trajectory-${s} trajectory --config "${SOURCE_DIR}/scenarios/${yaml}")
+endforeach()
+run(walk-default walk)
+run(simulate-adaptive simulate)
+run(simulate-computed-torque-mass-error simulate --controller computed-torque --mass-error 0.3)
+run(simulate-adaptive-mass-error simulate --controller adaptive --mass-error 0.3)
+run(simulate-stairs-up simulate --config "${SOURCE_DIR}/scenarios/stairs-up.yaml")
+run(optimize-level optimize --config "${SOURCE_DIR}/scenarios/level.yaml" --min-margin -0.2967 --no-joint-limits)
+file(REMOVE_RECURSE "${work}")
+
+if(RECORD)
+  file(WRITE "${hashes_file}" "${results}")
+  message(STATUS "recorded ${hashes_file}")
+  return()
+endif()
+file(READ "${hashes_file}" expected)
+if(NOT results STREQUAL expected)
+  string(REPLACE "\n" ";" got_lines "${results}")
+  string(REPLACE "\n" ";" want_lines "${expected}")
+  set(changed "")
+  foreach(line IN LISTS got_lines)
+    if(line AND NOT line IN_LIST want_lines)
+      string(REGEX REPLACE " .*" "" what "${line}")
+      list(APPEND changed "${what}")
+    endif()
+  endforeach()
+  message(FATAL_ERROR "bundled outputs differ from tests/golden/bundled_outputs.sha256: ${changed}\n"
+                      "If the change is intended, record anew (see the head of this file) and say why in the commit.")
+endif()
+message(STATUS "bundled outputs: all hashes match")
