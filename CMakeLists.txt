@@ -33,7 +33,7 @@ find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
-# NLopt (the optimizer, src/optimize.cpp). Debian 12 ships two package configs named NLopt:
+# NLopt (the optimizer, src/optimize/optimize.cpp). Debian 12 ships two package configs named NLopt:
 # lib/<arch>/cmake/nlopt (libnlopt-dev, target NLopt::nlopt) and .../cmake/nlopt_cxx
 # (libnlopt-cxx-dev, target NLopt::nlopt_cxx, which also holds the C++-only algorithms); either
 # may be found first. nlopt.hpp wraps the C API, and biped7 uses only C algorithms, so either will do.
@@ -48,16 +48,16 @@ endif()
 # The compiled part holds what touches urdfdom and yaml-cpp (URDF and YAML loading) and file
 # output, so that those types stay out of the public headers.
 add_library(biped7
-  src/urdf_loader.cpp
-  src/gait_config.cpp
-  src/atomic_file.cpp
-  src/gait_params.cpp
-  src/gait_csv.cpp
-  src/walk_csv.cpp
-  src/trajectory.cpp
-  src/walk.cpp
-  src/simulate_csv.cpp
-  src/optimize.cpp)
+  src/io/urdf_loader.cpp
+  src/io/gait_config.cpp
+  src/io/atomic_file.cpp
+  src/model/gait_params.cpp
+  src/io/gait_csv.cpp
+  src/io/walk_csv.cpp
+  src/motion/gait_plan.cpp
+  src/walk/walk_evaluator.cpp
+  src/io/simulate_csv.cpp
+  src/optimize/optimize.cpp)
 add_library(biped7::biped7 ALIAS biped7)
 
 configure_file(cmake/version.hpp.in "${PROJECT_BINARY_DIR}/include/biped7/version.hpp" @ONLY)

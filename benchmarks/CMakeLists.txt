@@ -4,6 +4,9 @@ find_package(benchmark REQUIRED)
 add_executable(bench bench_dynamics.cpp bench_motion.cpp bench_walk.cpp bench_pipeline.cpp bench_simulate.cpp
   bench_optimize.cpp)
 target_link_libraries(bench PRIVATE biped7::biped7 benchmark::benchmark benchmark::benchmark_main)
+# tests/ for the recursive witness of the dynamics (tests/witness/rnea.hpp) that the dynamics
+# benchmarks time beside the closed forms.
+target_include_directories(bench PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 target_compile_definitions(bench PRIVATE BIPED7_BENCH_URDF="${PROJECT_SOURCE_DIR}/urdf/biped7.urdf"
   BIPED7_BENCH_SOURCE="${PROJECT_SOURCE_DIR}"
   BIPED7_BENCH_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
@@ -28,6 +31,7 @@ if(BIPED7_BENCH_PINOCCHIO)
     add_library(bench_pinocchio OBJECT bench_pinocchio.cpp)
     target_link_libraries(bench_pinocchio PRIVATE biped7::biped7 benchmark::benchmark)
     target_include_directories(bench_pinocchio SYSTEM PRIVATE "${BIPED7_PINOCCHIO_INCLUDE_DIR}")
+    target_include_directories(bench_pinocchio PRIVATE "${PROJECT_SOURCE_DIR}/tests")
     # The definitions of pinocchio::pinocchio_headers in the package's CMake config.
     target_compile_definitions(bench_pinocchio PRIVATE
       BIPED7_BENCH_URDF="${PROJECT_SOURCE_DIR}/urdf/biped7.urdf"

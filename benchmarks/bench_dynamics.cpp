@@ -3,9 +3,9 @@
 // dynamics ≤ 700 ns. The recursive witness (rnea.hpp) is timed beside the closed form.
 #include <cmath>
 
-#include <biped7/dynamics.hpp>
-#include <biped7/rnea.hpp>
-#include <biped7/urdf_loader.hpp>
+#include <biped7/dynamics/dynamics.hpp>
+#include <witness/rnea.hpp>
+#include <biped7/io/urdf_loader.hpp>
 
 #include <benchmark/benchmark.h>
 

@@ -4,11 +4,11 @@
 
 #include <benchmark/benchmark.h>
 
-#include "biped7/gait_params.hpp"
-#include "biped7/ik.hpp"
-#include "biped7/kinematics.hpp"
-#include "biped7/trajectory.hpp"
-#include "biped7/urdf_loader.hpp"
+#include "biped7/model/gait_params.hpp"
+#include "biped7/motion/ik.hpp"
+#include "biped7/motion/kinematics.hpp"
+#include "biped7/motion/gait_plan.hpp"
+#include "biped7/io/urdf_loader.hpp"
 
 namespace {
 

@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "biped7/gait_config.hpp"
-#include "biped7/optimize.hpp"
-#include "biped7/urdf_loader.hpp"
+#include "biped7/io/gait_config.hpp"
+#include "biped7/optimize/optimize.hpp"
+#include "biped7/io/urdf_loader.hpp"
 
 namespace {
 

@@ -23,8 +23,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "biped7/dynamics.hpp"
-#include "biped7/urdf_loader.hpp"
+#include "biped7/dynamics/dynamics.hpp"
+#include "biped7/io/urdf_loader.hpp"
 
 namespace {
 

@@ -12,9 +12,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "biped7/urdf_loader.hpp"
-#include "biped7/gait_objective.hpp"
-#include "biped7/walk.hpp"
+#include "biped7/io/urdf_loader.hpp"
+#include "biped7/optimize/gait_objective.hpp"
+#include "biped7/walk/walk_evaluator.hpp"
 
 namespace {
 

@@ -6,8 +6,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "biped7/simulate.hpp"
-#include "biped7/urdf_loader.hpp"
+#include "biped7/control/simulate.hpp"
+#include "biped7/io/urdf_loader.hpp"
 
 namespace {
 

@@ -13,10 +13,10 @@
 
 #include <benchmark/benchmark.h>
 
-#include "biped7/gait_config.hpp"
-#include "biped7/gait_csv.hpp"
-#include "biped7/urdf_loader.hpp"
-#include "biped7/walk_csv.hpp"
+#include "biped7/io/gait_config.hpp"
+#include "biped7/io/gait_csv.hpp"
+#include "biped7/io/urdf_loader.hpp"
+#include "biped7/io/walk_csv.hpp"
 
 namespace {
 

@@ -1,11 +1,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# biped7_add_test(NAME [extra sources...]): tests/NAME.cpp mirrors include/biped7/<concept>.hpp.
-# Each test sees the source tree's urdf/ and tests/data/ through compile definitions, and the
+# biped7_add_test(LAYER/NAME [extra sources...]): tests/LAYER/NAME.cpp mirrors
+# include/biped7/LAYER/<concept>.hpp. Each test sees tests/ on its include path (support/ and
+# witness/), the source tree's urdf/ and tests/data/ through compile definitions, and the
 # CLI's path when the CLI is built.
-function(biped7_add_test name)
-  add_executable(${name} ${name}.cpp ${ARGN})
+function(biped7_add_test path)
+  get_filename_component(name "${path}" NAME)
+  add_executable(${name} ${path}.cpp ${ARGN})
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE biped7::biped7 GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     BIPED7_TEST_URDF="${PROJECT_SOURCE_DIR}/urdf/biped7.urdf"
@@ -18,51 +21,53 @@ function(biped7_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-biped7_add_test(test_model)
-biped7_add_test(test_gait_config)
-biped7_add_test(test_atomic_file)
-biped7_add_test(test_zmp)
-biped7_add_test(test_support_polygon)
-# The walk (issue 5).
-biped7_add_test(test_impact)
-biped7_add_test(test_walk)
-biped7_add_test(test_walk_csv)
-biped7_add_test(test_gait_objective)
-# The hip optimization (issue 6).
-biped7_add_test(test_optimize)
-biped7_add_test(test_gait_csv)
-# The same tests on the number formatter's portable fallback (no SSE2): this copy of
-# src/gait_csv.cpp, built with BIPED7_GAIT_CSV_SCALAR, takes the place of the library's.
-add_executable(test_gait_csv_scalar_fallback test_gait_csv.cpp ${PROJECT_SOURCE_DIR}/src/gait_csv.cpp)
+# One test per header, in the folder of its layer (include/biped7/<layer>/<concept>.hpp).
+biped7_add_test(core/test_atan2_pair)
+biped7_add_test(model/test_model)
+biped7_add_test(motion/test_spline)
+biped7_add_test(motion/test_vandermonde)
+biped7_add_test(motion/test_breakpoints)
+biped7_add_test(motion/test_ik)
+biped7_add_test(motion/test_kinematics)
+# Under the sanitizers test_dynamics (1000-state witness comparisons instantiated for double,
+# long double and AutoDiff over the generated closed forms) takes minutes and gigabytes to
+# compile; the same closed forms run under the sanitizers in test_walk_evaluator, test_impact,
+# test_realtime and test_dynamics_no_malloc. The debug-asan preset sets BIPED7_SANITIZER_BUILD.
+if(NOT BIPED7_SANITIZER_BUILD)
+  biped7_add_test(dynamics/test_dynamics)
+endif()
+biped7_add_test(dynamics/test_dynamics_no_malloc)
+biped7_add_test(dynamics/test_impact)
+biped7_add_test(walk/test_zmp)
+biped7_add_test(walk/test_support_polygon)
+biped7_add_test(walk/test_walk_evaluator)
+biped7_add_test(walk/test_torso_balance)
+# Every per-sample API noexcept and allocation-free, under Eigen's malloc guard and a counting
+# operator new.
+biped7_add_test(walk/test_realtime)
+biped7_add_test(control/test_control_config)
+biped7_add_test(control/test_simulate)
+biped7_add_test(optimize/test_gait_objective)
+biped7_add_test(optimize/test_optimize)
+biped7_add_test(io/test_gait_config)
+biped7_add_test(io/test_atomic_file)
+biped7_add_test(io/test_gait_csv)
+biped7_add_test(io/test_walk_csv)
+# The same CSV tests on the number formatter's portable fallback (no SSE2): this copy of
+# src/io/gait_csv.cpp, built with BIPED7_GAIT_CSV_SCALAR, takes the place of the library's.
+add_executable(test_gait_csv_scalar_fallback io/test_gait_csv.cpp ${PROJECT_SOURCE_DIR}/src/io/gait_csv.cpp)
+target_include_directories(test_gait_csv_scalar_fallback PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(test_gait_csv_scalar_fallback PRIVATE biped7::biped7 fmt::fmt GTest::gmock GTest::gtest_main)
 target_compile_definitions(test_gait_csv_scalar_fallback PRIVATE BIPED7_GAIT_CSV_SCALAR)
 gtest_discover_tests(test_gait_csv_scalar_fallback DISCOVERY_TIMEOUT 60 TEST_PREFIX "ScalarFallback.")
-# The fixed ZMP (issue 6): the torso's auto detector.
-biped7_add_test(test_torso_balance)
-# Motion (issue 3): one test per header.
-biped7_add_test(test_atan2_pair)
-biped7_add_test(test_spline)
-biped7_add_test(test_vandermonde)
-biped7_add_test(test_breakpoints)
-biped7_add_test(test_ik)
-biped7_add_test(test_kinematics)
-# Dynamics (issue 4): the recursive witness, the closed form, the allocation-free hot path and
-# the regeneration check of the generated headers (skipped, exit 77, without SymPy).
-biped7_add_test(test_rnea)
-# Under the sanitizers test_dynamics (1000-state witness comparisons instantiated for double,
-# long double and AutoDiff over the generated closed forms) takes minutes and gigabytes to
-# compile; the same closed forms run under the sanitizers in test_walk, test_impact,
-# test_realtime and test_dynamics_no_malloc. The debug-asan preset sets BIPED7_SANITIZER_BUILD.
-if(NOT BIPED7_SANITIZER_BUILD)
-  biped7_add_test(test_dynamics)
-endif()
-biped7_add_test(test_dynamics_no_malloc)
-# Real time (issue 7): every per-sample API noexcept and allocation-free, under Eigen's malloc
-# guard and a counting operator new.
-biped7_add_test(test_realtime)
-# Closed-loop simulation with adaptive control (issue 9).
-biped7_add_test(test_simulate)
-biped7_add_test(test_control_config)
+# The recursive Newton-Euler witness of the closed-form dynamics (tests/witness/rnea.hpp).
+biped7_add_test(witness/test_rnea)
+
+# No header includes a header of a layer above its own (cmake/check_layers.cmake).
+add_test(NAME header_layers
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+
+# The regeneration check of the generated headers (skipped, exit 77, without SymPy).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME dynamics_codegen_regeneration
@@ -70,10 +75,10 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(dynamics_codegen_regeneration PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
 if(TARGET biped7-cli)
-  biped7_add_test(test_cli)
-  biped7_add_test(test_cli_trajectory)
-  biped7_add_test(test_cli_optimize)
-  biped7_add_test(test_cli_simulate)
+  biped7_add_test(cli/test_cli)
+  biped7_add_test(cli/test_cli_trajectory)
+  biped7_add_test(cli/test_cli_optimize)
+  biped7_add_test(cli/test_cli_simulate)
   # Behaviour kept: every bundled scenario's outputs against their recorded hashes
   # (tests/golden/bundled_outputs.cmake says how to record them anew).
   add_test(NAME bundled_outputs_unchanged
@@ -81,17 +86,17 @@ if(TARGET biped7-cli)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/bundled_outputs.cmake
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(bundled_outputs_unchanged PROPERTIES TIMEOUT 300)
-  # Figures (issue 8): every panel of every scenario, a reference image, the errors; skipped
+  # Figures: every panel of every scenario, a reference image, the errors; skipped
   # (exit 77) when no Python 3 here has matplotlib.
   if(Python3_Interpreter_FOUND)
-    add_test(NAME plot_panels COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot.py
+    add_test(NAME plot_panels COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_plot.py
       --cli $<TARGET_FILE:biped7-cli> --source ${PROJECT_SOURCE_DIR})
     set_tests_properties(plot_panels PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
     # The animated page: self-contained, the errors (standard library only); then in headless
     # Chromium, skipped (exit 77) without it: no console error, the robot drawn and moving.
-    add_test(NAME animate_page COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_animate.py
+    add_test(NAME animate_page COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_animate.py
       page --cli $<TARGET_FILE:biped7-cli> --source ${PROJECT_SOURCE_DIR})
-    add_test(NAME animate_chromium COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_animate.py
+    add_test(NAME animate_chromium COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_animate.py
       chromium --cli $<TARGET_FILE:biped7-cli> --source ${PROJECT_SOURCE_DIR})
     set_tests_properties(animate_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   endif()

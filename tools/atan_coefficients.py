@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Coefficients of the polynomial in include/biped7/atan2_pair.hpp.
+"""Coefficients of the polynomial in include/biped7/core/atan2_pair.hpp.
 
 atan(t) = t + t z P(z) with z = t^2 on |t| <= 1/2. P is the Chebyshev fit of
 (atan(sqrt z)/sqrt z - 1)/z on [0, 1/4] (mpmath.chebyfit, 50 digits). Since

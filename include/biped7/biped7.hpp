@@ -1,38 +1,48 @@
 #pragma once
 /// \file biped7.hpp
-/// Umbrella header: everything of biped7.
+/// Umbrella header: every public header of biped7, layer by layer from the bottom
+/// (docs/architecture.md). The tests' recursive witness of the dynamics is not part of it.
 
 #include "biped7/version.hpp"
-#include "biped7/error.hpp"
-#include "biped7/model.hpp"
-#include "biped7/urdf_loader.hpp"
-#include "biped7/gait_params.hpp"
-#include "biped7/gait_config.hpp"
-#include "biped7/atomic_file.hpp"
-// Motion (issue 3)
-#include "biped7/planar.hpp"
-#include "biped7/curve.hpp"
-#include "biped7/spline.hpp"
-#include "biped7/vandermonde.hpp"
-#include "biped7/terrain.hpp"
-#include "biped7/breakpoints.hpp"
-#include "biped7/gait_sample.hpp"
-#include "biped7/trajectory.hpp"
-#include "biped7/ik.hpp"
-#include "biped7/kinematics.hpp"
-#include "biped7/contact_state.hpp"
-#include "biped7/dynamics.hpp"
-#include "biped7/rnea.hpp"
-#include "biped7/zmp.hpp"
-#include "biped7/support_polygon.hpp"
-#include "biped7/impact.hpp"
-#include "biped7/walk.hpp"
-#include "biped7/gait_csv.hpp"
-#include "biped7/walk_csv.hpp"
-#include "biped7/gait_objective.hpp"
-// Closed-loop simulation with adaptive control (issue 9)
-#include "biped7/control_config.hpp"
-#include "biped7/controller.hpp"
-#include "biped7/adaptive_control.hpp"
-#include "biped7/simulate.hpp"
-#include "biped7/simulate_csv.hpp"
+// core: errors, planar geometry, fast math
+#include "biped7/core/error.hpp"
+#include "biped7/core/planar.hpp"
+#include "biped7/core/atan2_pair.hpp"
+// model: the robot and the gait's parameters
+#include "biped7/model/model.hpp"
+#include "biped7/model/gait_params.hpp"
+// motion: breakpoints, curves, the gait plan, inverse and forward kinematics
+#include "biped7/motion/curve.hpp"
+#include "biped7/motion/spline.hpp"
+#include "biped7/motion/vandermonde.hpp"
+#include "biped7/motion/terrain.hpp"
+#include "biped7/motion/breakpoints.hpp"
+#include "biped7/motion/gait_sample.hpp"
+#include "biped7/motion/gait_plan.hpp"
+#include "biped7/motion/ik.hpp"
+#include "biped7/motion/kinematics.hpp"
+// dynamics: the generated closed forms, contacts, impacts
+#include "biped7/dynamics/contact_state.hpp"
+#include "biped7/dynamics/dynamics_parameters.hpp"
+#include "biped7/dynamics/dynamics.hpp"
+#include "biped7/dynamics/impact.hpp"
+// walk: the evaluator of the whole walk and its passes
+#include "biped7/walk/support_polygon.hpp"
+#include "biped7/walk/zmp.hpp"
+#include "biped7/walk/walk_evaluator.hpp"
+#include "biped7/walk/torso_balance.hpp"
+// control: controllers and the closed-loop simulation
+#include "biped7/control/control_config.hpp"
+#include "biped7/control/controller.hpp"
+#include "biped7/control/adaptive_control.hpp"
+#include "biped7/control/simulate.hpp"
+// optimize: objectives and the hip optimization
+#include "biped7/optimize/gait_objective.hpp"
+#include "biped7/optimize/optimize.hpp"
+// io: files, URDF, YAML, CSV
+#include "biped7/io/atomic_file.hpp"
+#include "biped7/io/urdf_loader.hpp"
+#include "biped7/io/gait_config.hpp"
+#include "biped7/io/gait_csv.hpp"
+#include "biped7/io/walk_csv.hpp"
+#include "biped7/io/simulate_csv.hpp"

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Regeneration check of include/biped7/generated/ (run by ctest as dynamics_codegen_regeneration).
+"""Regeneration check of include/biped7/dynamics/generated/ (run by ctest as dynamics_codegen_regeneration).
 
 Runs derive_dynamics.py twice into two temporary directories and fails if the two runs differ
 (the generator must be deterministic) or if either differs from the committed headers (they
@@ -14,7 +14,7 @@ import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-COMMITTED = os.path.normpath(os.path.join(HERE, "..", "..", "include", "biped7", "generated"))
+COMMITTED = os.path.normpath(os.path.join(HERE, "..", "..", "include", "biped7", "dynamics", "generated"))
 
 
 def main():

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Symbolic derivation of the biped7 dynamics; writes include/biped7/generated/*.hpp.
+"""Symbolic derivation of the biped7 dynamics; writes include/biped7/dynamics/generated/*.hpp.
 
 The chapter (Bagheri & Musavi 2007, eq. 31) writes the single-support dynamics as
     tau = H(q) q'' + C(q, q') q' + G(q)
@@ -783,7 +783,7 @@ def gen_floating_base():
     fc = header("Contact-point kinematics of the floating-base model: position, Jacobian and "
                 "Jdot q' of the heel, toe and sole points of each foot.",
                 "biped7::generated::floating_base", cbody,
-                includes=("biped7/generated/floating_base_dynamics.hpp",))
+                includes=("biped7/dynamics/generated/floating_base_dynamics.hpp",))
 
     # (d) regressor
     Pb, modelb, beta, beta_docs, _, _ = floating_base_model("base")
@@ -807,7 +807,7 @@ def gen_floating_base():
     rbody.append("")
     fr = header("Dynamic regressor of the floating-base model (linear in the base inertial "
                 "parameters).", "biped7::generated::floating_base", rbody,
-                includes=("biped7/generated/floating_base_dynamics.hpp",))
+                includes=("biped7/dynamics/generated/floating_base_dynamics.hpp",))
     return {"floating_base_dynamics.hpp": fb, "floating_base_contacts.hpp": fc,
             "floating_base_regressor.hpp": fr}
 
@@ -876,7 +876,7 @@ def gen_stance_chain():
     rbody.append("")
     fr = header("Dynamic regressor of the stance-pivot chain (linear in the base inertial "
                 "parameters).", "biped7::generated::stance_chain", rbody,
-                includes=("biped7/generated/stance_chain_dynamics.hpp",))
+                includes=("biped7/dynamics/generated/stance_chain_dynamics.hpp",))
     return {"stance_chain_dynamics.hpp": fs, "stance_chain_regressor.hpp": fr}
 
 
@@ -1260,13 +1260,13 @@ def gen_floating_base_fast():
                   "robot-only subexpression precomputed once per model (precompute) and the "
                   "per-call work written in the primitive coordinates (see derive_dynamics.py, "
                   "section (e)).", "biped7::generated::floating_base::fast", body,
-                  includes=("biped7/generated/floating_base_dynamics.hpp",))
+                  includes=("biped7/dynamics/generated/floating_base_dynamics.hpp",))
     return {"floating_base_fast.hpp": text}
 
 
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
-    default_out = os.path.normpath(os.path.join(here, "..", "..", "include", "biped7",
+    default_out = os.path.normpath(os.path.join(here, "..", "..", "include", "biped7", "dynamics",
                                                 "generated"))
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--output-dir", default=default_out)

@@ -1,0 +1,47 @@
+# The one-way data path, checked: a header or source file of a layer includes headers of its own
+# layer and of the layers below it, never above (docs/architecture.md). Run by ctest as
+# header_layers:  cmake -DSOURCE_DIR=. -P cmake/check_layers.cmake
+cmake_minimum_required(VERSION 3.22)
+if(NOT DEFINED SOURCE_DIR)
+  message(FATAL_ERROR "check_layers.cmake: pass -DSOURCE_DIR=<the source tree>")
+endif()
+get_filename_component(SOURCE_DIR "${SOURCE_DIR}" ABSOLUTE)
+# Bottom to top. motion and dynamics are siblings (neither includes the other); the list puts
+# them in one order so that one rank each suffices, and the test below keeps them apart.
+set(layers core model motion dynamics walk control optimize io)
+
+set(violations "")
+file(GLOB_RECURSE files RELATIVE "${SOURCE_DIR}"
+     "${SOURCE_DIR}/include/biped7/*.hpp" "${SOURCE_DIR}/src/*.cpp")
+foreach(file IN LISTS files)
+  if(NOT file MATCHES "^(include/biped7|src)/([a-z_]+)/")
+    continue()  # the umbrella header biped7.hpp includes every layer by design
+  endif()
+  set(own "${CMAKE_MATCH_2}")
+  list(FIND layers "${own}" own_rank)
+  if(own_rank LESS 0)
+    list(APPEND violations "${file}: folder ${own} is not a layer (${layers})")
+    continue()
+  endif()
+  file(STRINGS "${SOURCE_DIR}/${file}" includes REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]biped7/")
+  foreach(line IN LISTS includes)
+    if(line MATCHES "biped7/(version|biped7)\\.hpp")
+      continue()
+    endif()
+    if(NOT line MATCHES "biped7/([a-z_]+)/")
+      list(APPEND violations "${file}: ${line} names no layer")
+      continue()
+    endif()
+    set(used "${CMAKE_MATCH_1}")
+    list(FIND layers "${used}" used_rank)
+    if(used_rank GREATER own_rank OR (own STREQUAL "motion" AND used STREQUAL "dynamics"))
+      list(APPEND violations "${file} (${own}) includes a header of the layer above, ${used}: ${line}")
+    endif()
+  endforeach()
+endforeach()
+list(LENGTH files count)
+if(violations)
+  list(JOIN violations "\n  " text)
+  message(FATAL_ERROR "header layers: includes that run up the stack:\n  ${text}")
+endif()
+message(STATUS "header layers: ${count} files, every include on its own layer or below")

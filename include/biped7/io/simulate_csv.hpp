@@ -1,0 +1,49 @@
+#pragma once
+/// \file simulate_csv.hpp
+/// The CSV of a closed-loop simulation (`biped7-cli simulate`), streamed row by row: `t, step,
+/// phase, support` (as in the gait CSV), for each URDF joint J (joint_names order) `q_J, qd_J`
+/// (actual), `q_J_ref` (planned) and `tau_J` (applied), then `theta_K, theta_K_true` for each
+/// base parameter K of the floating base (base_parameter_names: the estimate used at that
+/// instant and the truth), then the extra columns `lyapunov` (J; empty for computed torque),
+/// `work` (J, ∫ τᵀ q̇ dt) and `impact_loss` (J, so far). Numbers in shortest round-trip form.
+
+#include <array>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "biped7/control/controller.hpp"
+#include "biped7/control/simulate.hpp"
+
+namespace biped7 {
+
+/// Names of the 22 base parameters, in the order of generated::floating_base::base_param.
+inline constexpr std::array<const char*, controller_parameter_count> base_parameter_names = {
+    "total_mass",
+    "torso_first_moment_x", "torso_first_moment_z", "torso_inertia",
+    "left_thigh_first_moment_x", "left_thigh_first_moment_z", "left_thigh_inertia",
+    "left_shank_first_moment_x", "left_shank_first_moment_z", "left_shank_inertia",
+    "left_foot_first_moment_x", "left_foot_first_moment_z", "left_foot_inertia",
+    "right_thigh_first_moment_x", "right_thigh_first_moment_z", "right_thigh_inertia",
+    "right_shank_first_moment_x", "right_shank_first_moment_z", "right_shank_inertia",
+    "right_foot_first_moment_x", "right_foot_first_moment_z", "right_foot_inertia"};
+static_assert(generated::floating_base::base_param::right_foot_inertia + 1 == controller_parameter_count);
+
+/// The column names, in order.
+std::vector<std::string> simulation_csv_columns();
+
+/// Streams the simulation CSV: the header on construction, then one row per call.
+class SimulationCsvWriter {
+ public:
+  /// \param theta_true the true base parameters (the `theta_K_true` columns)
+  SimulationCsvWriter(std::FILE* stream, const BaseParameterVector<double>& theta_true);
+  /// Writes one row.
+  void write(const SimulationRow& row);
+
+ private:
+  std::FILE* stream_;
+  BaseParameterVector<double> theta_true_;
+  std::vector<char> buffer_;
+};
+
+}  // namespace biped7

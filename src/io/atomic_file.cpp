@@ -1,0 +1,192 @@
+// Atomic output: mkstemp beside the target, stream, fsync, rename(2). rename within one
+// directory is atomic on POSIX, so readers see either the old file or the whole new one. A
+// target that exists and is not a regular file (a device, a named pipe) is written in place; a
+// symbolic link to a file has the file replaced, not the link.
+#include "biped7/io/atomic_file.hpp"
+
+#include <array>
+#include <atomic>
+#include <cerrno>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "biped7/core/error.hpp"
+
+namespace biped7 {
+namespace {
+
+// Temporary paths of open AtomicFiles, for the signal handler: fixed storage, so that the
+// handler touches no heap and calls only async-signal-safe functions (unlink, raise).
+constexpr std::size_t max_open = 8;
+constexpr std::size_t max_path = 4096;
+std::array<std::array<char, max_path>, max_open> open_temporaries{};
+std::array<std::atomic<bool>, max_open> slot_used{};
+
+int register_temporary(const std::string& path) {
+  if (path.size() + 1 > max_path) return -1;
+  for (std::size_t i = 0; i < max_open; ++i) {
+    bool expected = false;
+    if (slot_used[i].compare_exchange_strong(expected, true)) {
+      std::memcpy(open_temporaries[i].data(), path.c_str(), path.size() + 1);
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+void unregister_temporary(const std::string& path) {
+  for (std::size_t i = 0; i < max_open; ++i)
+    if (slot_used[i].load() && path == open_temporaries[i].data()) {
+      open_temporaries[i][0] = '\0';
+      slot_used[i].store(false);
+    }
+}
+
+extern "C" void remove_temporaries_and_die(int signal_number) {
+  for (std::size_t i = 0; i < max_open; ++i)
+    if (slot_used[i].load() && open_temporaries[i][0] != '\0') ::unlink(open_temporaries[i].data());
+  std::signal(signal_number, SIG_DFL);
+  std::raise(signal_number);
+}
+
+std::string directory_of(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+std::string file_name_of(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+}  // namespace
+
+AtomicFile::AtomicFile(std::string path, std::string parameter)
+    : path_(std::move(path)), parameter_(std::move(parameter)) {
+  if (path_ == "-") {
+    stream_ = stdout;
+    return;
+  }
+  if (path_.empty() || path_.back() == '/')
+    throw Error(parameter_, path_, parameter_ + " = '" + path_ + "' must name a file");
+  struct stat target {};
+  const bool exists = ::stat(path_.c_str(), &target) == 0;
+  if (exists && S_ISDIR(target.st_mode))
+    throw Error(parameter_, path_, parameter_ + " = " + path_ + " is a directory, must name a file");
+  if (exists && !S_ISREG(target.st_mode)) {
+    // A device, a named pipe or a socket (/dev/null, a FIFO a script reads): written in place.
+    // Renaming a temporary over it would replace the device by a regular file (as root, even
+    // /dev/null), and there is no old content to keep.
+    stream_ = std::fopen(path_.c_str(), "wb");
+    if (!stream_) throw Error(parameter_, path_, parameter_ + " = " + path_ + ": " + std::strerror(errno));
+    direct_ = true;
+    return;
+  }
+  // Through a symbolic link to a file: the temporary goes beside the file it names and replaces
+  // that file, so that the link stays a link.
+  destination_ = path_;
+  struct stat link {};
+  if (exists && ::lstat(path_.c_str(), &link) == 0 && S_ISLNK(link.st_mode)) {
+    if (char* resolved = ::realpath(path_.c_str(), nullptr)) {
+      destination_ = resolved;
+      std::free(resolved);
+    }
+  }
+  std::string pattern = directory_of(destination_) + "/." + file_name_of(destination_) + ".tmp.XXXXXX";
+  const int fd = ::mkstemp(pattern.data());
+  if (fd < 0)
+    throw Error(parameter_, path_,
+                parameter_ + " = " + path_ + ": cannot write in directory " + directory_of(destination_) +
+                    ": " + std::strerror(errno));
+  temporary_ = pattern;
+  register_temporary(temporary_);
+  // Keep the permissions an ordinary new file would get (mkstemp makes it 0600).
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, static_cast<mode_t>(0666 & ~mask));
+  stream_ = ::fdopen(fd, "wb");
+  if (!stream_) {
+    ::close(fd);
+    ::unlink(temporary_.c_str());
+    unregister_temporary(temporary_);
+    throw Error(parameter_, path_, parameter_ + " = " + path_ + ": " + std::strerror(errno));
+  }
+  std::setvbuf(stream_, nullptr, _IOFBF, 1 << 16);
+}
+
+AtomicFile::~AtomicFile() {
+  if (stream_ == stdout) {
+    std::fflush(stdout);
+    return;
+  }
+  if (!committed_) {
+    if (stream_) std::fclose(stream_);
+    if (!direct_) {
+      ::unlink(temporary_.c_str());
+      unregister_temporary(temporary_);
+    }
+  }
+}
+
+void AtomicFile::write(const std::string& text) {
+  if (std::fwrite(text.data(), 1, text.size(), stream_) != text.size())
+    throw Error(parameter_, path_, parameter_ + " = " + path_ + ": write failed: " + std::strerror(errno));
+}
+
+void AtomicFile::commit() {
+  if (committed_) return;
+  if (stream_ == stdout) {
+    if (std::fflush(stdout) != 0)
+      throw Error(parameter_, path_, parameter_ + " = -: write to standard output failed");
+    committed_ = true;
+    return;
+  }
+  // A device or a pipe written in place has nothing to sync (fsync fails on /dev/null) and
+  // nothing to rename.
+  const bool flushed = std::fflush(stream_) == 0 && (direct_ || ::fsync(::fileno(stream_)) == 0) &&
+                       !std::ferror(stream_);
+  const int saved = errno;
+  const bool closed = std::fclose(stream_) == 0;
+  stream_ = nullptr;
+  if (!flushed || !closed) {
+    if (!direct_) {
+      ::unlink(temporary_.c_str());
+      unregister_temporary(temporary_);
+    }
+    throw Error(parameter_, path_,
+                parameter_ + " = " + path_ + ": write failed: " + std::strerror(flushed ? errno : saved));
+  }
+  if (direct_) {
+    committed_ = true;
+    return;
+  }
+  if (std::rename(temporary_.c_str(), destination_.c_str()) != 0) {
+    const int rename_error = errno;
+    ::unlink(temporary_.c_str());
+    unregister_temporary(temporary_);
+    throw Error(parameter_, path_,
+                parameter_ + " = " + path_ + ": cannot replace the file: " + std::strerror(rename_error));
+  }
+  unregister_temporary(temporary_);
+  committed_ = true;
+}
+
+void AtomicFile::remove_temporaries_on_signal() {
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, remove_temporaries_and_die);
+}
+
+void write_file_atomically(const std::string& path, const std::string& text,
+                           const std::string& parameter) {
+  AtomicFile file(path, parameter);
+  file.write(text);
+  file.commit();
+}
+
+}  // namespace biped7

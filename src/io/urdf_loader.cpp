@@ -1,0 +1,319 @@
+// Reading the robot from a URDF through urdfdom. Every check names the file, the link or joint
+// and the value, so that a user can fix the file from the message alone.
+#include "biped7/io/urdf_loader.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <console_bridge/console.h>
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "biped7/core/error.hpp"
+
+namespace biped7 {
+namespace {
+
+// Tolerance for "zero" in a URDF's decimal numbers (y coordinates, axis components, rotations).
+constexpr double zero_tolerance = 1e-9;
+
+// urdfdom reports why it rejects a file through console_bridge, on standard error. Collect those
+// lines instead, so that the reason becomes part of one biped7::Error line.
+class CollectingOutputHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) first_error = text;
+  }
+  std::string first_error;
+};
+
+urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml, std::string& reason) {
+  // console_bridge's handler is process-global: serialise the swap.
+  static std::mutex mutex;
+  const std::lock_guard<std::mutex> lock(mutex);
+  CollectingOutputHandler handler;
+  console_bridge::useOutputHandler(&handler);
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  console_bridge::restorePreviousOutputHandler();
+  reason = handler.first_error;
+  return model;
+}
+
+std::string vector_text(const urdf::Vector3& v) {
+  return "(" + format_value(v.x) + " " + format_value(v.y) + " " + format_value(v.z) + ")";
+}
+
+bool is_zero(double v) { return std::abs(v) <= zero_tolerance; }
+
+bool is_identity(const urdf::Rotation& r) {
+  double roll = 0, pitch = 0, yaw = 0;
+  r.getRPY(roll, pitch, yaw);
+  return is_zero(roll) && is_zero(pitch) && is_zero(yaw);
+}
+
+// Roll, pitch, yaw as the file gave them: urdfdom stores a quaternion, so round to 12 digits to
+// drop the conversion's last-bit noise.
+std::string rpy_text(const urdf::Rotation& r) {
+  double rpy[3] = {0, 0, 0};
+  r.getRPY(rpy[0], rpy[1], rpy[2]);
+  std::string text = "(";
+  for (int i = 0; i < 3; ++i) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.12g", is_zero(rpy[i]) ? 0.0 : rpy[i]);
+    text += (i ? " " : "") + std::string(buffer);
+  }
+  return text + ")";
+}
+
+// The pitch inertia I_yy about the centre of mass in the link frame: the URDF gives the tensor in
+// the inertial frame, rotated by `origin`, so take the yy entry of R I Rᵀ.
+double pitch_inertia(const urdf::Inertial& inertial) {
+  const urdf::Rotation& q = inertial.origin.rotation;
+  // Row y of the rotation matrix of the unit quaternion (x, y, z, w).
+  const double r10 = 2 * (q.x * q.y + q.z * q.w);
+  const double r11 = 1 - 2 * (q.x * q.x + q.z * q.z);
+  const double r12 = 2 * (q.y * q.z - q.x * q.w);
+  const double i[3][3] = {{inertial.ixx, inertial.ixy, inertial.ixz},
+                          {inertial.ixy, inertial.iyy, inertial.iyz},
+                          {inertial.ixz, inertial.iyz, inertial.izz}};
+  const double r[3] = {r10, r11, r12};
+  double yy = 0;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) yy += r[a] * i[a][b] * r[b];
+  return yy;
+}
+
+class Loader {
+ public:
+  Loader(const urdf::ModelInterface& urdf_model, std::string source)
+      : urdf_(urdf_model), source_(std::move(source)) {}
+
+  Model load() {
+    Model model;
+    model.name = urdf_.getName();
+    model.source = source_;
+    const urdf::LinkConstSharedPtr root = urdf_.getRoot();
+    if (!root || root->name != "torso")
+      fail("root link", root ? root->name : "(none)",
+           "root link = " + (root ? root->name : std::string("(none)")) +
+               ", must be 'torso' (the hip-centred torso frame of CONVENTIONS.md)");
+    check_joint_set();
+    model.torso = inertia_of("torso");
+    model.torso_length = torso_length();
+    for (Side side : {Side::left, Side::right}) model.leg(side) = leg(side);
+    return model;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& parameter, const std::string& value,
+                         const std::string& message) const {
+    throw Error(parameter, value, source_ + ": " + message);
+  }
+
+  // Every movable joint must be one of the six; fixed joints may only carry massless frames.
+  void check_joint_set() const {
+    // Missing joints first: a renamed joint is then reported by the name that is missing.
+    for (const char* name : joint_names)
+      if (!urdf_.getJoint(name))
+        fail(std::string("joint ") + name, "missing",
+             std::string("missing joint '") + name + "': biped7 needs the six revolute joints "
+             "left_hip, left_knee, left_ankle, right_hip, right_knee, right_ankle");
+    std::set<std::string> expected(joint_names.begin(), joint_names.end());
+    for (const auto& [name, joint] : urdf_.joints_) {
+      if (joint->type == urdf::Joint::FIXED) {
+        const urdf::LinkConstSharedPtr child = urdf_.getLink(joint->child_link_name);
+        if (child && child->inertial)
+          fail("joint " + name, "fixed",
+               "joint '" + name + "' is fixed to link '" + child->name +
+                   "', which has an <inertial>: biped7 models exactly seven bodies, so fixed "
+                   "links must be massless frames");
+        continue;
+      }
+      if (expected.count(name) == 0)
+        fail("joint " + name, name,
+             "extra joint '" + name + "': biped7 has exactly the six movable joints "
+             "left_hip, left_knee, left_ankle, right_hip, right_knee, right_ankle");
+    }
+  }
+
+  // A joint of the six: revolute about +y from `parent` to `child`, origin in the sagittal plane
+  // and unrotated. Returns its origin (x, z) in the parent frame.
+  Vector2d movable_joint(const std::string& name, const std::string& parent,
+                         const std::string& child, JointLimits& limits) const {
+    const urdf::JointConstSharedPtr joint = urdf_.getJoint(name);
+    if (joint->type != urdf::Joint::REVOLUTE)
+      fail("joint " + name, type_name(joint->type),
+           "joint '" + name + "': type = " + type_name(joint->type) + ", must be revolute");
+    const urdf::Vector3& a = joint->axis;
+    if (!(is_zero(a.x) && is_zero(a.z) && std::abs(a.y - 1) <= zero_tolerance))
+      fail("joint " + name + " axis", vector_text(a),
+           "joint '" + name + "': axis = " + vector_text(a) +
+               ", must be (0 1 0): every joint of the planar biped turns about +y");
+    if (joint->parent_link_name != parent || joint->child_link_name != child)
+      fail("joint " + name, joint->parent_link_name + " -> " + joint->child_link_name,
+           "joint '" + name + "' joins '" + joint->parent_link_name + "' to '" +
+               joint->child_link_name + "', must join '" + parent + "' to '" + child + "'");
+    const Vector2d origin = planar_origin("joint '" + name + "'", "joint " + name,
+                                          joint->parent_to_joint_origin_transform);
+    if (joint->limits) {
+      limits.lower = joint->limits->lower;
+      limits.upper = joint->limits->upper;
+      if (joint->limits->effort > 0) limits.effort = joint->limits->effort;
+      if (joint->limits->velocity > 0) limits.velocity = joint->limits->velocity;
+      if (!(limits.lower <= limits.upper))
+        fail("joint " + name + " limit", format_value(limits.lower),
+             "joint '" + name + "': limit lower = " + format_value(limits.lower) +
+                 " rad must not exceed upper = " + format_value(limits.upper) + " rad");
+    }
+    return origin;
+  }
+
+  // A pose that must lie in the sagittal plane (y = 0) without rotation.
+  Vector2d planar_origin(const std::string& what, const std::string& parameter,
+                         const urdf::Pose& pose) const {
+    if (!is_zero(pose.position.y))
+      fail(parameter + " origin", vector_text(pose.position),
+           what + ": origin xyz = " + vector_text(pose.position) +
+               " is off the sagittal plane: y must be 0");
+    if (!is_identity(pose.rotation))
+      fail(parameter + " origin", rpy_text(pose.rotation),
+           what + ": origin rpy = " + rpy_text(pose.rotation) +
+               " must be (0 0 0): joint frames stay parallel to the torso at zero angles");
+    return {pose.position.x, pose.position.z};
+  }
+
+  LinkInertia inertia_of(const std::string& link_name) const {
+    const urdf::LinkConstSharedPtr link = urdf_.getLink(link_name);
+    if (!link) fail("link " + link_name, "missing", "missing link '" + link_name + "'");
+    if (!link->inertial)
+      fail("link " + link_name, "no <inertial>",
+           "link '" + link_name + "' has no <inertial>: every one of the seven links needs its "
+           "mass, centre of mass and inertia");
+    const urdf::Inertial& in = *link->inertial;
+    if (!(std::isfinite(in.mass) && in.mass > 0))
+      fail("link " + link_name + " mass", format_value(in.mass),
+           "link '" + link_name + "': mass = " + format_value(in.mass) +
+               " kg, must be positive and finite");
+    const double iyy = pitch_inertia(in);
+    if (!(std::isfinite(iyy) && iyy > 0))
+      fail("link " + link_name + " inertia", format_value(iyy),
+           "link '" + link_name + "': pitch inertia iyy = " + format_value(iyy) +
+               " kg m^2, must be positive and finite");
+    const urdf::Vector3& c = in.origin.position;
+    if (!is_zero(c.y))
+      fail("link " + link_name + " centre of mass", vector_text(c),
+           "link '" + link_name + "': centre of mass xyz = " + vector_text(c) +
+               " is off the sagittal plane: y must be 0");
+    if (!(std::isfinite(c.x) && std::isfinite(c.z)))
+      fail("link " + link_name + " centre of mass", vector_text(c),
+           "link '" + link_name + "': centre of mass xyz = " + vector_text(c) + " must be finite");
+    LinkInertia result;
+    result.mass = in.mass;
+    result.com = Vector2d(c.x, c.z);
+    result.inertia = iyy;
+    return result;
+  }
+
+  // A contact frame: link `<side>_<point>` on a fixed joint to `<side>_foot`.
+  Vector2d contact_point(Side side, const char* point) const {
+    const std::string foot = std::string(side_name(side)) + "_foot";
+    const std::string name = std::string(side_name(side)) + "_" + point;
+    for (const auto& [joint_name, joint] : urdf_.joints_) {
+      if (joint->child_link_name != name) continue;
+      if (joint->type != urdf::Joint::FIXED || joint->parent_link_name != foot)
+        fail("contact frame " + name, joint_name,
+             "contact frame '" + name + "' must hang from '" + foot +
+                 "' on a fixed joint (joint '" + joint_name + "' is not that)");
+      return planar_origin("contact frame '" + name + "'", "contact frame " + name,
+                           joint->parent_to_joint_origin_transform);
+    }
+    fail("contact frame " + name, "missing",
+         "missing contact frame '" + name + "': each foot needs <side>_heel, <side>_toe and "
+         "<side>_sole on fixed joints to <side>_foot");
+  }
+
+  Leg leg(Side side) const {
+    const std::string s = side_name(side);
+    Leg leg;
+    leg.hip_origin = movable_joint(s + "_hip", "torso", s + "_thigh", leg.limits[0]);
+    leg.knee_origin = movable_joint(s + "_knee", s + "_thigh", s + "_shank", leg.limits[1]);
+    leg.ankle_origin = movable_joint(s + "_ankle", s + "_shank", s + "_foot", leg.limits[2]);
+    if (!(leg.knee_origin.norm() > 0))
+      fail("joint " + s + "_knee origin", "0", "joint '" + s + "_knee': origin is at the hip, "
+           "so the thigh has zero length");
+    if (!(leg.ankle_origin.norm() > 0))
+      fail("joint " + s + "_ankle origin", "0", "joint '" + s + "_ankle': origin is at the knee, "
+           "so the shank has zero length");
+    leg.thigh = inertia_of(s + "_thigh");
+    leg.shank = inertia_of(s + "_shank");
+    leg.foot = inertia_of(s + "_foot");
+    leg.heel = contact_point(side, "heel");
+    leg.toe = contact_point(side, "toe");
+    leg.sole = contact_point(side, "sole");
+    leg.update_ik_constants();
+    if (!(leg.heel.x() < leg.toe.x()))
+      fail("contact frame " + s + "_heel", format_value(leg.heel.x()),
+           "contact frame '" + s + "_heel' at x = " + format_value(leg.heel.x()) +
+               " m must be behind '" + s + "_toe' at x = " + format_value(leg.toe.x()) + " m");
+    return leg;
+  }
+
+  // The torso's length, for drawing: the top of its first visual cylinder or box.
+  double torso_length() const {
+    const urdf::LinkConstSharedPtr torso = urdf_.getLink("torso");
+    if (!torso->visual || !torso->visual->geometry) return 0;
+    const urdf::Pose& origin = torso->visual->origin;
+    const urdf::Geometry& g = *torso->visual->geometry;
+    if (g.type == urdf::Geometry::CYLINDER)
+      return origin.position.z + static_cast<const urdf::Cylinder&>(g).length / 2;
+    if (g.type == urdf::Geometry::BOX)
+      return origin.position.z + static_cast<const urdf::Box&>(g).dim.z / 2;
+    return 0;
+  }
+
+  static std::string type_name(int type) {
+    switch (type) {
+      case urdf::Joint::REVOLUTE: return "revolute";
+      case urdf::Joint::CONTINUOUS: return "continuous";
+      case urdf::Joint::PRISMATIC: return "prismatic";
+      case urdf::Joint::FLOATING: return "floating";
+      case urdf::Joint::PLANAR: return "planar";
+      case urdf::Joint::FIXED: return "fixed";
+      default: return "unknown";
+    }
+  }
+
+  const urdf::ModelInterface& urdf_;
+  std::string source_;
+};
+
+}  // namespace
+
+Model parse_model(const std::string& urdf_xml, const std::string& source) {
+  std::string reason;
+  const urdf::ModelInterfaceSharedPtr urdf_model = parse_with_urdfdom(urdf_xml, reason);
+  if (!urdf_model)
+    throw Error(source, "not URDF",
+                source + ": not a valid URDF file" + (reason.empty() ? "" : ": " + reason));
+  return Loader(*urdf_model, source).load();
+}
+
+Model load_model(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("--urdf", path, "--urdf = " + path + ": cannot open the file for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_model(text.str(), path);
+}
+
+std::string default_urdf_path() {
+  if (std::ifstream(BIPED7_SOURCE_URDF).good()) return BIPED7_SOURCE_URDF;
+  return BIPED7_INSTALLED_URDF;
+}
+
+}  // namespace biped7

@@ -1,0 +1,274 @@
+// biped7-cli as a user runs it: exit statuses (0, 2, 3), one-line errors on standard error, the
+// config round trip, and every bad URDF and YAML of the shared table through the CLI.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+#include <algorithm>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "support/bad_inputs.hpp"
+#include "support/cli_run.hpp"
+
+namespace biped7 {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+using testing::CliRun;
+using testing::expect_one_error_line;
+
+std::string read(const fs::path& path) { return testing::read_file(path); }
+void write(const fs::path& path, const std::string& text) { testing::write_file(path, text); }
+fs::path scratch() { return testing::scratch_dir("biped7_test_cli_"); }
+CliRun cli(const std::string& args) { return testing::run_cli(BIPED7_CLI, args, scratch()); }
+
+TEST(Cli, VersionAndHelp) {
+  const CliRun version = cli("--version");
+  EXPECT_EQ(version.status, 0);
+  EXPECT_THAT(version.out, StartsWith("biped7-cli 0."));
+  const CliRun help = cli("--help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_THAT(help.out, HasSubstr("model"));
+  EXPECT_THAT(help.out, HasSubstr("config"));
+  for (const char* sub : {"model", "config", "walk"}) {
+    const CliRun sub_help = cli(std::string(sub) + " --help");
+    EXPECT_EQ(sub_help.status, 0) << sub;
+    EXPECT_THAT(sub_help.out, HasSubstr("--output")) << sub;
+  }
+}
+
+TEST(Cli, UsageErrorsExitWithStatus2) {
+  expect_one_error_line(cli(""), "A subcommand is required");
+  EXPECT_EQ(cli("").status, 2);
+  EXPECT_EQ(cli("fly").status, 2);
+  const CliRun unknown = cli("model --wings 2");
+  EXPECT_EQ(unknown.status, 2);
+  expect_one_error_line(unknown, "--wings");
+}
+
+TEST(Cli, ModelPrintsTheRobot) {
+  const CliRun run = cli("model");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("total mass 81 kg"));
+  EXPECT_THAT(run.out, HasSubstr("left_shank"));
+  EXPECT_THAT(run.out, HasSubstr("left foot profile: l_an 0.1 m, l_ab 0.1 m, l_af 0.13 m"));
+  EXPECT_TRUE(run.err.empty());
+}
+
+TEST(Cli, ModelWritesAnOutputFile) {
+  const fs::path path = scratch() / "model.txt";
+  fs::remove(path);
+  const CliRun run = cli("model --output '" + path.string() + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(run.out.empty());
+  EXPECT_THAT(read(path), HasSubstr("total mass 81 kg"));
+}
+
+TEST(Cli, ConfigRoundTripPrintsTheSameText) {
+  const fs::path a = scratch() / "a.yaml";
+  const CliRun first = cli("config --output '" + a.string() + "'");
+  ASSERT_EQ(first.status, 0) << first.err;
+  const CliRun second = cli("config --config '" + a.string() + "'");
+  ASSERT_EQ(second.status, 0) << second.err;
+  EXPECT_EQ(second.out, read(a));
+  // and for a configuration that is not the default
+  const fs::path b = scratch() / "b.yaml", c = scratch() / "c.yaml";
+  write(b, "x_ed: 0.2\nterrain: [{type: slope, angle_deg: -8, steps: 3}, {type: stairs, riser: 0.1}]\n");
+  ASSERT_EQ(cli("config --config '" + b.string() + "' -o '" + c.string() + "'").status, 0);
+  EXPECT_EQ(cli("config --config '" + c.string() + "'").out, read(c));
+  EXPECT_THAT(read(c), HasSubstr("angle_deg: -8"));
+}
+
+TEST(Cli, MissingFilesAreInvalidInput) {
+  const CliRun urdf = cli("model --urdf /nonexistent.urdf");
+  EXPECT_EQ(urdf.status, 3);
+  expect_one_error_line(urdf, "--urdf = /nonexistent.urdf: cannot open");
+  const CliRun config = cli("config --config /nonexistent.yaml");
+  EXPECT_EQ(config.status, 3);
+  expect_one_error_line(config, "--config = /nonexistent.yaml: cannot open");
+}
+
+TEST(Cli, FailedRunLeavesAnExistingOutputUntouched) {
+  const fs::path bad = scratch() / "bad.yaml", out = scratch() / "keep.yaml";
+  write(bad, "step_length: -1\n");
+  write(out, "precious\n");
+  const CliRun run = cli("config --config '" + bad.string() + "' --output '" + out.string() + "'");
+  EXPECT_EQ(run.status, 3);
+  EXPECT_EQ(read(out), "precious\n");
+  for (const auto& entry : fs::directory_iterator(scratch()))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
+}
+
+class CliBadUrdf : public ::testing::TestWithParam<testing::BadUrdf> {};
+
+TEST_P(CliBadUrdf, ExitsWithStatus3AndOneLine) {
+  bool found = false;
+  const std::string text = testing::apply(GetParam(), found);
+  ASSERT_TRUE(found);
+  const fs::path path = scratch() / (std::string(GetParam().name) + ".urdf");
+  write(path, text);
+  const CliRun run = cli("model --urdf '" + path.string() + "'");
+  EXPECT_EQ(run.status, 3);
+  expect_one_error_line(run, GetParam().message);
+  EXPECT_THAT(run.err, HasSubstr(path.string()));
+  EXPECT_TRUE(run.out.empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(BadUrdfs, CliBadUrdf, ::testing::ValuesIn(testing::bad_urdfs()),
+                         [](const auto& test_case) { return std::string(test_case.param.name); });
+
+class CliBadYaml : public ::testing::TestWithParam<testing::BadYaml> {};
+
+TEST_P(CliBadYaml, ExitsWithStatus3AndOneLine) {
+  const fs::path path = scratch() / "bad_case.yaml";
+  write(path, GetParam().yaml);
+  const CliRun run = cli("config --config '" + path.string() + "'");
+  EXPECT_EQ(run.status, 3);
+  expect_one_error_line(run, GetParam().message);
+  EXPECT_TRUE(run.out.empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(BadYamls, CliBadYaml, ::testing::ValuesIn(testing::bad_yamls()));
+
+}  // namespace
+}  // namespace biped7
+
+namespace biped7 {
+namespace {
+
+std::vector<std::string> csv_header(const std::string& text) {
+  std::vector<std::string> names;
+  std::stringstream line(text.substr(0, text.find('\n')));
+  std::string name;
+  while (std::getline(line, name, ',')) names.push_back(name);
+  return names;
+}
+
+class CliWalkScenario : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CliWalkScenario, WritesEveryRequiredColumnInOrder) {
+  const fs::path out = scratch() / (std::string(GetParam()) + ".csv");
+  const CliRun run = cli(std::string("walk --config '") + BIPED7_SOURCE_DIR + "/scenarios/" + GetParam() +
+                         ".yaml' --output '" + out.string() + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  // CONVENTIONS.md, "Gait CSV", typed out independently of the library's list.
+  std::vector<std::string> expected = {"t", "step", "phase", "support", "base_x", "base_z", "base_pitch",
+                                       "base_xd", "base_zd", "base_pitchd", "base_xdd", "base_zdd", "base_pitchdd"};
+  for (const char* j : {"left_hip", "left_knee", "left_ankle", "right_hip", "right_knee", "right_ankle"})
+    for (const char* p : {"q_", "qd_", "qdd_", "tau_"}) expected.push_back(std::string(p) + j);
+  for (const char* c : {"zmp_x", "zmp_z", "zmp_margin", "grf_left_x", "grf_left_z", "cop_left_x", "grf_right_x",
+                        "grf_right_z", "cop_right_x"})
+    expected.emplace_back(c);
+  const std::string text = read(out);
+  EXPECT_EQ(csv_header(text), expected);
+  // time strictly increasing, every row complete
+  std::stringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  double last = -1;
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    const double t = std::strtod(line.c_str(), nullptr);
+    ASSERT_GT(t, last);
+    last = t;
+    ASSERT_EQ(std::count(line.begin(), line.end(), ','), 45) << line;
+    ++rows;
+  }
+  EXPECT_GT(rows, 1000u);
+  // the summary on standard error
+  EXPECT_THAT(run.err, HasSubstr("min stability margin"));
+  EXPECT_THAT(run.err, HasSubstr("peak |tau| [N m]: left_hip"));
+  EXPECT_THAT(run.err, HasSubstr("heel strikes:"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, CliWalkScenario,
+                         ::testing::Values("level", "level-low-hip", "slope-up-10", "slope-up-10-low-hip",
+                                           "slope-down-8", "slope-down-8-low-hip", "stairs-up", "stairs-down",
+                                           "combined", "level-fixed-zmp", "slope-up-10-fixed-zmp",
+                                           "slope-down-8-fixed-zmp"),
+                         [](const auto& test_case) {
+                           std::string name = test_case.param;
+                           for (char& c : name) if (c == '-') c = '_';
+                           return name;
+                         });
+
+TEST(CliWalk, FixedZmpSaysTheRegionWasHeldAndTheTorsoMoves) {
+  const fs::path out = scratch() / "fixed.csv";
+  const CliRun run = cli(std::string("walk --config '") + BIPED7_SOURCE_DIR +
+                         "/scenarios/level-fixed-zmp.yaml' --output '" + out.string() + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_THAT(run.err, HasSubstr("fixed ZMP: held zmp_region = auto (the central 80 % of the stance sole) at all "));
+  // base_pitch (column 7) and the hip joint angle q_left_hip (column 14) follow the torso.
+  std::stringstream in(read(out));
+  std::string line;
+  std::getline(in, line);
+  double pitch_min = 1e300, pitch_max = -1e300;
+  while (std::getline(in, line)) {
+    std::stringstream cells(line);
+    std::string cell;
+    for (int c = 0; c < 7; ++c) std::getline(cells, cell, ',');
+    const double pitch = std::strtod(cell.c_str(), nullptr);
+    pitch_min = std::min(pitch_min, pitch);
+    pitch_max = std::max(pitch_max, pitch);
+  }
+  EXPECT_GT(pitch_max - pitch_min, 0.05);
+}
+
+TEST(CliWalk, DetailAddsTheLinkQuantities) {
+  const CliRun run = cli("walk --detail --quiet");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::vector<std::string> header = csv_header(run.out);
+  ASSERT_EQ(header.size(), 46u + 7u * 8u);
+  EXPECT_EQ(header[46], "torso_com_vx");
+  EXPECT_EQ(header.back(), "right_foot_inertial_fz");
+  EXPECT_TRUE(run.err.empty());
+}
+
+struct InfeasibleWalk {
+  const char* yaml;
+  const char* message;
+};
+
+class CliInfeasibleWalk : public ::testing::TestWithParam<InfeasibleWalk> {};
+
+TEST_P(CliInfeasibleWalk, ExitsWith4AndLeavesNoFile) {
+  const fs::path config = scratch() / "infeasible.yaml", fresh = scratch() / "fresh.csv",
+                 existing = scratch() / "existing.csv";
+  write(config, GetParam().yaml);
+  fs::remove(fresh);
+  const CliRun first = cli("walk --config '" + config.string() + "' --output '" + fresh.string() + "'");
+  EXPECT_EQ(first.status, 4);
+  expect_one_error_line(first, GetParam().message);
+  EXPECT_FALSE(fs::exists(fresh));
+  write(existing, "t,step\n0,0\n");
+  const CliRun second = cli("walk --config '" + config.string() + "' --output '" + existing.string() + "'");
+  EXPECT_EQ(second.status, 4);
+  EXPECT_EQ(read(existing), "t,step\n0,0\n");
+  for (const auto& entry : fs::directory_iterator(scratch()))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    OutOfReach, CliInfeasibleWalk,
+    ::testing::Values(InfeasibleWalk{"step_length: 1.2\nankle_peak_distance: 1.0\n",
+                                     "step_length = 1.2 m is out of reach: the leg reaches at most"},
+                      InfeasibleWalk{"terrain: [{type: stairs, riser: 0.5, steps: 2}]\n",
+                                     "terrain[0].riser = 0.5 m is out of reach: the leg reaches at most"},
+                      // the fixed ZMP: Table 1's hip, a region narrower than the torso can hold
+                      InfeasibleWalk{"zmp_mode: fixed\n", "zmp_mode = fixed: no torso motion within"},
+                      InfeasibleWalk{"zmp_mode: fixed\nx_ed: 0.2\nx_sd: 0.2\nzmp_region: {min: 0, max: 0.005}\n",
+                                     "holds the ZMP in zmp_region = {min: 0, max: 0.005} m: at t = "}));
+
+}  // namespace
+}  // namespace biped7

@@ -1,0 +1,129 @@
+// biped7-cli optimize as a user runs it: the optimized YAML, confirmed by `biped7-cli walk` on
+// it (its own summary of the margin and the knee torques); the before/after table; exit status
+// 4 with the best margin for an impossible margin, and no file left behind; every bad option
+// of the shared table with status 3 and one line.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "support/bad_inputs.hpp"
+#include "support/cli_run.hpp"
+
+namespace biped7 {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+using testing::CliRun;
+using testing::expect_one_error_line;
+
+std::string read(const fs::path& path) { return testing::read_file(path); }
+fs::path scratch() { return testing::scratch_dir("biped7_test_cli_optimize_"); }
+CliRun cli(const std::string& args) { return testing::run_cli(BIPED7_CLI, args, scratch()); }
+
+double number_after(const std::string& text, const std::string& pattern) {
+  std::smatch m;
+  const std::regex re(pattern + R"(\s*(-?[0-9.]+))");
+  if (!std::regex_search(text, m, re)) {
+    ADD_FAILURE() << "no '" << pattern << "' in: " << text;
+    return 0;
+  }
+  return std::stod(m[1].str());
+}
+
+const std::string level = std::string(BIPED7_SOURCE_DIR) + "/scenarios/level.yaml";
+
+// The default objective (knee peak) on the level scenario at its configured 1 ms sampling, with
+// the margin no worse than Table 1's -0.2967 m and without the bundled ankle limits that Table 1
+// itself exceeds; then `walk` on the written YAML.
+TEST(CliOptimize, WritesAYamlThatWalkConfirms) {
+  const fs::path yaml = scratch() / "opt.yaml", input = scratch() / "level-with-control.yaml";
+  // A control: section in the input goes along to the optimum's YAML.
+  testing::write_file(input, read(level) + "control:\n  controller: computed-torque\n");
+  const CliRun run = cli("optimize --config '" + input.string() +
+                         "' --min-margin -0.2967 --no-joint-limits --output '" + yaml.string() + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_THAT(read(yaml), HasSubstr("\ncontrol:\n  controller: computed-torque\n"));
+  // The table: every objective, the margin and the peak torque of every joint, before and after.
+  for (const char* row : {"knee-peak [N m]", "knee-rms [N m]", "energy [J]", "min margin [m]", "x_ed [m]",
+                          "hip_height_max [m]", "peak |tau| left_hip [N m]", "peak |tau| right_ankle [N m]"})
+    EXPECT_THAT(run.out, HasSubstr(row));
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(run.out, m, std::regex(R"(knee-peak \[N m\]\s+([0-9.]+)\s+([0-9.]+))")));
+  const double before = std::stod(m[1].str()), after = std::stod(m[2].str());
+  EXPECT_LT(after, 0.9 * before);
+  ASSERT_TRUE(std::regex_search(run.out, m, std::regex(R"(min margin \[m\]\s+(-?[0-9.]+)\s+(-?[0-9.]+))")));
+  const double margin_after = std::stod(m[2].str());
+
+  const CliRun walk = cli("walk --config '" + yaml.string() + "' --output '" + (scratch() / "opt.csv").string() + "'");
+  ASSERT_EQ(walk.status, 0) << walk.err;
+  const double margin = number_after(walk.err, "min stability margin");
+  const double left = number_after(walk.err, "left_knee"), right = number_after(walk.err, "right_knee");
+  EXPECT_GE(margin, -0.2967);
+  EXPECT_NEAR(margin, margin_after, 1e-4);
+  EXPECT_NEAR(std::max(left, right), after, 0.01);
+  const CliRun table1 = cli("walk --config '" + level + "' --output '" + (scratch() / "t1.csv").string() + "'");
+  EXPECT_NEAR(std::max(number_after(table1.err, "left_knee"), number_after(table1.err, "right_knee")), before, 0.01);
+}
+
+TEST(CliOptimize, ImpossibleMarginExitsWith4NamingTheBestMarginAndWritesNothing) {
+  const fs::path fresh = scratch() / "never.yaml", existing = scratch() / "existing.yaml";
+  fs::remove(fresh);
+  const CliRun first = cli("optimize --config '" + level + "' --min-margin 0.2 --no-joint-limits --search-period 0.05 "
+                           "--output '" + fresh.string() + "'");
+  EXPECT_EQ(first.status, 4);
+  expect_one_error_line(first, "optimize: min_margin = 0.2 m is infeasible: the largest minimum stability margin found "
+                               "within the bounds is -0.0");
+  EXPECT_FALSE(fs::exists(fresh));
+  std::ofstream(existing) << "x_ed: 0.2\n";
+  const CliRun second = cli("optimize --config '" + level + "' --min-margin 0.2 --no-joint-limits --search-period 0.05 "
+                            "--output '" + existing.string() + "'");
+  EXPECT_EQ(second.status, 4);
+  EXPECT_EQ(read(existing), "x_ed: 0.2\n");
+  for (const auto& entry : fs::directory_iterator(scratch()))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
+}
+
+TEST(CliOptimize, TheBundledJointLimitsExitWith4SayingWhichJoint) {
+  const CliRun run = cli("optimize --config '" + level + "' --min-margin -1 --search-period 0.02 --output '" +
+                         (scratch() / "limits.yaml").string() + "'");
+  EXPECT_EQ(run.status, 4);
+  expect_one_error_line(run, "rad beyond its URDF limit");
+}
+
+TEST(CliOptimize, HelpNamesEveryOption) {
+  const CliRun help = cli("optimize --help");
+  EXPECT_EQ(help.status, 0);
+  for (const char* option : {"--objective", "--min-margin", "--algorithm", "--bounds", "--torso-pitch",
+                             "--no-joint-limits", "--search-period", "--output", "--config", "--urdf"})
+    EXPECT_THAT(help.out, HasSubstr(option));
+}
+
+class CliOptimizeBadArgs : public ::testing::TestWithParam<testing::BadOptimizeArgs> {};
+
+TEST_P(CliOptimizeBadArgs, ExitWithStatus3AndOneLine) {
+  const fs::path out = scratch() / "bad.yaml";
+  fs::remove(out);
+  const CliRun run = cli(std::string("optimize ") + GetParam().args + " --output '" + out.string() + "'");
+  EXPECT_EQ(run.status, 3);
+  expect_one_error_line(run, GetParam().message);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+INSTANTIATE_TEST_SUITE_P(BadArgs, CliOptimizeBadArgs, ::testing::ValuesIn(testing::bad_optimize_args()));
+
+}  // namespace
+}  // namespace biped7

@@ -1,0 +1,148 @@
+// biped7-cli simulate as a user runs it: the CSV (columns in order, one row per control instant,
+// full precision, the true parameters beside the estimates), the per-step summary on standard
+// error, the YAML's control: section and the flags that override it, and the bad inputs of the
+// shared table (exit 3, one line, no output file; an existing file is not clobbered).
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "support/bad_inputs.hpp"
+#include "support/cli_run.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+using biped7::testing::CliRun;
+
+fs::path scratch() { return biped7::testing::scratch_dir("biped7_cli_simulate_"); }
+CliRun run(const std::string& args) { return biped7::testing::run_cli(BIPED7_CLI, args, scratch()); }
+void write(const fs::path& path, const std::string& text) { biped7::testing::write_file(path, text); }
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
+
+std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) rows.push_back(split(line));
+  return rows;
+}
+
+std::size_t column(const std::vector<std::string>& head, const std::string& name) {
+  for (std::size_t i = 0; i < head.size(); ++i)
+    if (head[i] == name) return i;
+  ADD_FAILURE() << "no column " << name;
+  return 0;
+}
+
+TEST(CliSimulate, WritesTheCsvAndASummaryPerStep) {
+  const fs::path cfg = scratch() / "two_steps.yaml";
+  write(cfg, "terrain: [{type: level, steps: 2}]\ncontrol: {controller: computed-torque}\n");
+  const fs::path out = scratch() / "sim.csv";
+  // The flags override the YAML's controller and mass error.
+  const CliRun r = run("simulate --config " + cfg.string() + " --controller adaptive --mass-error 0.3 --output " +
+                       out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = read_csv(out);
+  ASSERT_GT(rows.size(), 2u);
+  const std::vector<std::string>& head = rows[0];
+  ASSERT_EQ(head.size(), 4u + 6 * 4 + 22 * 2 + 3);
+  EXPECT_EQ(head[0], "t");
+  EXPECT_EQ(head[3], "support");
+  EXPECT_EQ(head[4], "q_left_hip");
+  EXPECT_EQ(head[5], "qd_left_hip");
+  EXPECT_EQ(head[6], "q_left_hip_ref");
+  EXPECT_EQ(head[7], "tau_left_hip");
+  EXPECT_EQ(head[27], "tau_right_ankle");
+  EXPECT_EQ(head[28], "theta_total_mass");
+  EXPECT_EQ(head[29], "theta_total_mass_true");
+  EXPECT_EQ(head[71], "theta_right_foot_inertia_true");
+  EXPECT_EQ(head[72], "lyapunov");
+  // The designed start (T_c − T_d) and 2 T_c + T_d: 2.7 s at 1 kHz, 2701 instants.
+  EXPECT_EQ(rows.size(), 1 + 2701u);
+  for (std::size_t i = 1; i < rows.size(); ++i) ASSERT_EQ(rows[i].size(), head.size()) << "row " << i;
+  const std::size_t m = column(head, "theta_total_mass"), mt = column(head, "theta_total_mass_true");
+  EXPECT_DOUBLE_EQ(std::stod(rows[1][mt]), 81.0);
+  EXPECT_NEAR(std::stod(rows[1][m]), 1.3 * 81.0, 1e-9);               // the wrong model at the start
+  EXPECT_NE(std::stod(rows.back()[m]), std::stod(rows[1][m]));        // adapted
+  EXPECT_EQ(rows[1][2], "double");
+  EXPECT_EQ(rows[1201][2], "single");
+  EXPECT_EQ(std::stod(rows.back()[0]), 2.7);
+  // Full precision: the reference of the first row is the plan's angle, not a rounded one.
+  EXPECT_GT(rows[1][column(head, "q_left_knee_ref")].size(), 10u);
+  EXPECT_THAT(r.err, HasSubstr("simulate: adaptive controller, 2 steps"));
+  EXPECT_THAT(r.err, HasSubstr("step  0: rms error"));
+  EXPECT_THAT(r.err, HasSubstr("step  2: rms error"));
+  EXPECT_THAT(r.err, HasSubstr("left heel strike"));
+}
+
+TEST(CliSimulate, ComputedTorqueFromTheYaml) {
+  const fs::path cfg = scratch() / "ct.yaml";
+  write(cfg, "terrain: [{type: level, steps: 1}]\ncontrol: {controller: computed-torque, kp: 900, kv: 60}\n");
+  const fs::path out = scratch() / "ct.csv";
+  const CliRun r = run("simulate --config " + cfg.string() + " --quiet --output " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const auto rows = read_csv(out);
+  const std::size_t lyap = column(rows[0], "lyapunov");
+  EXPECT_EQ(rows[5][lyap], "");  // no Lyapunov function for computed torque
+}
+
+class CliSimulateBadYaml : public ::testing::TestWithParam<biped7::testing::BadYaml> {};
+
+TEST_P(CliSimulateBadYaml, ExitsWithStatus3AndLeavesNoFile) {
+  const fs::path cfg = scratch() / "bad.yaml";
+  write(cfg, GetParam().yaml);
+  const fs::path out = scratch() / "bad.csv";
+  fs::remove(out);
+  const CliRun r = run("simulate --config " + cfg.string() + " --output " + out.string());
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_THAT(r.err, HasSubstr(GetParam().message));
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+std::vector<biped7::testing::BadYaml> control_cases() {
+  std::vector<biped7::testing::BadYaml> c;
+  for (const auto& b : biped7::testing::bad_yamls())
+    if (std::string(b.yaml).rfind("control:", 0) == 0) c.push_back(b);
+  return c;
+}
+
+INSTANTIATE_TEST_SUITE_P(BadYamls, CliSimulateBadYaml, ::testing::ValuesIn(control_cases()));
+
+TEST(CliSimulate, BadFlags) {
+  const fs::path out = scratch() / "keep.csv";
+  write(out, "precious\n");
+  CliRun r = run("simulate --controller pid --output " + out.string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--controller: pid not in {adaptive,computed-torque}"));
+  r = run("simulate --mass-error -1.5 --output " + out.string());
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--mass-error = -1.5 must be a number greater than -1"));
+  r = run("simulate --mass-error heavy --output " + out.string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  std::ifstream in(out);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "precious\n");  // not clobbered
+}
+
+}  // namespace

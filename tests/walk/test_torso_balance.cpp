@@ -1,0 +1,396 @@
+// The fixed ZMP (torso_balance.hpp, the chapter's "auto detector") against witnesses that share
+// no code with the solver:
+// - the B-spline basis: partition of unity, derivatives against central differences, the
+//   piecewise-polynomial form against the basis, C² at the knots;
+// - the torso's share of eq. (30) against zmp_from_links over the whole robot's kinematics at
+//   the same pitch, and its analytic gradient against central differences;
+// - the walks of the fixed-ZMP scenarios: the ZMP that walk.hpp computes (eq. (30) from every
+//   link) inside the target region at every sample, the torso profile's derivatives against
+//   central differences, at rest at both ends and inside the torso's range;
+// - the impossible requests end with InfeasibleError saying where and by how much.
+// The whole-body equation of motion on these walks is tested with the other scenarios in
+// test_walk.cpp.
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+
+#include <Eigen/Cholesky>
+#include <gtest/gtest.h>
+
+#include "biped7/io/gait_config.hpp"
+#include "biped7/walk/torso_balance.hpp"
+#include "biped7/io/urdf_loader.hpp"
+#include "biped7/walk/walk_evaluator.hpp"
+
+namespace biped7 {
+namespace {
+
+const Model& robot() {
+  static const Model model = load_model(BIPED7_TEST_URDF);
+  return model;
+}
+
+GaitParams scenario(const std::string& name) {
+  return load_gait_config(std::string(BIPED7_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+}
+
+TEST(CubicBSplineBasis, SumsToOneAndItsDerivativesMatchCentralDifferences) {
+  const CubicBSplineBasis basis({0.0, 0.1, 0.25, 0.3, 0.5, 0.9, 1.0});
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> time(0.001, 0.999);
+  const double h = 1e-5;
+  for (int trial = 0; trial < 200; ++trial) {
+    const double t = time(rng);
+    double d[4][4], dp[4][4], dm[4][4];
+    const std::size_t span = basis.evaluate(t, d);
+    // the neighbours in the same span (h is far below the shortest span, 0.05 s)
+    if (basis.evaluate(t + h, dp) != span || basis.evaluate(t - h, dm) != span) continue;
+    double sum = 0, sum_d = 0;
+    for (int j = 0; j < 4; ++j) {
+      sum += d[0][j];
+      sum_d += d[1][j];
+      EXPECT_GE(d[0][j], -1e-15);
+      for (int k = 0; k < 3; ++k) {
+        const double central = (dp[k][j] - dm[k][j]) / (2 * h);
+        EXPECT_NEAR(d[k + 1][j], central, 1e-5 * (1 + std::abs(central))) << "t " << t << " k " << k;
+      }
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-14);
+    EXPECT_NEAR(sum_d, 0.0, 1e-10);
+  }
+}
+
+TEST(CubicBSplineBasis, ItsPiecewisePolynomialIsTheSplineAndC2AtTheKnots) {
+  const std::vector<double> breaks{0.0, 0.1, 0.25, 0.3, 0.5, 0.9, 1.0};
+  const CubicBSplineBasis basis(breaks);
+  Eigen::VectorXd control(static_cast<Eigen::Index>(basis.size()));
+  for (Eigen::Index j = 0; j < control.size(); ++j) control[j] = std::sin(1.3 * static_cast<double>(j)) * 0.3;
+  const PiecewisePolynomial<double> curve = basis.curve(control);
+  ASSERT_EQ(curve.piece_count(), breaks.size() - 1);
+  for (double t = 0; t <= 1.0; t += 0.0137) {
+    double d[4][4];
+    const std::size_t span = basis.evaluate(t, d);
+    const CurvePoint<double> p = curve.evaluate(t);
+    double v[3] = {0, 0, 0};
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 4; ++j) v[k] += d[k][j] * control[static_cast<Eigen::Index>(span - 3) + j];
+    EXPECT_NEAR(p.value, v[0], 1e-13);
+    EXPECT_NEAR(p.first, v[1], 1e-11);
+    EXPECT_NEAR(p.second, v[2], 1e-9);
+  }
+  for (std::size_t i = 1; i + 1 < breaks.size(); ++i) {
+    const CurvePoint<double> left = curve.evaluate_piece(i - 1, breaks[i]);
+    const CurvePoint<double> right = curve.evaluate_piece(i, breaks[i]);
+    EXPECT_NEAR(left.value, right.value, 1e-13);
+    EXPECT_NEAR(left.first, right.first, 1e-11);
+    EXPECT_NEAR(left.second, right.second, 1e-8);
+  }
+}
+
+TEST(TorsoBalance, TheBandedSolveAgreesWithADenseFactorization) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Eigen::Index n = 40, width = 3;
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(3 * n, n);  // rows touching 4 neighbouring columns
+  for (Eigen::Index r = 0; r < 3 * n; ++r)
+    for (Eigen::Index c = std::min(r / 3, n - 4), k = 0; k < 4; ++k) j(r, c + k) = u(rng);
+  const Eigen::MatrixXd a = j.transpose() * j + 1e-6 * Eigen::MatrixXd::Identity(n, n);
+  Eigen::VectorXd b(n);
+  for (Eigen::Index i = 0; i < n; ++i) b[i] = u(rng);
+  const Eigen::VectorXd banded = detail::solve_banded_spd(a, b, width);
+  const Eigen::VectorXd dense = a.ldlt().solve(b);
+  EXPECT_LT((banded - dense).norm(), 1e-9 * dense.norm());
+  EXPECT_LT((a * banded - b).norm(), 1e-10 * b.norm());
+}
+
+TorsoBody torso_body() {
+  return TorsoBody{robot().torso.mass, robot().torso.inertia, robot().torso.com, 9.81};
+}
+
+// The torso's share of eq. (30) at a gait sample with the torso pitch set to (θ, θ̇, θ̈): the legs'
+// terms from the whole robot's kinematics, and the ZMP of all seven links by zmp_from_links.
+struct Witness {
+  TorsoZmpTerms terms;
+  double along = 0;  // zmp_from_links [m]
+};
+
+Witness whole_robot_zmp(const GaitSample<double>& planned, double theta, double theta_d, double theta_dd,
+                        const Vector2d& line_point, const Vector2d& line_tangent) {
+  GaitSample<double> s = planned;
+  s.base.pitch = theta;
+  s.base.pitch_d = theta_d;
+  s.base.pitch_dd = theta_dd;
+  JointMotion<double> joints;
+  EXPECT_EQ(solve_ik(robot(), s, joints), IkStatus::ok);
+  RobotKinematics<double> kin;
+  forward_kinematics(robot(), s.base, joints.q, joints.qd, joints.qdd, kin);
+  LinkAccelerations<double> links;
+  Witness w;
+  for (std::size_t i = 0; i < link_count; ++i) {
+    links.com[i] = kin.links[i].com;
+    links.com_acc[i] = kin.links[i].com_acceleration;
+    links.angular_acc[i] = kin.links[i].alpha;
+    if (i == 0) continue;
+    const LinkInertia& b = link_inertia(robot(), static_cast<LinkId>(i));
+    const Vector2d f = b.mass * (kin.links[i].com_acceleration + Vector2d(0, 9.81));
+    w.terms.legs_force += f;
+    w.terms.legs_moment += kin.links[i].com.y() * f.x() - kin.links[i].com.x() * f.y() + b.inertia * kin.links[i].alpha;
+  }
+  ZmpPoint<double> zmp;
+  EXPECT_TRUE(zmp_from_links(robot(), links, 9.81, line_point, line_tangent, zmp));
+  w.along = zmp.along;
+  w.terms.line_point = line_point;
+  w.terms.line_tangent = line_tangent;
+  w.terms.hip = s.base.position;
+  w.terms.hip_acceleration = s.base.acceleration;
+  return w;
+}
+
+TEST(TorsoZmp, IsEquation30OfTheWholeRobotAndItsGradientMatchesCentralDifferences) {
+  const GaitPlan<double> plan(robot(), scenario("slope-up-10"));
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> time(0.0, static_cast<double>(plan.duration()));
+  std::uniform_real_distribution<double> pitch(-0.35, 0.35), rate(-2, 2), acc(-30, 30);
+  const double lambda = 10 * 3.14159265358979323846 / 180;
+  const Vector2d tangent(std::cos(lambda), std::sin(lambda));
+  GaitSample<double> s;
+  for (int trial = 0; trial < 50; ++trial) {
+    plan.evaluate(time(rng), s);
+    const double th = pitch(rng), thd = rate(rng), thdd = acc(rng);
+    const Vector2d point = s.foot(s.support).ankle;  // any point of the line
+    const Witness w = whole_robot_zmp(s, th, thd, thdd, point, tangent);
+    double along = 0;
+    Eigen::Vector3d gradient;
+    ASSERT_TRUE(torso_zmp(torso_body(), w.terms, th, thd, thdd, along, &gradient));
+    EXPECT_NEAR(along, w.along, 1e-10);
+    const double h[3] = {1e-6, 1e-5, 1e-4};
+    for (int u = 0; u < 3; ++u) {
+      double x[3] = {th, thd, thdd}, plus = 0, minus = 0;
+      x[u] += h[u];
+      ASSERT_TRUE(torso_zmp(torso_body(), w.terms, x[0], x[1], x[2], plus));
+      x[u] -= 2 * h[u];
+      ASSERT_TRUE(torso_zmp(torso_body(), w.terms, x[0], x[1], x[2], minus));
+      const double central = (plus - minus) / (2 * h[u]);
+      EXPECT_NEAR(gradient[u], central, 1e-6 * (1 + std::abs(central))) << "u " << u;
+    }
+  }
+}
+
+// The fit's gradient (Jᵀ r, half the gradient of its squared objective), assembled from
+// torso_zmp's gradient and the B-spline basis, against central differences of the objective.
+TEST(TorsoBalance, TheFitsAnalyticGradientMatchesCentralDifferences) {
+  const GaitPlan<double> plan(robot(), scenario("level"));
+  const std::vector<double> breaks = torso_profile_breaks({0.18, 0.9, 1.08}, 1.26);
+  const CubicBSplineBasis spline(breaks);
+  std::vector<TorsoZmpTerms> terms;
+  std::vector<detail::BalanceSampleBasis> basis;
+  std::vector<double> weight;
+  GaitSample<double> s;
+  for (double t = 0; t <= 1.26; t += 0.01) {
+    plan.evaluate(t, s);
+    Witness w = whole_robot_zmp(s, 0, 0, 0, s.foot(s.support).ankle, Vector2d(1, 0));
+    w.terms.time = t;
+    w.terms.lo = -0.02;  // a narrow region, so that many samples lie outside it
+    w.terms.hi = 0.03;
+    terms.push_back(w.terms);
+    detail::BalanceSampleBasis b;
+    double d[4][4];
+    b.span = spline.evaluate(t, d);
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 4; ++j) b.d[k][j] = d[k][j];
+    basis.push_back(b);
+    weight.push_back(0.01);
+  }
+  const std::size_t n = spline.size();
+  const Eigen::Index np = static_cast<Eigen::Index>(n) - 4;
+  std::vector<Eigen::Index> to_param(n);
+  for (std::size_t j = 0; j < n; ++j) to_param[j] = std::clamp(static_cast<Eigen::Index>(j) - 2, Eigen::Index(0), np - 1);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  Eigen::VectorXd p(np);
+  for (Eigen::Index j = 0; j < np; ++j) p[j] = u(rng);
+  const auto controls = [&](const Eigen::VectorXd& q) {
+    Eigen::VectorXd c(static_cast<Eigen::Index>(n));
+    for (std::size_t j = 0; j < n; ++j) c[static_cast<Eigen::Index>(j)] = q[to_param[j]];
+    return c;
+  };
+  const double smooth = 1e-4, pin = 1e-3, pin_value = 0.05;
+  Eigen::MatrixXd normal(np, np);
+  Eigen::VectorXd gradient(np);
+  detail::balance_objective(torso_body(), terms, basis, weight, controls(p), to_param, smooth, pin, pin_value, &normal,
+                            &gradient);
+  EXPECT_GT(gradient.norm(), 1e-3);
+  const double h = 1e-7;
+  for (Eigen::Index j = 0; j < np; ++j) {
+    Eigen::VectorXd plus = p, minus = p;
+    plus[j] += h;
+    minus[j] -= h;
+    const double fp = detail::balance_objective(torso_body(), terms, basis, weight, controls(plus), to_param, smooth,
+                                                pin, pin_value, nullptr, nullptr);
+    const double fm = detail::balance_objective(torso_body(), terms, basis, weight, controls(minus), to_param, smooth,
+                                                pin, pin_value, nullptr, nullptr);
+    const double central = 0.5 * (fp - fm) / (2 * h);
+    EXPECT_NEAR(gradient[j], central, 1e-5 * (1 + std::abs(central))) << "parameter " << j;
+  }
+  // The normal matrix is the Gauss–Newton JᵀJ: symmetric, positive semi-definite, banded.
+  EXPECT_LT((normal - normal.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+  for (Eigen::Index i = 0; i < np; ++i)
+    for (Eigen::Index j = 0; j < np; ++j)
+      if (std::abs(i - j) > 3) {
+        ASSERT_EQ(normal(i, j), 0.0);
+      }
+}
+
+// The auto region of a sample, computed here from what walk.hpp reports (the polygon, the
+// plan's phase and time): in single support the central 80 % of the stance sole, widening to the
+// heel over the first and to the toe over the last zmp_handover_time; in double support the
+// polygon. Returns the interval along the polygon from its rear end.
+// Single support of step k runs from t_start + k T_c + T_d to t_start + (k + 1) T_c, with
+// t_start = T_c − T_d (the designed first double support lasts T_c; breakpoints.hpp).
+double single_support_since(const GaitParams& p, const WalkSample<double>& s) {
+  return s.plan.time - (p.cycle_time - p.double_support_time) - s.plan.step * p.cycle_time - p.double_support_time;
+}
+double single_support_until(const GaitParams& p, const WalkSample<double>& s) {
+  return (p.cycle_time - p.double_support_time) + (s.plan.step + 1) * p.cycle_time - s.plan.time;
+}
+
+std::pair<double, double> auto_region(const GaitParams& p, const WalkSample<double>& s) {
+  const double length = s.polygon.length();
+  if (s.plan.phase == Phase::double_support) return {0.0, length};
+  const double since = single_support_since(p, s);
+  const double until = single_support_until(p, s);
+  const double handover = std::min(zmp_handover_time, 0.25 * (p.cycle_time - p.double_support_time));
+  return {0.1 * length * std::min(1.0, since / handover), length - 0.1 * length * std::min(1.0, until / handover)};
+}
+
+class FixedZmpScenario : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(FixedZmpScenario, TheZmpOfTheWalkStaysInTheRegionAtEverySample) {
+  const GaitParams params = scenario(GetParam());
+  ASSERT_EQ(params.zmp_mode, ZmpMode::fixed);
+  const WalkEvaluator<double> walk(robot(), params);
+  ASSERT_TRUE(walk.plan().torso_balance().has_value());
+  EXPECT_TRUE(walk.plan().torso_balance()->held);
+  std::size_t samples = 0, held_central = 0;
+  double worst = 1e300, pitch_min = 1e300, pitch_max = -1e300;
+  const WalkSummary summary = run_walk(walk, [&](const WalkSample<double>& s) {
+    ++samples;
+    const auto [lo, hi] = auto_region(params, s);
+    const double along = along_polygon(s.polygon, s.zmp.point);
+    worst = std::min(worst, std::min(along - lo, hi - along));
+    if (s.plan.phase == Phase::single_support && lo > 0.02 && hi < s.polygon.length() - 0.02) ++held_central;
+    pitch_min = std::min(pitch_min, s.plan.base.pitch);
+    pitch_max = std::max(pitch_max, s.plan.base.pitch);
+  });
+  EXPECT_GE(worst, 0.0) << GetParam();
+  EXPECT_GE(summary.min_margin, 0.0) << GetParam();  // inside the support polygon throughout
+  EXPECT_GT(held_central, samples / 3) << "single support away from the hand-overs";
+  // the torso moves, within its range
+  EXPECT_GT(pitch_max - pitch_min, 0.05);
+  EXPECT_GE(pitch_min, -torso_pitch_limit - 1e-12);
+  EXPECT_LE(pitch_max, torso_pitch_limit + 1e-12);
+}
+
+TEST_P(FixedZmpScenario, TheTorsoProfileIsSmoothAtRestAtBothEndsAndItsDerivativesMatchCentralDifferences) {
+  const GaitPlan<double> plan(robot(), scenario(GetParam()));
+  ASSERT_FALSE(plan.torso_pitch().empty());
+  GaitSample<double> s, plus, minus;
+  for (double t : {0.0, static_cast<double>(plan.duration())}) {
+    plan.evaluate(t, s);
+    EXPECT_NEAR(s.base.pitch_d, 0.0, 1e-12);
+    EXPECT_NEAR(s.base.pitch_dd, 0.0, 1e-9);
+  }
+  const double h = 1e-6;
+  double worst_d = 0, worst_dd = 0;
+  for (double t = 0.0105; t < plan.duration() - 0.01; t += 0.0173) {
+    plan.evaluate(t, s);
+    plan.evaluate(t + h, plus);
+    plan.evaluate(t - h, minus);
+    worst_d = std::max(worst_d, std::abs(s.base.pitch_d - (plus.base.pitch - minus.base.pitch) / (2 * h)));
+    worst_dd = std::max(worst_dd, std::abs(s.base.pitch_dd - (plus.base.pitch_d - minus.base.pitch_d) / (2 * h)));
+  }
+  EXPECT_LT(worst_d, 1e-6);
+  EXPECT_LT(worst_dd, 1e-4);
+  // C² at every break of the profile
+  const PiecewisePolynomial<double>& c = plan.torso_pitch();
+  for (std::size_t i = 1; i < c.piece_count(); ++i) {
+    const CurvePoint<double> a = c.evaluate_piece(i - 1, c.breaks()[i]), b = c.evaluate_piece(i, c.breaks()[i]);
+    EXPECT_NEAR(a.value, b.value, 1e-12);
+    EXPECT_NEAR(a.first, b.first, 1e-9);
+    EXPECT_NEAR(a.second, b.second, 1e-6);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Surfaces, FixedZmpScenario,
+                         ::testing::Values("level-fixed-zmp", "slope-up-10-fixed-zmp", "slope-down-8-fixed-zmp"),
+                         [](const auto& test_case) {
+                           std::string name = test_case.param;
+                           for (char& c : name) if (c == '-') c = '_';
+                           return name;
+                         });
+
+TEST(FixedZmp, AGivenIntervalOnTheStanceSoleIsHeld) {
+  GaitParams params = scenario("level-fixed-zmp");
+  params.zmp_region = ZmpRegion{false, -0.075, 0.105};  // 25 mm inside the heel and toe
+  const WalkEvaluator<double> walk(robot(), params);
+  const double handover = zmp_handover_time;
+  std::size_t checked = 0;
+  run_walk(walk, [&](const WalkSample<double>& s) {
+    if (s.plan.phase != Phase::single_support) return;
+    const double since = single_support_since(params, s);
+    const double until = single_support_until(params, s);
+    if (since < handover || until < handover) return;
+    const auto stance = static_cast<std::size_t>(s.plan.support);
+    const double from_ankle = (s.zmp.point - s.kinematics.sole[stance]).dot(s.line_tangent);
+    ASSERT_GE(from_ankle, -0.075) << "t " << s.plan.time;
+    ASSERT_LE(from_ankle, 0.105) << "t " << s.plan.time;
+    ++checked;
+  });
+  EXPECT_GT(checked, 1000u);
+}
+
+void expect_infeasible(const GaitParams& params, const std::vector<std::string>& parts) {
+  try {
+    const WalkEvaluator<double> walk(robot(), params);
+    ADD_FAILURE() << "the fixed ZMP was held";
+  } catch (const InfeasibleError& e) {
+    EXPECT_EQ(e.parameter(), "zmp_region");
+    for (const std::string& part : parts) EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
+}
+
+TEST(FixedZmp, ARegionNarrowerThanTheTorsoCanHoldEndsInfeasibleSayingWhereAndHowFar) {
+  GaitParams params = scenario("level-fixed-zmp");
+  params.zmp_region = ZmpRegion{false, 0.0, 0.005};  // 5 mm ahead of the ankle
+  expect_infeasible(params, {"zmp_mode = fixed: no torso motion within [-0.35, 0.35] rad holds the ZMP in "
+                             "zmp_region = {min: 0, max: 0.005} m: at t = ",
+                             " s (step ", " support) it stays ", " m ", " the region ("});
+}
+
+TEST(FixedZmp, TableOnesHipMotionCannotBeBalancedByTheTorso) {
+  expect_infeasible(scenario("infeasible/level-fixed-zmp-table1"),
+                    {"no torso motion within", "zmp_region = auto (the central 80 % of the stance sole)",
+                     ": at t = ", "single support) it stays 0.0", " the region (", "slow the hip down"});
+}
+
+TEST(FixedZmp, ARegionOffTheFootIsRefused) {
+  GaitParams params = scenario("level-fixed-zmp");
+  params.zmp_region = ZmpRegion{false, 0.2, 0.3};
+  expect_infeasible(params, {"zmp_region = {min: 0.2, max: 0.3} m lies outside the stance foot", "the sole spans -0.1 m to 0.13 m from the ankle"});
+}
+
+TEST(FixedZmp, TheMovingZmpKeepsTheConstantTorsoPitch) {
+  GaitParams params = scenario("level");
+  params.torso_pitch = 0.1;
+  const GaitPlan<double> plan(robot(), params);
+  EXPECT_TRUE(plan.torso_pitch().empty());
+  EXPECT_FALSE(plan.torso_balance().has_value());
+  GaitSample<double> s;
+  plan.evaluate(1.3, s);
+  EXPECT_EQ(s.base.pitch, 0.1);
+  EXPECT_EQ(s.base.pitch_dd, 0.0);
+}
+
+}  // namespace
+}  // namespace biped7
