@@ -12,7 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "biped7/error.hpp"
+#include "biped7/core/error.hpp"
 
 extern char** environ;
 

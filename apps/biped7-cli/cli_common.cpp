@@ -1,7 +1,7 @@
 #include "cli_common.hpp"
 
-#include "biped7/gait_config.hpp"
-#include "biped7/urdf_loader.hpp"
+#include "biped7/io/gait_config.hpp"
+#include "biped7/io/urdf_loader.hpp"
 
 namespace biped7::cli {
 

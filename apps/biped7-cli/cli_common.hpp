@@ -5,9 +5,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "biped7/control_config.hpp"
-#include "biped7/gait_params.hpp"
-#include "biped7/model.hpp"
+#include "biped7/control/control_config.hpp"
+#include "biped7/model/gait_params.hpp"
+#include "biped7/model/model.hpp"
 
 namespace biped7::cli {
 

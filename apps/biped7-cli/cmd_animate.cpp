@@ -14,8 +14,8 @@
 #include <system_error>
 #include <vector>
 
-#include "biped7/atomic_file.hpp"
-#include "biped7/error.hpp"
+#include "biped7/io/atomic_file.hpp"
+#include "biped7/core/error.hpp"
 #include "bundled_tools.hpp"
 #include "cli_common.hpp"
 

@@ -2,9 +2,9 @@
 // reads back to the same ones.
 #include <memory>
 
-#include "biped7/atomic_file.hpp"
-#include "biped7/control_config.hpp"
-#include "biped7/gait_config.hpp"
+#include "biped7/io/atomic_file.hpp"
+#include "biped7/control/control_config.hpp"
+#include "biped7/io/gait_config.hpp"
 #include "cli_common.hpp"
 
 namespace biped7::cli {

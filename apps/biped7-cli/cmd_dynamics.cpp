@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "biped7/atomic_file.hpp"
-#include "biped7/dynamics.hpp"
-#include "biped7/error.hpp"
+#include "biped7/io/atomic_file.hpp"
+#include "biped7/dynamics/dynamics.hpp"
+#include "biped7/core/error.hpp"
 #include "cli_common.hpp"
 
 namespace biped7::cli {

@@ -3,8 +3,8 @@
 #include <memory>
 #include <string>
 
-#include "biped7/atomic_file.hpp"
-#include "biped7/error.hpp"
+#include "biped7/io/atomic_file.hpp"
+#include "biped7/core/error.hpp"
 #include "cli_common.hpp"
 
 namespace biped7::cli {

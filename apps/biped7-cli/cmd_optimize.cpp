@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "biped7/atomic_file.hpp"
-#include "biped7/control_config.hpp"
-#include "biped7/error.hpp"
-#include "biped7/gait_config.hpp"
-#include "biped7/optimize.hpp"
+#include "biped7/io/atomic_file.hpp"
+#include "biped7/control/control_config.hpp"
+#include "biped7/core/error.hpp"
+#include "biped7/io/gait_config.hpp"
+#include "biped7/optimize/optimize.hpp"
 #include "cli_common.hpp"
 
 namespace biped7::cli {

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "biped7/error.hpp"
-#include "biped7/urdf_loader.hpp"
+#include "biped7/core/error.hpp"
+#include "biped7/io/urdf_loader.hpp"
 #include "bundled_tools.hpp"
 #include "cli_common.hpp"
 

@@ -8,12 +8,12 @@
 #include <memory>
 #include <string>
 
-#include "biped7/atomic_file.hpp"
-#include "biped7/control_config.hpp"
-#include "biped7/dynamics_parameters.hpp"
-#include "biped7/error.hpp"
-#include "biped7/simulate.hpp"
-#include "biped7/simulate_csv.hpp"
+#include "biped7/io/atomic_file.hpp"
+#include "biped7/control/control_config.hpp"
+#include "biped7/dynamics/dynamics_parameters.hpp"
+#include "biped7/core/error.hpp"
+#include "biped7/control/simulate.hpp"
+#include "biped7/io/simulate_csv.hpp"
 #include "cli_common.hpp"
 
 namespace biped7::cli {

@@ -4,10 +4,10 @@
 #include <memory>
 #include <string>
 
-#include "biped7/atomic_file.hpp"
-#include "biped7/error.hpp"
-#include "biped7/ik.hpp"
-#include "biped7/trajectory.hpp"
+#include "biped7/io/atomic_file.hpp"
+#include "biped7/core/error.hpp"
+#include "biped7/motion/ik.hpp"
+#include "biped7/motion/gait_plan.hpp"
 #include "cli_common.hpp"
 
 namespace biped7::cli {

@@ -3,10 +3,10 @@
 #include <memory>
 #include <string>
 
-#include "biped7/atomic_file.hpp"
-#include "biped7/error.hpp"
-#include "biped7/walk.hpp"
-#include "biped7/walk_csv.hpp"
+#include "biped7/io/atomic_file.hpp"
+#include "biped7/core/error.hpp"
+#include "biped7/walk/walk_evaluator.hpp"
+#include "biped7/io/walk_csv.hpp"
 #include "cli_common.hpp"
 
 namespace biped7::cli {

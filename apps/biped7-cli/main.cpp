@@ -6,8 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "biped7/atomic_file.hpp"
-#include "biped7/error.hpp"
+#include "biped7/io/atomic_file.hpp"
+#include "biped7/core/error.hpp"
 #include "biped7/version.hpp"
 #include "cli_common.hpp"
 
