@@ -552,8 +552,8 @@ def replace_trig(exprs, th_syms):
 
 class Function:
     def __init__(self, name, doc, args, outputs, symmetric=False):
-        """args: list of (c++ declaration, {symbol: c++ expression}); outputs: list of
-        (c++ name, c++ type, doc, sympy Matrix)."""
+        """args: list of c++ argument declarations; outputs: list of (c++ name, c++ type, doc,
+        sympy Matrix)."""
         self.name, self.doc, self.args, self.outputs = name, doc, args, outputs
         self.symmetric = symmetric
 
@@ -582,7 +582,7 @@ def emit_function(fn, th_exprs, w_exprs, names):
         used |= e.free_symbols
     printer = ScalarPrinter(names)
     lines = []
-    decl = ",\n    ".join(a for a, _ in fn.args)
+    decl = ",\n    ".join(fn.args)
     out_decl = ",\n    ".join(f"{otype}& {oname}" for oname, otype, _, _ in fn.outputs)
     lines.append(f"/// {fn.doc}")
     for oname, _, odoc, _ in fn.outputs:
@@ -683,202 +683,207 @@ def beta_block(beta_docs, enum_name):
 # Generation
 # --------------------------------------------------------------------------------------------
 
+P_ARG = "const Eigen::Matrix<Scalar, param_count, 1>& p"
+
+
+class ModelIO:
+    """The state side of one model's generated functions: the C++ names of q, q' (and of the
+    base position, which is q(0), q(1) of the floating base), the link angles th and velocities
+    w, vb as expressions in q, q', and the Eigen types of size nq."""
+
+    def __init__(self, model):
+        n = self.nq = model.nq
+        qs, qds = make_symbols("q", n), make_symbols("qd", n)
+        self.state_names = {**{s: f"q({i})" for i, s in enumerate(qs)},
+                            **{s: f"qd({i})" for i, s in enumerate(qds)}}
+        wq = model.A * sp.Matrix(qds)
+        vb = [0, 0]
+        if model.base_xz is not None:
+            self.state_names.update({model.base_xz[0]: "q(0)", model.base_xz[1]: "q(1)"})
+            vb = [qds[0], qds[1]]
+        self.th_exprs = model.th_of_q
+        self.w_exprs = [wq[a] for a in range(7)] + vb
+        self.vec = f"Eigen::Matrix<Scalar, {n}, 1>"
+        self.mat = f"Eigen::Matrix<Scalar, {n}, {n}>"
+
+    def arg(self, name):
+        """Declaration of an input nq-vector."""
+        return f"const {self.vec}& {name}"
+
+    def emit(self, fns, names):
+        """Header lines of the functions fns, each followed by a blank line."""
+        lines = []
+        for fn in fns:
+            lines += [emit_function(fn, self.th_exprs, self.w_exprs, names), ""]
+        return lines
+
+
+class ModelDoc:
+    """What the headers of one model say that differs from the other model's; the functions
+    and their layout are the same for both."""
+
+    def __init__(self, prefix, title, param_what, dynamics, mass_matrix, inertia_units,
+                 force_units, gravity, regressor_uses):
+        self.prefix = prefix                  # file names {prefix}_*.hpp
+        self.namespace = f"biped7::generated::{prefix}"
+        self.title = title                    # "the ... model", in sentences
+        self.param_what = param_what          # the parameter vector's name, in param_block
+        self.dynamics = dynamics              # \file text of {prefix}_dynamics.hpp
+        self.mass_matrix = mass_matrix        # doc of mass_matrix
+        self.inertia_units = inertia_units    # units of H
+        self.force_units = force_units        # units of C q' and G
+        self.gravity = gravity                # doc of gravity
+        self.regressor_uses = regressor_uses  # the entries of p that the regressor reads
+
+
+FLOATING_BASE_DOC = ModelDoc(
+    "floating_base", "the floating-base model", "floating-base",
+    "Closed-form dynamics of the floating-base model, q = [base_x, base_z, base_pitch, left hip, "
+    "knee, ankle, right hip, knee, ankle] (world frame, URDF joint convention): "
+    "H q'' + C q' + G = S^T tau + J^T f.",
+    "Joint-space inertia matrix H(q) of the floating-base model.",
+    "[kg, kg m, kg m^2]", "[N, N m]",
+    "Gravity vector G(q) = dV/dq.",
+    "the kinematic entries and gravity of p.")
+
+STANCE_CHAIN_DOC = ModelDoc(
+    "stance_chain", "the stance-pivot chain", "stance-pivot chain",
+    "Closed-form dynamics of the stance-pivot chain (eq. 31 of the chapter, derived afresh): "
+    "q = [q0, stance hip, knee, ankle, swing hip, knee, ankle], q0 the stance foot's rotation "
+    "relative to the ground line of slope lambda about the pivot point (fixed in the world); "
+    "H q'' + C q' + G = [tau0, tau].",
+    "Inertia matrix H(q) of the stance-pivot chain.",
+    "[kg m^2]", "[N m]",
+    "Gravity vector G(q) = dV/dq (gravity along world -z).",
+    "the kinematic entries, slope and gravity of p.")
+
+
+def hcg_outputs(io, d):
+    """The outputs H, C q', G of the functions that return all three."""
+    n = io.nq
+    return [("H", io.mat, f"{n}x{n} inertia matrix", d["H"]),
+            ("cqd", io.vec, f"{n}, C(q, q') q'", d["Cqd"]),
+            ("G", io.vec, f"{n}, gravity vector", d["G"])]
+
+
+def dynamics_header(doc, P, io, d):
+    """{prefix}_dynamics.hpp: the parameter layout and H, C, C q', G of the standard model."""
+    n = io.nq
+    q, qd = io.arg("q"), io.arg("qd")
+    fns = [
+        Function("mass_matrix", doc.mass_matrix, [P_ARG, q],
+                 [("H", io.mat, f"{n}x{n}, symmetric positive definite {doc.inertia_units}",
+                   d["H"])], symmetric=True),
+        Function("coriolis_matrix",
+                 "Coriolis/centrifugal matrix C(q, q') by Christoffel symbols of the first kind.",
+                 [P_ARG, q, qd], [("C", io.mat, f"{n}x{n}, Hdot - 2C is skew-symmetric", d["C"])]),
+        Function("coriolis_times_velocity", "The vector C(q, q') q'.",
+                 [P_ARG, q, qd], [("cqd", io.vec, f"{n} {doc.force_units}", d["Cqd"])]),
+        Function("gravity", doc.gravity,
+                 [P_ARG, q], [("G", io.vec, f"{n} {doc.force_units}", d["G"])]),
+        # H, C q' and G share one evaluation of the link sines and cosines (the per-sample cost
+        # is dominated by them): one function that returns all three.
+        Function("dynamics_terms", "H(q), C(q, q') q' and G(q) at once (shared subexpressions).",
+                 [P_ARG, q, qd], hcg_outputs(io, d)),
+    ]
+    body = param_block(P, "Param", doc.param_what)
+    body += io.emit(fns, {**names_for(P), **io.state_names})
+    return header(doc.dynamics, doc.namespace, body)
+
+
+def regressor_header(doc, Pb, modelb, beta, beta_docs):
+    """{prefix}_regressor.hpp: the base-parameter layout and Y of the base-parameter model."""
+    io = ModelIO(modelb)
+    n = io.nq
+    Y = regressor(modelb, beta)
+    qdr, qddr = make_symbols("qdr", n), make_symbols("qddr", n)
+    names = {**names_for(Pb), **io.state_names,
+             **{s: f"qdr({i})" for i, s in enumerate(qdr)},
+             **{s: f"qddr({i})" for i, s in enumerate(qddr)}}
+    fn = Function("regressor",
+                  "Dynamic regressor: Y(q, q', q'_r, q''_r) theta = H q''_r + C(q, q') q'_r + G "
+                  "for the base parameters theta (base_param::BaseParam). Uses only "
+                  + doc.regressor_uses,
+                  [P_ARG, io.arg("q"), io.arg("qd"), io.arg("qdr"), io.arg("qddr")],
+                  [("Y", f"Eigen::Matrix<Scalar, {n}, base_param_count>",
+                    f"{n} x base_param_count", Y)])
+    body = beta_block(beta_docs, "BaseParam") + io.emit([fn], names)
+    return header(f"Dynamic regressor of {doc.title} (linear in the base inertial parameters).",
+                  doc.namespace, body,
+                  includes=(f"biped7/dynamics/generated/{doc.prefix}_dynamics.hpp",))
+
+
+def foot_point_rows(leg, foot_origin, a):
+    """Heel, toe and sole of one foot (link angle a): their world (x, z) as 6 expressions, the
+    rows of d v / d u (u = [vb, w]) and the rows of Jdot q' = sum_b w_b d v / d th_b (u held
+    fixed)."""
+    u = VB + W[:7]
+    pos, ju_rows, jdq = [], [], []
+    for pt in ("heel", "toe", "sole"):
+        pw = foot_origin + WVec.rot(a, vec(leg, pt))
+        xz = pw.xz(TH)
+        vxz = pw.velocity(W, tuple(VB)).xz(TH)
+        for k in range(2):
+            pos.append(xz[k])
+            ju_rows.append([sp.diff(vxz[k], ui) for ui in u])
+            jdq.append(sum(sp.diff(vxz[k], TH[b]) * W[b] for b in range(7)))
+    return pos, ju_rows, jdq
+
+
+def contacts_header(P, model, io, d, legs, origins):
+    """floating_base_contacts.hpp: (c) the contact points of each foot, alone and together with
+    H, C q', G."""
+    names = {**names_for(P), **io.state_names}
+    args = [P_ARG, io.arg("q"), io.arg("qd")]
+    fns, foot_outputs = [], []
+    for s, side in enumerate(("left", "right")):
+        pos, ju_rows, jdq = foot_point_rows(legs[s], origins[3 + 3 * s], 3 + 3 * s)
+        pos, jdq = sp.Matrix(pos), sp.Matrix(jdq)
+        # J = d v / d q' = (d v / d u) B
+        J = sp.Matrix([list(sp.Matrix([row]) * model.B) for row in ju_rows])
+        fns.append(Function(
+            f"{side}_foot_points",
+            f"Heel, toe and sole points of the {side} foot: world positions, Jacobians and "
+            "Jdot q'.", args,
+            [("pos", "Eigen::Matrix<Scalar, 6, 1>",
+              "6: (x, z) of heel, toe, sole in the world [m]", pos),
+             ("J", "Eigen::Matrix<Scalar, 6, 9>", "6x9: d(pos)/dq [m, m/rad]", J),
+             ("jdqd", "Eigen::Matrix<Scalar, 6, 1>", "6: Jdot q' [m/s^2]", jdq)]))
+        foot_outputs += [(f"{side}_pos", "Eigen::Matrix<Scalar, 6, 1>",
+                          f"6: {side} heel, toe, sole (x, z) [m]", pos),
+                         (f"{side}_J", "Eigen::Matrix<Scalar, 6, 9>", "6x9: their Jacobian", J),
+                         (f"{side}_jdqd", "Eigen::Matrix<Scalar, 6, 1>", "6: their Jdot q'", jdq)]
+    # Everything the contact dynamics needs, with one evaluation of the sines and cosines.
+    fns.append(Function("dynamics_terms_and_feet",
+                        "H, C q', G and the kinematics of both feet's contact points at once.",
+                        args, hcg_outputs(io, d) + foot_outputs))
+    body = ["/// Contact points of a foot, in the order of the rows of the outputs.",
+            "enum FootPoint : int { heel = 0, toe = 1, sole = 2 };", ""]
+    body += io.emit(fns, names)
+    return header("Contact-point kinematics of the floating-base model: position, Jacobian and "
+                  "Jdot q' of the heel, toe and sole points of each foot.",
+                  FLOATING_BASE_DOC.namespace, body,
+                  includes=("biped7/dynamics/generated/floating_base_dynamics.hpp",))
+
+
 def gen_floating_base():
     P, model, _, _, legs, origins = floating_base_model("standard")
     d = derive(model)
-    names = names_for(P)
-    qs = make_symbols("q", 9)
-    qds = make_symbols("qd", 9)
-    qnames = {s: f"q({i})" for i, s in enumerate(qs)}
-    qdnames = {s: f"qd({i})" for i, s in enumerate(qds)}
-    allnames = {**names, **qnames, **qdnames}
-    th_exprs = model.th_of_q
-    wq = model.A * sp.Matrix(qds)
-    w_exprs = [wq[a] for a in range(7)] + [qds[0], qds[1]]
-    P_ARG = ("const Eigen::Matrix<Scalar, param_count, 1>& p", None)
-    Q_ARG = ("const Eigen::Matrix<Scalar, 9, 1>& q", None)
-    QD_ARG = ("const Eigen::Matrix<Scalar, 9, 1>& qd", None)
-    M9 = "Eigen::Matrix<Scalar, 9, 9>"
-    V9 = "Eigen::Matrix<Scalar, 9, 1>"
-    fns = [
-        Function("mass_matrix", "Joint-space inertia matrix H(q) of the floating-base model.",
-                 [P_ARG, Q_ARG], [("H", M9, "9x9, symmetric positive definite [kg, kg m, kg m^2]",
-                                   d["H"])], symmetric=True),
-        Function("coriolis_matrix",
-                 "Coriolis/centrifugal matrix C(q, q') by Christoffel symbols of the first kind.",
-                 [P_ARG, Q_ARG, QD_ARG], [("C", M9, "9x9, Hdot - 2C is skew-symmetric", d["C"])]),
-        Function("coriolis_times_velocity", "The vector C(q, q') q'.",
-                 [P_ARG, Q_ARG, QD_ARG], [("cqd", V9, "9 [N, N m]", d["Cqd"])]),
-        Function("gravity", "Gravity vector G(q) = dV/dq.",
-                 [P_ARG, Q_ARG], [("G", V9, "9 [N, N m]", d["G"])]),
-    ]
-    # H, C q' and G share one evaluation of the link sines and cosines (the per-sample cost is
-    # dominated by them): one function that returns all three.
-    fns.append(Function("dynamics_terms", "H(q), C(q, q') q' and G(q) at once (shared subexpressions).",
-                        [P_ARG, Q_ARG, QD_ARG],
-                        [("H", M9, "9x9 inertia matrix", d["H"]),
-                         ("cqd", V9, "9, C(q, q') q'", d["Cqd"]),
-                         ("G", V9, "9, gravity vector", d["G"])]))
-    body = param_block(P, "Param", "floating-base")
-    for fn in fns:
-        body.append(emit_function(fn, th_exprs, w_exprs, allnames))
-        body.append("")
-    # substitute base position symbols into q names for contacts
-    allnames[XB[0]] = "q(0)"
-    allnames[XB[1]] = "q(1)"
-    fb = header("Closed-form dynamics of the floating-base model, q = [base_x, base_z, "
-                "base_pitch, left hip, knee, ankle, right hip, knee, ankle] (world frame, "
-                "URDF joint convention): H q'' + C q' + G = S^T tau + J^T f.",
-                "biped7::generated::floating_base", body)
-
-    # (c) contact points
-    cbody = ["/// Contact points of a foot, in the order of the rows of the outputs.",
-             "enum FootPoint : int { heel = 0, toe = 1, sole = 2 };", ""]
-    u = VB + W[:7]
-    foot_outputs = []
-    for s, side in enumerate(("left", "right")):
-        leg = legs[s]
-        foot = origins[3 + 3 * s]
-        a = 3 + 3 * s
-        pos_rows, jac_rows, jdq_rows = [], [], []
-        for pt in ("heel", "toe", "sole"):
-            pw = foot + WVec.rot(a, vec(leg, pt))
-            xz = pw.xz(TH)
-            vel = pw.velocity(W, tuple(VB))
-            vxz = vel.xz(TH)
-            for k in range(2):
-                pos_rows.append(xz[k])
-                # J = d v / d q' = (d v / d u) B
-                jrow = sp.Matrix([[sp.diff(vxz[k], ui) for ui in u]]) * model.B
-                jac_rows.append(list(jrow))
-                # Jdot q' = sum_a w_a d v / d th_a  (u held fixed)
-                jdq_rows.append(sum(sp.diff(vxz[k], TH[b]) * W[b] for b in range(7)))
-        fn = Function(
-            f"{side}_foot_points",
-            f"Heel, toe and sole points of the {side} foot: world positions, Jacobians and "
-            "Jdot q'.",
-            [P_ARG, Q_ARG, QD_ARG],
-            [("pos", "Eigen::Matrix<Scalar, 6, 1>",
-              "6: (x, z) of heel, toe, sole in the world [m]", sp.Matrix(pos_rows)),
-             ("J", "Eigen::Matrix<Scalar, 6, 9>", "6x9: d(pos)/dq [m, m/rad]",
-              sp.Matrix(jac_rows)),
-             ("jdqd", "Eigen::Matrix<Scalar, 6, 1>", "6: Jdot q' [m/s^2]", sp.Matrix(jdq_rows))])
-        cbody.append(emit_function(fn, th_exprs, w_exprs, allnames))
-        cbody.append("")
-        foot_outputs += [(f"{side}_pos", "Eigen::Matrix<Scalar, 6, 1>",
-                          f"6: {side} heel, toe, sole (x, z) [m]", sp.Matrix(pos_rows)),
-                         (f"{side}_J", "Eigen::Matrix<Scalar, 6, 9>",
-                          f"6x9: their Jacobian", sp.Matrix(jac_rows)),
-                         (f"{side}_jdqd", "Eigen::Matrix<Scalar, 6, 1>",
-                          f"6: their Jdot q'", sp.Matrix(jdq_rows))]
-    # Everything the contact dynamics needs, with one evaluation of the sines and cosines.
-    fn = Function("dynamics_terms_and_feet",
-                  "H, C q', G and the kinematics of both feet's contact points at once.",
-                  [P_ARG, Q_ARG, QD_ARG],
-                  [("H", M9, "9x9 inertia matrix", d["H"]),
-                   ("cqd", V9, "9, C(q, q') q'", d["Cqd"]),
-                   ("G", V9, "9, gravity vector", d["G"])] + foot_outputs)
-    cbody.append(emit_function(fn, th_exprs, w_exprs, allnames))
-    cbody.append("")
-    fc = header("Contact-point kinematics of the floating-base model: position, Jacobian and "
-                "Jdot q' of the heel, toe and sole points of each foot.",
-                "biped7::generated::floating_base", cbody,
-                includes=("biped7/dynamics/generated/floating_base_dynamics.hpp",))
-
-    # (d) regressor
+    io = ModelIO(model)
     Pb, modelb, beta, beta_docs, _, _ = floating_base_model("base")
-    Y = regressor(modelb, beta)
-    names_b = names_for(Pb)
-    qdr = make_symbols("qdr", 9)
-    qddr = make_symbols("qddr", 9)
-    allb = {**names_b, **qnames, **qdnames,
-            **{s: f"qdr({i})" for i, s in enumerate(qdr)},
-            **{s: f"qddr({i})" for i, s in enumerate(qddr)}}
-    rbody = beta_block(beta_docs, "BaseParam")
-    fn = Function("regressor",
-                  "Dynamic regressor: Y(q, q', q'_r, q''_r) theta = H q''_r + C(q, q') q'_r + G "
-                  "for the base parameters theta (base_param::BaseParam). Uses only the kinematic entries "
-                  "and gravity of p.",
-                  [P_ARG, Q_ARG, QD_ARG, ("const Eigen::Matrix<Scalar, 9, 1>& qdr", None),
-                   ("const Eigen::Matrix<Scalar, 9, 1>& qddr", None)],
-                  [("Y", "Eigen::Matrix<Scalar, 9, base_param_count>", "9 x base_param_count",
-                    Y)])
-    rbody.append(emit_function(fn, th_exprs, w_exprs, allb))
-    rbody.append("")
-    fr = header("Dynamic regressor of the floating-base model (linear in the base inertial "
-                "parameters).", "biped7::generated::floating_base", rbody,
-                includes=("biped7/dynamics/generated/floating_base_dynamics.hpp",))
-    return {"floating_base_dynamics.hpp": fb, "floating_base_contacts.hpp": fc,
-            "floating_base_regressor.hpp": fr}
+    return {"floating_base_dynamics.hpp": dynamics_header(FLOATING_BASE_DOC, P, io, d),
+            "floating_base_contacts.hpp": contacts_header(P, model, io, d, legs, origins),
+            "floating_base_regressor.hpp":
+                regressor_header(FLOATING_BASE_DOC, Pb, modelb, beta, beta_docs)}
 
 
 def gen_stance_chain():
     P, model, _, _ = stance_chain_model("standard")
     d = derive(model)
-    names = names_for(P)
-    qs = make_symbols("q", 7)
-    qds = make_symbols("qd", 7)
-    qnames = {s: f"q({i})" for i, s in enumerate(qs)}
-    qdnames = {s: f"qd({i})" for i, s in enumerate(qds)}
-    allnames = {**names, **qnames, **qdnames}
-    th_exprs = model.th_of_q
-    wq = model.A * sp.Matrix(qds)
-    w_exprs = [wq[a] for a in range(7)] + [0, 0]
-    P_ARG = ("const Eigen::Matrix<Scalar, param_count, 1>& p", None)
-    Q_ARG = ("const Eigen::Matrix<Scalar, 7, 1>& q", None)
-    QD_ARG = ("const Eigen::Matrix<Scalar, 7, 1>& qd", None)
-    M7 = "Eigen::Matrix<Scalar, 7, 7>"
-    V7 = "Eigen::Matrix<Scalar, 7, 1>"
-    fns = [
-        Function("mass_matrix", "Inertia matrix H(q) of the stance-pivot chain.",
-                 [P_ARG, Q_ARG], [("H", M7, "7x7, symmetric positive definite [kg m^2]",
-                                   d["H"])], symmetric=True),
-        Function("coriolis_matrix",
-                 "Coriolis/centrifugal matrix C(q, q') by Christoffel symbols of the first kind.",
-                 [P_ARG, Q_ARG, QD_ARG], [("C", M7, "7x7, Hdot - 2C is skew-symmetric", d["C"])]),
-        Function("coriolis_times_velocity", "The vector C(q, q') q'.",
-                 [P_ARG, Q_ARG, QD_ARG], [("cqd", V7, "7 [N m]", d["Cqd"])]),
-        Function("gravity", "Gravity vector G(q) = dV/dq (gravity along world -z).",
-                 [P_ARG, Q_ARG], [("G", V7, "7 [N m]", d["G"])]),
-    ]
-    fns.append(Function("dynamics_terms", "H(q), C(q, q') q' and G(q) at once (shared subexpressions).",
-                        [P_ARG, Q_ARG, QD_ARG],
-                        [("H", M7, "7x7 inertia matrix", d["H"]),
-                         ("cqd", V7, "7, C(q, q') q'", d["Cqd"]),
-                         ("G", V7, "7, gravity vector", d["G"])]))
-    body = param_block(P, "Param", "stance-pivot chain")
-    for fn in fns:
-        body.append(emit_function(fn, th_exprs, w_exprs, allnames))
-        body.append("")
-    fs = header("Closed-form dynamics of the stance-pivot chain (eq. 31 of the chapter, derived "
-                "afresh): q = [q0, stance hip, knee, ankle, swing hip, knee, ankle], q0 the stance "
-                "foot's rotation relative to the ground line of slope lambda about the pivot "
-                "point (fixed in the world); H q'' + C q' + G = [tau0, tau].",
-                "biped7::generated::stance_chain", body)
-
     Pb, modelb, beta, beta_docs = stance_chain_model("base")
-    Y = regressor(modelb, beta)
-    qdr = make_symbols("qdr", 7)
-    qddr = make_symbols("qddr", 7)
-    allb = {**names_for(Pb), **qnames, **qdnames,
-            **{s: f"qdr({i})" for i, s in enumerate(qdr)},
-            **{s: f"qddr({i})" for i, s in enumerate(qddr)}}
-    rbody = beta_block(beta_docs, "BaseParam")
-    fn = Function("regressor",
-                  "Dynamic regressor: Y(q, q', q'_r, q''_r) theta = H q''_r + C(q, q') q'_r + G "
-                  "for the base parameters theta (base_param::BaseParam). Uses only the kinematic entries, "
-                  "slope and gravity of p.",
-                  [P_ARG, Q_ARG, QD_ARG, ("const Eigen::Matrix<Scalar, 7, 1>& qdr", None),
-                   ("const Eigen::Matrix<Scalar, 7, 1>& qddr", None)],
-                  [("Y", "Eigen::Matrix<Scalar, 7, base_param_count>", "7 x base_param_count",
-                    Y)])
-    rbody.append(emit_function(fn, th_exprs, w_exprs, allb))
-    rbody.append("")
-    fr = header("Dynamic regressor of the stance-pivot chain (linear in the base inertial "
-                "parameters).", "biped7::generated::stance_chain", rbody,
-                includes=("biped7/dynamics/generated/stance_chain_dynamics.hpp",))
-    return {"stance_chain_dynamics.hpp": fs, "stance_chain_regressor.hpp": fr}
-
+    return {"stance_chain_dynamics.hpp": dynamics_header(STANCE_CHAIN_DOC, P, ModelIO(model), d),
+            "stance_chain_regressor.hpp":
+                regressor_header(STANCE_CHAIN_DOC, Pb, modelb, beta, beta_docs)}
 
 
 # --------------------------------------------------------------------------------------------
@@ -1105,8 +1110,7 @@ def gen_floating_base_fast():
     P, model, _, _, legs, origins = floating_base_model("standard")
     d = derive(model)
     nu = 9
-    u = d["u"]
-    uvec = sp.Matrix(u)
+    uvec = sp.Matrix(d["u"])
     B = model.B
     Mu, Mdot, T, V = d["Mu"], d["Mdot"], d["T"], d["V"]
     dT = [sp.diff(T, TH[a]) for a in range(7)]
@@ -1131,17 +1135,7 @@ def gen_floating_base_fast():
     foot_prims, foot_outs = [], []
     sole_J = {}
     for s, side in enumerate(("left", "right")):
-        leg = legs[s]
-        a = 3 + 3 * s
-        pos, Ju_rows, jdq = [], [], []
-        for pt in ("heel", "toe", "sole"):
-            pw = origins[3 + 3 * s] + WVec.rot(a, vec(leg, pt))
-            xz = pw.xz(TH)
-            vxz = pw.velocity(W, tuple(VB)).xz(TH)
-            for k in range(2):
-                pos.append(xz[k])
-                Ju_rows.append([sp.diff(vxz[k], ui) for ui in u])
-                jdq.append(sum(sp.diff(vxz[k], TH[b]) * W[b] for b in range(7)))
+        pos, Ju_rows, jdq = foot_point_rows(legs[s], origins[3 + 3 * s], 3 + 3 * s)
         psyms = []
         for r in range(6):
             ps = sp.Symbol(f"{side}_p{r}", real=True)
@@ -1167,21 +1161,12 @@ def gen_floating_base_fast():
                        False),
                       (f"{side}_jdqd", "Eigen::Matrix<Scalar, 6, 1>", "6: their Jdot q'",
                        sp.Matrix(dsyms), False)]
-    qs = make_symbols("q", 9)
-    qds = make_symbols("qd", 9)
-    names = {**{s: f"q({i})" for i, s in enumerate(qs)},
-             **{s: f"qd({i})" for i, s in enumerate(qds)}}
+    io = ModelIO(model)
+    names, th_exprs, w_exprs = io.state_names, io.th_exprs, io.w_exprs
     table = ConstantTable()
-    th_exprs = model.th_of_q
-    wq = model.A * sp.Matrix(qds)
-    w_exprs = [wq[a] for a in range(7)] + [qds[0], qds[1]]
-    names[XB[0]] = "q(0)"
-    names[XB[1]] = "q(1)"
     K_ARG = "const Eigen::Matrix<Scalar, constant_count, 1>& k"
-    Q_ARG = "const Eigen::Matrix<Scalar, 9, 1>& q"
-    QD_ARG = "const Eigen::Matrix<Scalar, 9, 1>& qd"
-    M9 = "Eigen::Matrix<Scalar, 9, 9>"
-    V9 = "Eigen::Matrix<Scalar, 9, 1>"
+    Q_ARG, QD_ARG, QDD_ARG = io.arg("q"), io.arg("qd"), io.arg("qdd")
+    M9, V9 = io.mat, io.vec
     out_H = ("H", M9, "9x9 inertia matrix [kg, kg m, kg m^2]", Hq, True)
     out_C = ("cqd", V9, "9, C(q, q') q' [N, N m]", Cq, False)
     out_G = ("G", V9, "9, gravity vector [N, N m]", Gq, False)
@@ -1214,7 +1199,7 @@ def gen_floating_base_fast():
         "inverse_dynamics_terms",
         "H(q) q'' + C(q, q') q' + G(q) and the Jacobians of both sole points, from the "
         "constants k (without forming H).",
-        [K_ARG, Q_ARG, QD_ARG, "const Eigen::Matrix<Scalar, 9, 1>& qdd"],
+        [K_ARG, Q_ARG, QD_ARG, QDD_ARG],
         prims_M + prims_c + prims_g + sole_prims,
         [("b", V9, "9, H q'' + C q' + G [N, N m]", b, False),
          ("left_sole_J", "Eigen::Matrix<Scalar, 2, 9>", "2x9: Jacobian of the left sole point",
@@ -1228,7 +1213,7 @@ def gen_floating_base_fast():
         "H(q) q'' + C(q, q') q' + G(q) (without forming H) and the kinematics of both feet's "
         "contact points, from the constants k and the cosines and sines of the link pitches "
         "th0 = q2 (torso), th1..th3 = q2 + q3 ... (left thigh, shank, foot), th4..th6 (right).",
-        [K_ARG, Q_ARG, QD_ARG, "const Eigen::Matrix<Scalar, 9, 1>& qdd"],
+        [K_ARG, Q_ARG, QD_ARG, QDD_ARG],
         prims_M + prims_c + prims_g + foot_prims,
         [("b", V9, "9, H q'' + C q' + G [N, N m]", b, False)] + foot_outs,
         th_exprs, w_exprs, names, table, extra_defs=ud_defs,
