@@ -48,16 +48,19 @@ endif()
 # The compiled part holds what touches urdfdom and yaml-cpp (URDF and YAML loading) and file
 # output, so that those types stay out of the public headers.
 add_library(biped7
-  src/io/urdf_loader.cpp
-  src/io/gait_config.cpp
-  src/io/atomic_file.cpp
   src/model/gait_params.cpp
-  src/io/gait_csv.cpp
-  src/io/walk_csv.cpp
   src/motion/gait_plan.cpp
   src/walk/walk_evaluator.cpp
-  src/io/simulate_csv.cpp
-  src/optimize/optimize.cpp)
+  src/walk/walk_summary.cpp
+  src/walk/feasibility.cpp
+  src/walk/fixed_zmp.cpp
+  src/optimize/optimize.cpp
+  src/io/atomic_file.cpp
+  src/io/urdf_loader.cpp
+  src/io/gait_config.cpp
+  src/io/gait_csv.cpp
+  src/io/walk_csv.cpp
+  src/io/simulate_csv.cpp)
 add_library(biped7::biped7 ALIAS biped7)
 
 configure_file(cmake/version.hpp.in "${PROJECT_BINARY_DIR}/include/biped7/version.hpp" @ONLY)

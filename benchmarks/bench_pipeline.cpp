@@ -14,7 +14,7 @@
 
 #include "biped7/io/urdf_loader.hpp"
 #include "biped7/optimize/gait_objective.hpp"
-#include "biped7/walk/walk_evaluator.hpp"
+#include "biped7/walk/walk.hpp"
 
 namespace {
 
@@ -23,7 +23,7 @@ using namespace biped7;
 struct WalkFixture {
   Model model = load_model(BIPED7_BENCH_URDF);
   GaitParams params{};
-  WalkEvaluator<double> walk{model, params};
+  WalkEvaluator<double> walk = make_walk(model, params);
   WalkTimes times{walk};
 };
 
@@ -68,7 +68,7 @@ void BM_GaitObjective(benchmark::State& state) {
   const biped7::Model model = biped7::load_model(BIPED7_BENCH_URDF);
   const biped7::GaitParams params;  // Table 1: four steps on level ground, 3781 samples
   for (auto _ : state) {
-    const biped7::WalkEvaluator<double> walk(model, params);
+    const biped7::WalkEvaluator<double> walk = biped7::make_walk(model, params);
     benchmark::DoNotOptimize(biped7::evaluate_objectives(walk).knee_peak);
   }
   state.counters["evaluations_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);

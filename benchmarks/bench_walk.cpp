@@ -33,7 +33,7 @@ void BM_WalkWithCsv(benchmark::State& state) {
   std::FILE* sink = std::fopen("/dev/null", "w");
   double walked = 0;
   for (auto _ : state) {
-    const biped7::WalkEvaluator<double> walk(model, params);  // the plan is part of the job
+    const biped7::WalkEvaluator<double> walk = biped7::make_walk(model, params);  // the plan is part of the job
     const biped7::WalkSummary summary = biped7::write_walk_csv(walk, sink, false, 2);
     walked = summary.duration;
     benchmark::DoNotOptimize(summary.min_margin);

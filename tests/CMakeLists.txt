@@ -41,6 +41,7 @@ biped7_add_test(dynamics/test_impact)
 biped7_add_test(walk/test_zmp)
 biped7_add_test(walk/test_support_polygon)
 biped7_add_test(walk/test_walk_evaluator)
+biped7_add_test(walk/test_feasibility)
 biped7_add_test(walk/test_torso_balance)
 # Every per-sample API noexcept and allocation-free, under Eigen's malloc guard and a counting
 # operator new.

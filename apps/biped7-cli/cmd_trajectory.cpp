@@ -6,8 +6,7 @@
 
 #include "biped7/io/atomic_file.hpp"
 #include "biped7/core/error.hpp"
-#include "biped7/motion/ik.hpp"
-#include "biped7/motion/gait_plan.hpp"
+#include "biped7/walk/walk.hpp"
 #include "cli_common.hpp"
 
 namespace biped7::cli {
@@ -30,21 +29,17 @@ std::string header() {
 }
 
 void write_trajectory(const Model& model, const GaitParams& params, const std::string& output) {
-  const GaitPlan<double> plan(model, params);  // throws InfeasibleError for an unreachable gait
+  const WalkEvaluator<double> walk = make_walk(model, params);
+  require_feasible(walk);  // an unreachable gait is status 4 before any output
   AtomicFile file(output);
   std::FILE* out = file.stream();
   std::fputs(header().c_str(), out);
-  GaitSample<double> s;
-  JointMotion<double> j;
-  for (double t : plan.sample_times()) {
-    plan.evaluate(t, s);
-    if (solve_ik(model, s, j) != IkStatus::ok) {
-      const LegIk<double>& leg = j.legs[0].status != IkStatus::ok ? j.legs[0] : j.legs[1];
-      throw InfeasibleError("step_length", format_value(params.step_length) + " m",
-                            std::string("the ") + side_name(leg.side) + " leg is " + to_string(leg.status) +
-                                " at t = " + format_value(t) + " s: it is asked to span " +
-                                format_value(leg.distance) + " m, its reach is " + format_value(leg.reach) + " m");
-    }
+  WalkSample<double> sample;
+  const GaitSample<double>& s = sample.plan;
+  const JointMotion<double>& j = sample.joints;
+  for (double t : walk.plan().sample_times()) {
+    const WalkFailure failure = walk.evaluate(t, sample, WalkStage::kinematics);
+    if (failure.failed()) throw_infeasible(walk, failure);
     std::fprintf(out, "%.17g,%d,%s,%s", t, s.step, phase_name(s.phase), side_name(s.support));
     for (const FootState<double>& f : s.feet)
       std::fprintf(out, ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", f.ankle.x(), f.ankle.y(),

@@ -5,7 +5,7 @@
 
 #include "biped7/io/atomic_file.hpp"
 #include "biped7/core/error.hpp"
-#include "biped7/walk/walk_evaluator.hpp"
+#include "biped7/walk/walk.hpp"
 #include "biped7/io/walk_csv.hpp"
 #include "cli_common.hpp"
 
@@ -21,7 +21,7 @@ std::string summary_text(const WalkEvaluator<double>& walk, const WalkSummary& s
   std::string out = "walk: " + std::to_string(s.steps) + " steps, " + format_value(s.duration) + " s, " +
                     std::to_string(s.samples) + " samples\n";
   char line[256];
-  if (const auto& b = walk.plan().torso_balance()) {
+  if (const auto& b = walk.torso_balance()) {
     const std::string what = zmp_region_text(walk.params().zmp_region);
     std::snprintf(line, sizeof line,
                   "fixed ZMP: held zmp_region = %s at all %zu samples (closest to its ends %.4f m, at t = %.3f s); "
@@ -74,7 +74,7 @@ void register_walk_command(CLI::App& app) {
   command->add_flag("--quiet,-q", options->quiet, "No summary on standard error");
   command->callback([options] {
     const Model model = load_robot(*options);
-    const WalkEvaluator<double> walk(model, load_gait(*options));
+    const WalkEvaluator<double> walk = make_walk(model, load_gait(*options));
     AtomicFile file(options->output);
     const WalkSummary summary = write_walk_csv(walk, file.stream(), options->detail);
     file.commit();

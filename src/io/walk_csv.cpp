@@ -22,7 +22,7 @@ struct Block {
   std::exception_ptr error;
 };
 
-void run_block(const WalkEvaluator<double>& walk, const WalkTimes& times, const GaitCsvWriter& csv, bool detail,
+void run_block(const WalkEvaluator<double>& walk, const SampleTimes& times, const GaitCsvWriter& csv, bool detail,
                std::size_t begin, std::size_t end, Block& block) {
   try {
     block.length = 0;
@@ -39,7 +39,7 @@ void run_block(const WalkEvaluator<double>& walk, const WalkTimes& times, const 
 }  // namespace
 
 WalkSummary write_walk_csv(const WalkEvaluator<double>& walk, std::FILE* stream, bool detail, unsigned threads) {
-  const WalkTimes times(walk);
+  const SampleTimes times = walk.plan().sample_times();
   GaitCsvWriter csv(stream, detail ? detail_columns() : std::vector<std::string>{});
   threads = std::max(1u, threads);
   // `threads` blocks are in flight on their own threads while this one writes the oldest
@@ -57,7 +57,7 @@ WalkSummary write_walk_csv(const WalkEvaluator<double>& walk, std::FILE* stream,
       block.text = std::move(spare.back());
       spare.pop_back();
     }
-    const std::size_t begin = next, end = std::min(next + block_samples, times.count);
+    const std::size_t begin = next, end = std::min(next + block_samples, times.size());
     next = end;
     in_flight.push_back(std::async(std::launch::async, [&walk, &times, &csv, detail, begin, end,
                                                         b = std::move(block)]() mutable {
@@ -66,12 +66,12 @@ WalkSummary write_walk_csv(const WalkEvaluator<double>& walk, std::FILE* stream,
     }));
   };
   WalkSummary summary;
-  while (in_flight.size() < threads && next < times.count) launch();
+  while (in_flight.size() < threads && next < times.size()) launch();
   while (!in_flight.empty()) {
     Block block = in_flight.front().get();
     in_flight.pop_front();
     if (block.error) std::rethrow_exception(block.error);  // the futures left wait in their destructors
-    if (next < times.count) launch();
+    if (next < times.size()) launch();
     std::fwrite(block.text.data(), 1, block.length, stream);
     merge(summary, block.summary);
     spare.push_back(std::move(block.text));

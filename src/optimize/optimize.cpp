@@ -16,7 +16,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "biped7/core/error.hpp"
-#include "biped7/walk/walk_evaluator.hpp"
+#include "biped7/walk/walk.hpp"
 
 namespace biped7 {
 
@@ -122,46 +122,35 @@ DesignEvaluation evaluate_design(const Model& model, const GaitParams& params) {
   // The plan (splines through the breakpoints) can refuse parameters it cannot fit.
   std::optional<WalkEvaluator<double>> built;
   try {
-    built.emplace(model, params);
+    built.emplace(make_walk(model, params));
   } catch (const Error& e) {
     d.failure = e.what();
     return d;
   }
   const WalkEvaluator<double>& walk = *built;
-  const WalkTimes times(walk);
   WalkSummary& summary = d.objectives.summary;
   WalkSample<double> s;
-  double last_time = 0, last_power = 0;
-  bool first = true;
+  ActuatorEnergy energy;
   d.reach_deficit = -1e300;
   d.joint_excess = d.velocity_excess = d.effort_excess = -1e300;
-  for (std::size_t i = 0; i < times.count; ++i) {
-    const double t = times.at(i);
-    const WalkStatus status = walk.evaluate(t, s);
-    // Both legs' reach is known whenever the plan sample exists (solve_ik fills both legs).
-    if (status == WalkStatus::ok || status == WalkStatus::ik_failed || status == WalkStatus::foot_below_ground ||
-        status == WalkStatus::no_contact || status == WalkStatus::no_ground_reaction) {
-      for (const LegIk<double>& leg : s.joints.legs) {
-        const double deficit = leg.status == IkStatus::too_close ? leg.reach - leg.distance : leg.distance - leg.reach;
-        if (deficit > d.reach_deficit) {
-          d.reach_deficit = deficit;
-          d.reach_time = t;
-          d.reach_leg = static_cast<std::size_t>(leg.side);
-        }
+  for (const double t : walk.plan().sample_times()) {
+    const WalkFailure failure = walk.evaluate(t, s);
+    // Both legs' reach is known at every sample, evaluated or not (solve_ik fills both legs).
+    for (const LegIk<double>& leg : s.joints.legs) {
+      const double deficit = leg.status == IkStatus::too_close ? leg.reach - leg.distance : leg.distance - leg.reach;
+      if (deficit > d.reach_deficit) {
+        d.reach_deficit = deficit;
+        d.reach_time = t;
+        d.reach_leg = static_cast<std::size_t>(leg.side);
       }
     }
-    if (status != WalkStatus::ok) {
+    if (failure.failed()) {
       ++d.failed_samples;
       if (d.failure.empty()) d.failure = "a sample at t = " + format_value(t) + " s could not be evaluated";
       continue;
     }
     accumulate(summary, s);
-    double power = 0;
-    for (Eigen::Index j = 0; j < 6; ++j) power += std::abs(s.tau(j) * s.joints.qd(j));
-    if (!first) d.objectives.energy += 0.5 * (power + last_power) * (t - last_time);
-    first = false;
-    last_power = power;
-    last_time = t;
+    energy.add(s);
     for (std::size_t side = 0; side < 2; ++side)
       for (std::size_t j = 0; j < 3; ++j) {
         const JointLimits& lim = model.legs[side].limits[j];
@@ -194,9 +183,9 @@ DesignEvaluation evaluate_design(const Model& model, const GaitParams& params) {
   }
   summary.steps = walk.plan().step_count();
   summary.duration = walk.plan().duration();
+  d.objectives.energy = energy.joules();
   d.objectives.knee_peak = summary.peak_knee_torque();
-  d.objectives.knee_rms =
-      std::sqrt(0.5 * (summary.rms_tau[1] * summary.rms_tau[1] + summary.rms_tau[4] * summary.rms_tau[4]));
+  d.objectives.knee_rms = summary.knee_rms();
   d.objectives.min_margin = summary.min_margin;
   d.valid = d.failed_samples == 0 && summary.samples > 0;
   if (d.valid) d.failure.clear();
@@ -228,9 +217,9 @@ DesignGradient design_gradient(const Model& model, const GaitParams& params, con
   for (std::size_t i = 0; i < design_variable_count; ++i)
     *seeded[i] = Ad(get(params, static_cast<DesignVariable>(i)), static_cast<int>(design_variable_count),
                     static_cast<int>(i));
-  const WalkEvaluator<Ad> walk(model, params, design);
+  const WalkEvaluator<Ad> walk = make_walk(model, params, design);
   WalkSample<Ad> s;
-  const auto at_time = [&](double t) { return walk.evaluate(Ad(t), s) == WalkStatus::ok; };
+  const auto at_time = [&](double t) { return !walk.evaluate(Ad(t), s).failed(); };
   const WalkSummary& summary = at.objectives.summary;
   // Peak knee: the knee (1 left, 4 right) and the sample where the summary found it.
   const Eigen::Index knee = summary.peak_tau[1] >= summary.peak_tau[4] ? 1 : 4;
@@ -266,13 +255,12 @@ DesignGradient design_gradient(const Model& model, const GaitParams& params, con
   g.effort_excess = limit_gradient(at.effort_time, at.effort_joint, 2);
   if (!sums) return g;
   // knee_rms = sqrt((Σ τ_lk² + Σ τ_rk²) / 2N) and energy = trapezoidal ∫ Σ |τ q̇| dt, term by term.
-  const WalkEvaluator<double> plain(model, params);
-  const WalkTimes times(plain);
+  const SampleTimes times = walk.plan().sample_times();
   Eigen::Matrix<double, static_cast<int>(design_variable_count), 1> squares = decltype(squares)::Zero();
   Eigen::Matrix<double, static_cast<int>(design_variable_count), 1> energy = decltype(energy)::Zero(), last = energy;
   double last_time = 0;
-  for (std::size_t i = 0; i < times.count; ++i) {
-    const double t = times.at(i);
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const double t = times[i];
     if (!at_time(t)) continue;
     squares += s.tau(1).value() * s.tau(1).derivatives() + s.tau(4).value() * s.tau(4).derivatives();
     Eigen::Matrix<double, static_cast<int>(design_variable_count), 1> power = decltype(power)::Zero();
@@ -638,7 +626,7 @@ OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const 
   // The start may itself be infeasible (out of reach, say): the search still runs from it.
   const DesignEvaluation start_design = evaluate_design(model, start);
   result.before_valid = start_design.valid;
-  if (result.before_valid) result.before = evaluate_objectives(WalkEvaluator<double>(model, start));
+  if (result.before_valid) result.before = evaluate_objectives(make_walk(model, start));
   // NLopt's random numbers (ISRES; COBYLA and DIRECT may draw too) come from one process-wide
   // generator, seeded from the clock unless set: seed it here, so that every run is
   // reproducible whatever ran before it. (Two optimizations in parallel threads share it.)
@@ -758,7 +746,7 @@ OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const 
   }
   result.params.sample_period = fine;
   result.after_design = evaluate_design(model, result.params);
-  if (result.after_design.valid) result.after = evaluate_objectives(WalkEvaluator<double>(model, result.params));
+  if (result.after_design.valid) result.after = evaluate_objectives(make_walk(model, result.params));
   result.evaluations = problem.evaluations();
 
   char line[1024];

@@ -262,9 +262,9 @@ TEST_P(CliInfeasibleWalk, ExitsWith4AndLeavesNoFile) {
 INSTANTIATE_TEST_SUITE_P(
     OutOfReach, CliInfeasibleWalk,
     ::testing::Values(InfeasibleWalk{"step_length: 1.2\nankle_peak_distance: 1.0\n",
-                                     "step_length = 1.2 m is out of reach: the leg reaches at most"},
+                                     "step_length = 1.2 m is out of reach: at t = "},
                       InfeasibleWalk{"terrain: [{type: stairs, riser: 0.5, steps: 2}]\n",
-                                     "terrain[0].riser = 0.5 m is out of reach: the leg reaches at most"},
+                                     "terrain[0].riser = 0.5 m is out of reach: at t = "},
                       // the fixed ZMP: Table 1's hip, a region narrower than the torso can hold
                       InfeasibleWalk{"zmp_mode: fixed\n", "zmp_mode = fixed: no torso motion within"},
                       InfeasibleWalk{"zmp_mode: fixed\nx_ed: 0.2\nx_sd: 0.2\nzmp_region: {min: 0, max: 0.005}\n",

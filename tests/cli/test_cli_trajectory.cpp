@@ -105,9 +105,9 @@ TEST(CliTrajectory, UnreachableStepExitsWithStatus4AndTheReach) {
   fs::remove(out);
   const CliRun r = run("trajectory --config " + config.string() + " --output " + out.string());
   EXPECT_EQ(r.status, 4);
-  EXPECT_EQ(r.err.rfind("biped7-cli: error: step_length = 1.2 m is out of reach: the leg reaches at most 0.", 0), 0u)
-      << r.err;
-  EXPECT_NE(r.err.find("m at hip_height_min = 0.6 m\n"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.rfind("biped7-cli: error: step_length = 1.2 m is out of reach: at t = ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(" m beyond its reach of 0.6"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("; shorten step_length or lower hip_height_max = 0.62 m\n"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
 
@@ -116,8 +116,7 @@ TEST(CliTrajectory, UnreachableRiserExitsWithStatus4) {
   std::ofstream(config) << "terrain:\n  - {type: stairs, riser: 0.5, clearance: 0.15, steps: 4}\n";
   const CliRun r = run("trajectory --config " + config.string() + " --output -");
   EXPECT_EQ(r.status, 4);
-  EXPECT_EQ(r.err.rfind("biped7-cli: error: terrain[0].riser = 0.5 m is out of reach: the leg reaches at most 0.", 0), 0u)
-      << r.err;
+  EXPECT_EQ(r.err.rfind("biped7-cli: error: terrain[0].riser = 0.5 m is out of reach: at t = ", 0), 0u) << r.err;
 }
 
 }  // namespace

@@ -23,7 +23,7 @@
 #include "biped7/dynamics/impact.hpp"
 #include "witness/rnea.hpp"
 #include "biped7/control/simulate.hpp"
-#include "biped7/walk/walk_evaluator.hpp"
+#include "biped7/walk/walk.hpp"
 #include "support/motion_fixtures.hpp"
 
 #include "support/allocation_counter.hpp"
@@ -266,10 +266,10 @@ TEST(Simulate, PlantContactForcesBalanceNewtonEuler) {
 TEST(Simulate, SingleSupportControllerModelIsThePinnedStanceChain) {
   const Model& model = table1_model();
   const GaitParams gait = level_walk(2);
-  const WalkEvaluator<double> walk(model, gait);
+  const WalkEvaluator<double> walk = make_walk(model, gait);
   for (double t : {1.0, 1.3, 1.55, 2.0}) {
     WalkSample<double> s;
-    ASSERT_EQ(walk.evaluate(t, s), WalkStatus::ok);
+    ASSERT_EQ(walk.evaluate(t, s).what, WalkStatus::ok);
     ASSERT_EQ(s.plan.phase, Phase::single_support);
     const Side stance = s.plan.support;
     ContactState c;
@@ -320,12 +320,12 @@ TEST(Simulate, SingleSupportControllerModelIsThePinnedStanceChain) {
 // The lift is the admissible motion nearest in its joint part: against the KKT system of that
 // least-squares problem solved densely, for every contact state of the walk.
 TEST(Simulate, LiftIsTheNearestAdmissibleMotion) {
-  const WalkEvaluator<double> walk(table1_model(), level_walk(2));
+  const WalkEvaluator<double> walk = make_walk(table1_model(), level_walk(2));
   const std::vector<ScheduleSegment> schedule = contact_schedule(walk.plan());
   int checked = 0;
   for (const ScheduleSegment& seg : schedule) {
     WalkSample<double> w;
-    ASSERT_EQ(walk.evaluate(0.5 * (seg.begin + seg.end), w), WalkStatus::ok);
+    ASSERT_EQ(walk.evaluate(0.5 * (seg.begin + seg.end), w).what, WalkStatus::ok);
     HeldFeet<double> held;
     ASSERT_EQ(hold_feet(walk.dynamics(), seg.contacts, w.q, w.qd, held), ControlStatus::ok);
     const int m = held.c.rows;
@@ -354,9 +354,9 @@ TEST(Simulate, LiftIsTheNearestAdmissibleMotion) {
 // contacts of any state.
 TEST(Simulate, ImpactMapMatchesHeelStrike) {
   const Model& model = table1_model();
-  const WalkEvaluator<double> walk(model, level_walk(2));
+  const WalkEvaluator<double> walk = make_walk(model, level_walk(2));
   WalkSample<double> s;
-  ASSERT_EQ(walk.evaluate(static_cast<double>(walk.plan().breakpoints().step_begin(1)), s), WalkStatus::ok);
+  ASSERT_EQ(walk.evaluate(static_cast<double>(walk.plan().breakpoints().step_begin(1)), s).what, WalkStatus::ok);
   Vector9<double> v = s.qd;
   v(4) += 0.7;  // the left knee (the striking leg) moving
   v(3) -= 0.4;
@@ -398,7 +398,7 @@ TEST(Simulate, InitialStateErrorKeepsTheFeetHeld) {
 
 // Schedule: the contact states of the plan's phases.
 TEST(Simulate, ContactScheduleFollowsThePlan) {
-  const WalkEvaluator<double> walk(table1_model(), level_walk(3));
+  const WalkEvaluator<double> walk = make_walk(table1_model(), level_walk(3));
   const std::vector<ScheduleSegment> s = contact_schedule(walk.plan());
   // The designed start (both feet flat, then the rear foot on its toe), (single, double) × 2,
   // the last single support and the final double support.
@@ -425,7 +425,7 @@ TEST(Simulate, ContactScheduleFollowsThePlan) {
   for (const ScheduleSegment& seg : s) {
     WalkSample<double> w;
     const double t = 0.5 * (seg.begin + seg.end);
-    ASSERT_EQ(walk.evaluate(t, w), WalkStatus::ok);
+    ASSERT_EQ(walk.evaluate(t, w).what, WalkStatus::ok);
     ContactConstraints<double> cc;
     contact_constraints(walk.dynamics(), seg.contacts, w.q, w.qd, cc);
     EXPECT_LT((cc.jacobian * w.qd).cwiseAbs().maxCoeff(), 1e-9) << "t = " << t;

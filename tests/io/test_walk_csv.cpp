@@ -28,7 +28,7 @@ std::string to_text(Write&& write) {
 
 TEST(WalkCsv, ParallelEqualsSequential) {
   const Model model = load_model(BIPED7_TEST_URDF);
-  const WalkEvaluator<double> walk(
+  const WalkEvaluator<double> walk = make_walk(
       model, load_gait_config(std::string(BIPED7_SOURCE_DIR) + "/scenarios/stairs-up.yaml"));
   for (const bool detail : {false, true}) {
     WalkSummary sequential;
@@ -58,9 +58,9 @@ TEST(WalkCsv, ParallelEqualsSequential) {
 
 TEST(WalkCsv, DetailInertialForceIsMinusMassTimesAcceleration) {
   const Model model = load_model(BIPED7_TEST_URDF);
-  const WalkEvaluator<double> walk(model, GaitParams{});
+  const WalkEvaluator<double> walk = make_walk(model, GaitParams{});
   WalkSample<double> s;
-  ASSERT_EQ(walk.evaluate(0.5, s), WalkStatus::ok);
+  ASSERT_EQ(walk.evaluate(0.5, s).what, WalkStatus::ok);
   std::vector<double> extra(link_count * detail_columns_per_link);
   detail_values(model, s, extra.data());
   const std::vector<std::string> names = detail_columns();

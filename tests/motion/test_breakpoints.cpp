@@ -246,12 +246,12 @@ TEST(Trajectory, NoPartOfAFootBelowTheGroundAndStairEdgesCleared) {
     for (double t : plan.sample_times()) {
       const GaitSample<double> s = at(plan, t);
       for (Side side : {Side::left, Side::right}) {
-        worst = std::min(worst, plan.foot_clearance(m, s.foot(side), side));
-        // Over a stair nosing, the whole sole is above it (clearance() also checks that, here
-        // measured directly): the height of the sole line above each nosing under the foot.
         const Leg& leg = m.leg(side);
         const Vector2<double> heel = s.foot(side).ankle + rotate_pitch(s.foot(side).pitch, Vector2<double>(leg.heel));
         const Vector2<double> toe = s.foot(side).ankle + rotate_pitch(s.foot(side).pitch, Vector2<double>(leg.toe));
+        worst = std::min(worst, plan.terrain().clearance(heel, toe));
+        // Over a stair nosing, the whole sole is above it (clearance() also checks that, here
+        // measured directly): the height of the sole line above each nosing under the foot.
         for (const Vector2<double>& e : plan.terrain().edges()) {
           if (e.x() <= heel.x() || e.x() >= toe.x()) continue;
           const double z = heel.y() + (toe.y() - heel.y()) * (e.x() - heel.x()) / (toe.x() - heel.x());
@@ -262,45 +262,6 @@ TEST(Trajectory, NoPartOfAFootBelowTheGroundAndStairEdgesCleared) {
     EXPECT_GE(worst, -1e-9) << "a foot goes below the ground";
     EXPECT_GT(worst_edge, 0.01) << "a sole passes within 1 cm of a stair nosing";
   }
-}
-
-TEST(Trajectory, UnreachableStepIsRefusedNamingTheParameterValueAndReach) {
-  GaitParams p;
-  p.step_length = 1.2;
-  try {
-    const GaitPlan<double> plan(table1_model(), p);
-    FAIL() << "planned an unreachable step";
-  } catch (const InfeasibleError& e) {
-    const std::string what = e.what();
-    EXPECT_EQ(e.parameter(), "step_length");
-    EXPECT_EQ(e.kind(), ErrorKind::infeasible);
-    EXPECT_EQ(what.rfind("step_length = 1.2 m is out of reach: the leg reaches at most 0.", 0), 0u) << what;
-    EXPECT_NE(what.find(" m at hip_height_min = 0.6 m"), std::string::npos) << what;
-    // The reach it names is itself feasible, and a little more is not.
-    const double reach = std::stod(what.substr(what.find("at most ") + 8));
-    GaitParams ok = p;
-    ok.step_length = reach;
-    ok.ankle_peak_distance = p.ankle_peak_distance * reach / 1.2;
-    EXPECT_NO_THROW(GaitPlan<double>(table1_model(), ok));
-    ok.step_length = reach + 0.01;
-    ok.ankle_peak_distance = p.ankle_peak_distance * (reach + 0.01) / 1.2;
-    EXPECT_THROW(GaitPlan<double>(table1_model(), ok), InfeasibleError);
-  }
-}
-
-TEST(Trajectory, RiserBeyondReachIsRefused) {
-  const GaitParams p = biped7::testing::walk_on({biped7::testing::level(2), biped7::testing::stairs(0.5, 3)});
-  try {
-    const GaitPlan<double> plan(table1_model(), p);
-    FAIL() << "planned an unreachable riser";
-  } catch (const InfeasibleError& e) {
-    const std::string what = e.what();
-    EXPECT_EQ(e.parameter(), "terrain[1].riser");
-    EXPECT_EQ(what.rfind("terrain[1].riser = 0.5 m is out of reach: the leg reaches at most 0.", 0), 0u) << what;
-  }
-  // A downhill slope too steep for Table 1's legs is refused too (here blamed on the step).
-  EXPECT_THROW(GaitPlan<double>(table1_model(), biped7::testing::walk_on({biped7::testing::slope(-10, 4)})),
-               InfeasibleError);
 }
 
 TEST(Trajectory, LongDoubleAgreesWithDouble) {

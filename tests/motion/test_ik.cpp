@@ -66,7 +66,7 @@ TEST(Ik, JointRatesMatchCentralDifferencesOfTheAngles) {
     // Off the 1 ms grid on which most knots lie: across a knot the jerk jumps, which biases a
     // central difference of q̇ by about Δjerk·h/2.
     const double h = 1e-6;
-    const std::vector<double> times = plan.sample_times();
+    const SampleTimes times = plan.sample_times();
     for (std::size_t i = 1; i + 1 < times.size(); i += 7) {
       const double t = times[i] + 3.7e-4;
       plan.evaluate(t, s);

@@ -122,7 +122,7 @@ TEST(Kinematics, PerSamplePathAllocatesNothing) {
   const Model& m = table1_model();
   const GaitParams p = biped7::testing::walk_on({biped7::testing::level(2), biped7::testing::stairs(0.1, 2)});
   const GaitPlan<double> plan(m, p);
-  const std::vector<double> times = plan.sample_times();
+  const SampleTimes times = plan.sample_times();
   GaitSample<double> s;
   JointMotion<double> j;
   RobotKinematics<double> k;

@@ -46,7 +46,7 @@ std::vector<std::map<std::string, double>> csv_rows(const WalkEvaluator<double>&
 TEST(GaitObjective, EqualsTheQuantitiesOfTheCsv) {
   const Model model = load_model(BIPED7_TEST_URDF);
   for (const char* name : {"level", "slope-up-10", "stairs-up"}) {
-    const WalkEvaluator<double> walk(model, load_gait_config(std::string(BIPED7_SOURCE_DIR) + "/scenarios/" + name + ".yaml"));
+    const WalkEvaluator<double> walk = make_walk(model, load_gait_config(std::string(BIPED7_SOURCE_DIR) + "/scenarios/" + name + ".yaml"));
     const GaitObjectives o = evaluate_objectives(walk);
     const auto rows = csv_rows(walk);
     double peak = 0, squares = 0, energy = 0, margin = 1e300, last_power = 0, last_t = 0;

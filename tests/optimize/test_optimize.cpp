@@ -21,7 +21,7 @@
 #include "biped7/io/gait_config.hpp"
 #include "biped7/optimize/optimize.hpp"
 #include "biped7/io/urdf_loader.hpp"
-#include "biped7/walk/walk_evaluator.hpp"
+#include "biped7/walk/walk.hpp"
 
 namespace biped7 {
 namespace {
@@ -44,7 +44,7 @@ TEST(EvaluateDesign, EqualsTheWalksObjectives) {
     SCOPED_TRACE(name);
     const GaitParams p = scenario(name);
     const DesignEvaluation d = evaluate_design(robot(), p);
-    const GaitObjectives o = evaluate_objectives(WalkEvaluator<double>(robot(), p));
+    const GaitObjectives o = evaluate_objectives(make_walk(robot(), p));
     ASSERT_TRUE(d.valid) << d.failure;
     EXPECT_EQ(d.failed_samples, 0u);
     EXPECT_EQ(d.objectives.summary.samples, o.summary.samples);
@@ -63,7 +63,7 @@ TEST(EvaluateDesign, EqualsTheWalksObjectives) {
 TEST(EvaluateDesign, ReachAndJointLimitsFromTheSamples) {
   const GaitParams p = scenario("level");
   const DesignEvaluation d = evaluate_design(robot(), p);
-  const WalkEvaluator<double> walk(robot(), p);
+  const WalkEvaluator<double> walk = make_walk(robot(), p);
   double slack = 1e300, excess = -1e300;
   std::size_t worst = 0;
   run_walk(walk, [&](const WalkSample<double>& s) {
@@ -99,7 +99,7 @@ TEST(EvaluateDesign, OutOfReachIsAMeasuredDeficitNotAnException) {
   EXPECT_GT(d.reach_deficit, 0.0);
   EXPECT_FALSE(d.feasible(-1.0, false));
   // The walk itself refuses the same configuration.
-  EXPECT_THROW(evaluate_objectives(WalkEvaluator<double>(robot(), p)), InfeasibleError);
+  EXPECT_THROW(evaluate_objectives(make_walk(robot(), p)), InfeasibleError);
 
   GaitParams bad = scenario("level", 0.01);
   bad.x_ed = 0.3;
@@ -124,14 +124,14 @@ TEST_P(OptimumBeatsTable1, AndTheWrittenYamlConfirmsIt) {
   ASSERT_TRUE(r.feasible) << r.message;
   // Independently: the YAML text, read back and walked.
   const GaitParams written = parse_gait_config(to_yaml(r.params), "optimized");
-  const GaitObjectives confirmed = evaluate_objectives(WalkEvaluator<double>(robot(), written));
+  const GaitObjectives confirmed = evaluate_objectives(make_walk(robot(), written));
   EXPECT_EQ(written.sample_period, start.sample_period);
   EXPECT_NEAR(confirmed.knee_peak, r.after.knee_peak, 1e-9 * r.after.knee_peak);
   EXPECT_GE(confirmed.min_margin, table1_margin);
   // Better than Table 1 by a clear amount (measured at 5 ms with margin ≥ −0.2967 m: 207.7 → 182.7
   // N m on level, 239.3 → 197.3 on +10°, 188.1 → 158.9 on −8°; 10 % is inside that).
   EXPECT_LT(confirmed.knee_peak, 0.9 * r.before.knee_peak);
-  EXPECT_NEAR(r.before.knee_peak, evaluate_objectives(WalkEvaluator<double>(robot(), start)).knee_peak, 1e-12);
+  EXPECT_NEAR(r.before.knee_peak, evaluate_objectives(make_walk(robot(), start)).knee_peak, 1e-12);
   // Only the decision variables changed.
   GaitParams same = written;
   same.x_ed = start.x_ed;

@@ -20,7 +20,7 @@
 #include "biped7/motion/kinematics.hpp"
 #include "biped7/walk/support_polygon.hpp"
 #include "biped7/motion/gait_plan.hpp"
-#include "biped7/walk/walk_evaluator.hpp"
+#include "biped7/walk/walk.hpp"
 #include "biped7/walk/zmp.hpp"
 #include "support/motion_fixtures.hpp"
 
@@ -57,7 +57,7 @@ struct Setup {
       StanceChainParameters<double>::from_model(model, Side::left, FootPoint::toe, -0.1)};
   std::vector<double> times;
   explicit Setup(GaitParams p) : params(p), plan(model, params), walk(model, params) {
-    times = plan.sample_times();
+    for (double t : plan.sample_times()) times.push_back(t);
   }
 };
 
@@ -156,7 +156,7 @@ double per_sample_calls(const Setup& s, double t) {
 
   // the walk sample end to end
   WalkSample<double> w;
-  if (s.walk.evaluate(t, w) != WalkStatus::ok) return std::nan("");
+  if (s.walk.evaluate(t, w).failed()) return std::nan("");
   sink += w.tau(2) + w.margin;
   return sink;
 }

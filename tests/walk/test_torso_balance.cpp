@@ -21,7 +21,7 @@
 #include "biped7/io/gait_config.hpp"
 #include "biped7/walk/torso_balance.hpp"
 #include "biped7/io/urdf_loader.hpp"
-#include "biped7/walk/walk_evaluator.hpp"
+#include "biped7/walk/walk.hpp"
 
 namespace biped7 {
 namespace {
@@ -269,9 +269,9 @@ class FixedZmpScenario : public ::testing::TestWithParam<const char*> {};
 TEST_P(FixedZmpScenario, TheZmpOfTheWalkStaysInTheRegionAtEverySample) {
   const GaitParams params = scenario(GetParam());
   ASSERT_EQ(params.zmp_mode, ZmpMode::fixed);
-  const WalkEvaluator<double> walk(robot(), params);
-  ASSERT_TRUE(walk.plan().torso_balance().has_value());
-  EXPECT_TRUE(walk.plan().torso_balance()->held);
+  const WalkEvaluator<double> walk = make_walk(robot(), params);
+  ASSERT_TRUE(walk.torso_balance().has_value());
+  EXPECT_TRUE(walk.torso_balance()->held);
   std::size_t samples = 0, held_central = 0;
   double worst = 1e300, pitch_min = 1e300, pitch_max = -1e300;
   const WalkSummary summary = run_walk(walk, [&](const WalkSample<double>& s) {
@@ -293,7 +293,8 @@ TEST_P(FixedZmpScenario, TheZmpOfTheWalkStaysInTheRegionAtEverySample) {
 }
 
 TEST_P(FixedZmpScenario, TheTorsoProfileIsSmoothAtRestAtBothEndsAndItsDerivativesMatchCentralDifferences) {
-  const GaitPlan<double> plan(robot(), scenario(GetParam()));
+  const WalkEvaluator<double> walk = make_walk(robot(), scenario(GetParam()));
+  const GaitPlan<double>& plan = walk.plan();
   ASSERT_FALSE(plan.torso_pitch().empty());
   GaitSample<double> s, plus, minus;
   for (double t : {0.0, static_cast<double>(plan.duration())}) {
@@ -333,7 +334,7 @@ INSTANTIATE_TEST_SUITE_P(Surfaces, FixedZmpScenario,
 TEST(FixedZmp, AGivenIntervalOnTheStanceSoleIsHeld) {
   GaitParams params = scenario("level-fixed-zmp");
   params.zmp_region = ZmpRegion{false, -0.075, 0.105};  // 25 mm inside the heel and toe
-  const WalkEvaluator<double> walk(robot(), params);
+  const WalkEvaluator<double> walk = make_walk(robot(), params);
   const double handover = zmp_handover_time;
   std::size_t checked = 0;
   run_walk(walk, [&](const WalkSample<double>& s) {
@@ -352,7 +353,7 @@ TEST(FixedZmp, AGivenIntervalOnTheStanceSoleIsHeld) {
 
 void expect_infeasible(const GaitParams& params, const std::vector<std::string>& parts) {
   try {
-    const WalkEvaluator<double> walk(robot(), params);
+    const WalkEvaluator<double> walk = make_walk(robot(), params);
     ADD_FAILURE() << "the fixed ZMP was held";
   } catch (const InfeasibleError& e) {
     EXPECT_EQ(e.parameter(), "zmp_region");
@@ -383,9 +384,10 @@ TEST(FixedZmp, ARegionOffTheFootIsRefused) {
 TEST(FixedZmp, TheMovingZmpKeepsTheConstantTorsoPitch) {
   GaitParams params = scenario("level");
   params.torso_pitch = 0.1;
-  const GaitPlan<double> plan(robot(), params);
+  const WalkEvaluator<double> walk = make_walk(robot(), params);
+  const GaitPlan<double>& plan = walk.plan();
   EXPECT_TRUE(plan.torso_pitch().empty());
-  EXPECT_FALSE(plan.torso_balance().has_value());
+  EXPECT_FALSE(walk.torso_balance().has_value());
   GaitSample<double> s;
   plan.evaluate(1.3, s);
   EXPECT_EQ(s.base.pitch, 0.1);

@@ -16,7 +16,7 @@
 
 #include "biped7/io/gait_config.hpp"
 #include "biped7/io/urdf_loader.hpp"
-#include "biped7/walk/walk_evaluator.hpp"
+#include "biped7/walk/walk.hpp"
 
 namespace biped7 {
 namespace {
@@ -63,7 +63,7 @@ class WalkScenario : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(WalkScenario, EquationOfMotionWithBothFeetHoldsAtEverySample) {
   const GaitParams params = scenario(GetParam());
-  const WalkEvaluator<double> walk(robot(), params);
+  const WalkEvaluator<double> walk = make_walk(robot(), params);
   const double weight = robot().total_mass() * params.gravity;  // [N]; moments relative to weight · 1 m
   double worst = 0;
   std::size_t samples = 0;
@@ -102,7 +102,7 @@ TEST_P(WalkScenario, EquationOfMotionWithBothFeetHoldsAtEverySample) {
 }
 
 TEST_P(WalkScenario, ZmpOfEquation30EqualsTheZmpOfTheGroundReaction) {
-  const WalkEvaluator<double> walk(robot(), scenario(GetParam()));
+  const WalkEvaluator<double> walk = make_walk(robot(), scenario(GetParam()));
   double worst = 0;
   run_walk(walk, [&](const WalkSample<double>& s) {
     worst = std::max(worst, (s.zmp.point - s.zmp_from_reaction.point).norm());
@@ -111,7 +111,7 @@ TEST_P(WalkScenario, ZmpOfEquation30EqualsTheZmpOfTheGroundReaction) {
 }
 
 TEST_P(WalkScenario, MarginIsTheSignedDistanceToThePolygon) {
-  const WalkEvaluator<double> walk(robot(), scenario(GetParam()));
+  const WalkEvaluator<double> walk = make_walk(robot(), scenario(GetParam()));
   run_walk(walk, [&](const WalkSample<double>& s) {
     const double along = along_polygon(s.polygon, s.zmp.point);
     const double expected = std::min(along, s.polygon.length() - along);
@@ -127,7 +127,7 @@ TEST_P(WalkScenario, MarginIsTheSignedDistanceToThePolygon) {
 
 TEST_P(WalkScenario, SingleSupportTorquesEqualTheStancePivotChain) {
   const GaitParams params = scenario(GetParam());
-  const WalkEvaluator<double> walk(robot(), params);
+  const WalkEvaluator<double> walk = make_walk(robot(), params);
   double worst = 0;
   int compared = 0;
   run_walk(walk, [&](const WalkSample<double>& s) {
@@ -166,7 +166,7 @@ KneeTorque knee_torque(const char* name) {
   KneeTorque k;
   double sum = 0;
   std::size_t n = 0;
-  run_walk(WalkEvaluator<double>(robot(), scenario(name)), [&](const WalkSample<double>& s) {
+  run_walk(make_walk(robot(), scenario(name)), [&](const WalkSample<double>& s) {
     const double knee = std::max(std::abs(s.tau(1)), std::abs(s.tau(4)));
     k.peak = std::max(k.peak, knee);
     if (s.margin >= 0) k.peak_balanced = std::max(k.peak_balanced, knee);
@@ -209,7 +209,7 @@ TEST(Walk, DesignedStartKeepsTheZmpBetweenTheFlatFeet) {
   shorter.hip_height_min = 0.55;
   shorter.hip_height_max = 0.57;
   for (const GaitParams& params : {GaitParams{}, shorter}) {
-    const WalkEvaluator<double> walk(robot(), params);
+    const WalkEvaluator<double> walk = make_walk(robot(), params);
     const double lift_off = walk.plan().breakpoints().step_begin(0) + params.double_support_time;
     double lowest = 1e300;
     int samples = 0;
@@ -227,7 +227,7 @@ TEST(Walk, DesignedStartKeepsTheZmpBetweenTheFlatFeet) {
 
 TEST(Walk, HeelStrikeOfThePlanIsReportedForEveryStep) {
   const GaitParams params = scenario("level");
-  const WalkSummary s = run_walk(WalkEvaluator<double>(robot(), params), [](const auto&) {});
+  const WalkSummary s = run_walk(make_walk(robot(), params), [](const auto&) {});
   ASSERT_EQ(static_cast<int>(s.impacts.size()), s.steps);
   for (const ImpactReport<double>& i : s.impacts) {
     EXPECT_GE(i.energy_lost, 0.0);
@@ -240,7 +240,7 @@ TEST(Walk, HeelStrikeOfThePlanIsReportedForEveryStep) {
 }
 
 TEST(Walk, SamplesAreStrictlyIncreasingAndCoverTheWalk) {
-  const WalkEvaluator<double> walk(robot(), GaitParams{});
+  const WalkEvaluator<double> walk = make_walk(robot(), GaitParams{});
   double last = -1;
   run_walk(walk, [&](const WalkSample<double>& s) {
     ASSERT_GT(s.plan.time, last);
@@ -263,7 +263,7 @@ TEST(Walk, AnInfeasibleWalkNamesTheParameterToBlame) {
   riser.terrain = {TerrainSegment{TerrainType::stairs, 2, 0, 0.5, 0.15}};
   for (const auto& [params, message] : {std::pair{far, "step_length = 1.2 m is out of reach"},
                                         std::pair{riser, "terrain[0].riser = 0.5 m is out of reach"}}) {
-    const WalkEvaluator<double> walk(robot(), params);  // the plan is built; the walk finds the failure
+    const WalkEvaluator<double> walk = make_walk(robot(), params);  // the plan is built; the walk finds the failure
     try {
       run_walk(walk, [](const WalkSample<double>&) {});
       ADD_FAILURE() << "walked: " << message;

@@ -59,6 +59,8 @@
 #include "biped7/dynamics/impact.hpp"
 #include "biped7/model/model.hpp"
 #include "biped7/motion/gait_plan.hpp"
+#include "biped7/motion/sample_times.hpp"
+#include "biped7/walk/walk.hpp"
 
 namespace biped7 {
 
@@ -231,7 +233,8 @@ class Simulation {
   Simulation(const Model& model, const GaitParams& gait, const SimulationOptions& options)
       : model_(model),
         options_((validate(options), options)),
-        plan_(model, gait),
+        plan_(feasible_plan(model, gait)),
+        times_(options.control_period, plan_.duration()),
         schedule_(contact_schedule(plan_)),
         truth_(FloatingBaseParameters<double>::from_model(model, gait.gravity)),
         estimate_(FloatingBaseParameters<double>::from_model(model_with_mass_error(model, options.mass_error),
@@ -240,8 +243,7 @@ class Simulation {
         adaptive_(estimate_, options.gains, model.leg(Side::left).thigh_length()) {
     period_ = options.control_period;
     h_ = period_ / options.substeps;
-    end_ = static_cast<double>(plan_.duration());
-    count_ = static_cast<std::size_t>(std::ceil(end_ / period_ - 1e-9)) + 1;
+    end_ = times_.duration();
     result_.controller = options.controller;
     result_.theta_true = truth_.theta;
     result_.theta_initial = estimate_.theta;
@@ -270,8 +272,8 @@ class Simulation {
   const FloatingBaseParameters<double>& truth() const noexcept { return truth_; }
   const FloatingBaseParameters<double>& estimate() const noexcept { return estimate_; }
   /// Number of rows (control instants, the end of the walk included).
-  std::size_t sample_count() const noexcept { return count_; }
-  bool done() const noexcept { return k_ >= count_; }
+  std::size_t sample_count() const noexcept { return times_.size(); }
+  bool done() const noexcept { return k_ >= times_.size(); }
   /// The result so far (complete once done()).
   const SimulationResult& result() const noexcept { return result_; }
   /// The current state.
@@ -282,7 +284,7 @@ class Simulation {
   /// torques, then integrates to the next instant through any event. No allocation, never throws.
   SimulationStatus step(SimulationRow& row) noexcept {
     if (done()) return SimulationStatus::done;
-    const double t = time_of(k_);
+    const double t = times_[k_];
     row.time = t;
     while (segment_ + 1 < schedule_.size() && schedule_[segment_ + 1].begin <= t + 1e-9 * period_) {
       ++segment_;
@@ -347,7 +349,7 @@ class Simulation {
       return SimulationStatus::ok;
     }
     // Integrate to the next instant, through the events inside the period.
-    const double t_next = time_of(k_);
+    const double t_next = times_[k_];
     double a = t;
     std::size_t seg_index = segment_;
     while (true) {
@@ -367,11 +369,6 @@ class Simulation {
   }
 
  private:
-  double time_of(std::size_t k) const noexcept {
-    const double t = static_cast<double>(k) * period_;
-    return k + 1 >= count_ || t > end_ ? end_ : t;
-  }
-
   // The plan's joint reference at t.
   SimulationStatus reference(double t, JointReference<double>& ref) noexcept {
     plan_.evaluate(t, sample_);
@@ -595,6 +592,7 @@ class Simulation {
   Model model_;
   SimulationOptions options_;
   GaitPlan<double> plan_;
+  SampleTimes times_;  // the control instants
   std::vector<ScheduleSegment> schedule_;
   FloatingBaseParameters<double> truth_, estimate_;
   ComputedTorqueController<double> computed_torque_;
@@ -607,7 +605,7 @@ class Simulation {
   Vector9<double> q_ctrl_ = Vector9<double>::Zero(), qd_ctrl_ = Vector9<double>::Zero();  // predicted
   Eigen::Matrix<double, 6, 1> anchor_ = Eigen::Matrix<double, 6, 1>::Zero();
   double period_ = 0.001, h_ = 0.001, end_ = 0, work_ = 0;
-  std::size_t count_ = 0, k_ = 0, segment_ = 0;
+  std::size_t k_ = 0, segment_ = 0;
   bool finished_ = false;
   SimulationResult result_;
 };

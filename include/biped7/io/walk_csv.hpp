@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "biped7/io/gait_csv.hpp"
-#include "biped7/walk/walk_evaluator.hpp"
+#include "biped7/walk/walk.hpp"
 
 namespace biped7 {
 

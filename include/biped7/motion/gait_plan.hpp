@@ -14,20 +14,15 @@
 ///   with the velocity and acceleration of the rotations at both ends, so the ankle is C².
 /// The hip x and z are one curve each over the whole walk, built block by block with the
 /// boundary states of breakpoints.hpp (C² across steps and terrain segments). The torso pitch is
-/// the configured constant torso_pitch (moving ZMP), or with zmp_mode: fixed the profile that the
-/// auto detector of torso_balance.hpp finds so that the ZMP stays in zmp_region; where none
-/// within the torso's range does, the plan throws biped7::InfeasibleError naming the step, the
-/// time and how far out the ZMP stays.
+/// the design's constant torso_pitch, or a profile given by set_torso_pitch (the fixed ZMP's,
+/// walk/fixed_zmp.hpp).
 /// A cubic spline meets a condition on velocity and acceleration at one end with one extra knot
 /// in the end interval (spline.hpp); the Vandermonde fit takes them as extra rows (degree 6 for
 /// an ankle swing, 7 for a foot angle, like the chapter's "sixth-order polynomial").
 ///
-/// At construction the plan is sampled (every sample_period, at most 5 ms apart, and at every
-/// breakpoint) and every sample's IK is solved: a step the legs cannot reach throws
-/// biped7::InfeasibleError naming the parameter to blame, its value and the largest value the
-/// legs reach, e.g. "step_length = 1.2 m is out of reach: the leg reaches at most 0.62 m at
-/// hip_height_min = 0.6 m". A swing foot that would cut into the ground (a too low
-/// ankle_peak_height or stair clearance) is refused the same way.
+/// The plan only plans: whether the legs reach every pose, whether a foot cuts into the ground
+/// and where the ZMP lies are found by the walk's evaluator (walk/walk_evaluator.hpp) and its
+/// passes (walk/feasibility.hpp, walk/fixed_zmp.hpp).
 
 #include <algorithm>
 #include <cmath>
@@ -41,13 +36,10 @@
 #include "biped7/core/error.hpp"
 #include "biped7/model/gait_params.hpp"
 #include "biped7/motion/gait_sample.hpp"
-#include "biped7/motion/ik.hpp"
-#include "biped7/motion/kinematics.hpp"
+#include "biped7/motion/sample_times.hpp"
 #include "biped7/model/model.hpp"
 #include "biped7/core/planar.hpp"
 #include "biped7/motion/spline.hpp"
-#include "biped7/walk/support_polygon.hpp"
-#include "biped7/walk/torso_balance.hpp"
 #include "biped7/motion/vandermonde.hpp"
 
 namespace biped7 {
@@ -80,38 +72,18 @@ PiecewisePolynomial<Scalar> fit_with_ends(Interpolation interpolation,
   return VandermondeFit<Scalar>(c, t0, t1, what).curve();
 }
 
-/// The first sample at which a plan fails, if any (see GaitPlan::check).
-template <class Scalar>
-struct PlanFailure {
-  enum class Kind { reach, ground } kind = Kind::reach;
-  LegIk<Scalar> ik{};      ///< for reach: the failing leg's report
-  Side side = Side::left;  ///< for ground: the foot
-  Scalar time{0};          ///< [s]
-  Scalar depth{0};         ///< for ground: how far below the ground, [m]
-};
-
-/// How far below the ground a foot may be at a sample before the plan is refused, in [m]: 1 µm,
-/// far below any physical meaning, above the rounding of the contact geometry (1e-16 m) and the
-/// sub-micrometre third-order lift of a polynomial toe (Vandermonde) at lift-off.
-inline constexpr double ground_tolerance = 1e-6;
 
 /// The planned walk.
 template <class Scalar>
 class GaitPlan {
  public:
-  /// Builds the plan; throws biped7::Error (invalid parameter) or biped7::InfeasibleError.
-  GaitPlan(const Model& model, const GaitParams& params)
-      : GaitPlan(model, params, true, HipDesign<Scalar>::of(params)) {}
+  /// Builds the plan from the gait's parameters; throws biped7::Error for an invalid parameter
+  /// (validate(), or breakpoints no curve can be fitted through).
+  GaitPlan(const Model& model, const GaitParams& params) : GaitPlan(model, params, HipDesign<Scalar>::of(params)) {}
 
-  /// Builds without the feasibility check (used by it, and by tests that probe limits).
-  static GaitPlan unchecked(const Model& model, const GaitParams& params) {
-    return GaitPlan(model, params, false, HipDesign<Scalar>::of(params));
-  }
-  /// As unchecked, with the hip variables from `design` instead of `params` (optimize.hpp seeds
+  /// As above, with the hip variables from `design` instead of `params` (the optimizer seeds
   /// them with automatic-differentiation scalars).
-  static GaitPlan unchecked(const Model& model, const GaitParams& params, const HipDesign<Scalar>& design) {
-    return GaitPlan(model, params, false, design);
-  }
+  GaitPlan(const Model& model, const GaitParams& params, const HipDesign<Scalar>& design);
 
   const GaitParams& params() const noexcept { return params_; }
   const GaitBreakpoints<Scalar>& breakpoints() const noexcept { return bp_; }
@@ -120,10 +92,11 @@ class GaitPlan {
   /// End of the walk, N T_c + T_d, in [s]; it starts at 0.
   Scalar duration() const noexcept { return bp_.t_end; }
 
-  /// With zmp_mode fixed: the torso pitch profile [rad] that the auto detector found (the base
-  /// pitch of evaluate()), and its report; empty with the moving ZMP.
+  /// The torso pitch profile [rad] given by set_torso_pitch (the base pitch of evaluate());
+  /// empty: the design's constant torso_pitch.
   const PiecewisePolynomial<Scalar>& torso_pitch() const noexcept { return torso_; }
-  const std::optional<TorsoBalanceReport>& torso_balance() const noexcept { return balance_report_; }
+  /// Replaces the constant torso pitch by `profile` over the walk [rad] (the fixed ZMP's).
+  void set_torso_pitch(const PiecewisePolynomial<double>& profile);
 
   /// The hip (base) curves over the whole walk.
   const PiecewisePolynomial<Scalar>& hip_x() const noexcept { return hip_x_; }
@@ -137,17 +110,10 @@ class GaitPlan {
   const Scalar& swing_split(int k) const noexcept { return swing(k).split; }
 
   /// The output sample times: 0, sample_period, 2 sample_period, … and the end of the walk.
-  std::vector<Scalar> sample_times() const { return times_every(Scalar(params_.sample_period)); }
+  SampleTimes sample_times() const { return SampleTimes(params_.sample_period, scalar_value(duration())); }
 
   /// The sample at `t` [s] (clamped to [0, duration()]). No allocation, never throws.
   void evaluate(const Scalar& t_in, GaitSample<Scalar>& out) const noexcept;
-
-  /// Samples the plan (every `period`, and at every breakpoint) and returns the first sample
-  /// whose IK fails or where a foot is more than ground_tolerance below the ground.
-  std::optional<PlanFailure<Scalar>> check(const Model& model, const Scalar& period) const;
-
-  /// How far the sole (heel to toe) of a foot in state `foot` is above the ground, in [m].
-  Scalar foot_clearance(const Model& model, const FootState<Scalar>& foot, Side side) const noexcept;
 
  private:
   // The curves of one swing: the foot angle; the toe (x, z) from lift-off to the split time
@@ -159,15 +125,7 @@ class GaitPlan {
     FootState<Scalar> landed;  // after the strike: flat at ankle[4], pitch −angle[3], at rest
   };
 
-  // `design`: the hip variables (HipDesign::of(params), or seeded for gradients). `balance`: with
-  // zmp_mode fixed, find the torso profile (the feasibility bisection of require_feasible builds
-  // its probe plans without it: the torso does not move the legs).
-  GaitPlan(const Model& model, const GaitParams& params, bool checked, const HipDesign<Scalar>& design,
-           bool balance = true);
-
   const SwingCurves& swing(int k) const noexcept { return swings_[static_cast<std::size_t>(k)]; }
-
-  std::vector<Scalar> times_every(const Scalar& period) const;
 
   // The ankle from a point of the foot: ankle = c + R(p) o with o the ankle's offset from that
   // point in the foot frame and p = −θ_a the foot pitch; c (with its rates) is the point's
@@ -214,11 +172,6 @@ class GaitPlan {
 
   void evaluate_foot(Side side, int k, const Scalar& t, FootState<Scalar>& f) const noexcept;
 
-  // Feasibility at configuration time (see the file comment).
-  void require_feasible(const Model& model) const;
-
-  // The fixed ZMP: the torso profile of torso_balance.hpp (zmp_mode fixed).
-  void balance_torso(const Model& model);
 
   GaitParams params_;
   Scalar torso_pitch_{0};  // the design's, [rad]
@@ -226,8 +179,7 @@ class GaitPlan {
   std::vector<SwingCurves> swings_;
   PiecewisePolynomial<Scalar> hip_x_, hip_z_;
   std::array<FootState<Scalar>, 2> standing_{};  // each foot where the walk starts, at rest
-  PiecewisePolynomial<Scalar> torso_;  // the fixed-ZMP torso pitch; empty: the constant torso_pitch
-  std::optional<TorsoBalanceReport> balance_report_;
+  PiecewisePolynomial<Scalar> torso_;  // set_torso_pitch's profile; empty: the constant torso_pitch
 };
 
 template <class Scalar>
@@ -274,49 +226,9 @@ void GaitPlan<Scalar>::evaluate(const Scalar& t_in, GaitSample<Scalar>& out) con
   }
 }
 
-template <class Scalar>
-std::optional<PlanFailure<Scalar>> GaitPlan<Scalar>::check(const Model& model, const Scalar& period) const {
-  std::vector<Scalar> times = times_every(period);
-  for (const auto& w : bp_.swings) times.insert(times.end(), w.time.begin(), w.time.end());
-  for (const auto& b : bp_.hip) times.push_back(b.t_mid);
-  std::sort(times.begin(), times.end());
-  GaitSample<Scalar> s;
-  JointMotion<Scalar> j;
-  for (const Scalar& t : times) {
-    evaluate(t, s);
-    if (solve_ik(model, s, j) != IkStatus::ok) {
-      PlanFailure<Scalar> f;
-      f.kind = PlanFailure<Scalar>::Kind::reach;
-      f.ik = j.legs[0].status != IkStatus::ok ? j.legs[0] : j.legs[1];
-      f.time = t;
-      return f;
-    }
-    for (Side side : {Side::left, Side::right}) {
-      const Scalar gap = foot_clearance(model, s.foot(side), side);
-      if (gap < -Scalar(ground_tolerance)) {
-        PlanFailure<Scalar> f;
-        f.kind = PlanFailure<Scalar>::Kind::ground;
-        f.side = side;
-        f.time = t;
-        f.depth = -gap;
-        return f;
-      }
-    }
-  }
-  return std::nullopt;
-}
 
 template <class Scalar>
-Scalar GaitPlan<Scalar>::foot_clearance(const Model& model, const FootState<Scalar>& foot, Side side) const noexcept {
-  const Leg& leg = model.leg(side);
-  const Vector2<Scalar> heel = foot.ankle + rotate_pitch(foot.pitch, Vector2<Scalar>(leg.heel.cast<Scalar>()));
-  const Vector2<Scalar> toe = foot.ankle + rotate_pitch(foot.pitch, Vector2<Scalar>(leg.toe.cast<Scalar>()));
-  return bp_.terrain.clearance(heel, toe);
-}
-
-template <class Scalar>
-GaitPlan<Scalar>::GaitPlan(const Model& model, const GaitParams& params, bool checked,
-                           const HipDesign<Scalar>& design, bool balance)
+GaitPlan<Scalar>::GaitPlan(const Model& model, const GaitParams& params, const HipDesign<Scalar>& design)
     : params_(params), torso_pitch_(design.torso_pitch) {
   validate(params);
   bp_ = make_breakpoints<Scalar>(model, params, design);
@@ -328,20 +240,16 @@ GaitPlan<Scalar>::GaitPlan(const Model& model, const GaitParams& params, bool ch
     standing.ankle = f.sole + rotate_pitch(Scalar(-f.angle), Vector2<Scalar>(-sole));
     standing.set_pitch(Scalar(-f.angle));
   }
-  if (checked) require_feasible(model);
-  if (balance && params_.zmp_mode == ZmpMode::fixed) balance_torso(model);
 }
 
 template <class Scalar>
-std::vector<Scalar> GaitPlan<Scalar>::times_every(const Scalar& period) const {
-  std::vector<Scalar> t;
-  for (long i = 0;; ++i) {
-    const Scalar ti = Scalar(static_cast<double>(i)) * period;
-    if (ti > bp_.t_end - period * Scalar(1e-9)) break;
-    t.push_back(ti);
+void GaitPlan<Scalar>::set_torso_pitch(const PiecewisePolynomial<double>& profile) {
+  torso_ = PiecewisePolynomial<Scalar>();
+  for (std::size_t i = 0; i < profile.piece_count(); ++i) {
+    typename PiecewisePolynomial<Scalar>::Coefficients c;
+    for (Eigen::Index j = 0; j < c.size(); ++j) c[j] = Scalar(profile.coefficients(i)[j]);
+    torso_.append(Scalar(profile.breaks()[i]), Scalar(profile.breaks()[i + 1]), c);
   }
-  t.push_back(bp_.t_end);
-  return t;
 }
 
 template <class Scalar>
@@ -487,230 +395,6 @@ void GaitPlan<Scalar>::evaluate_foot(Side side, int k, const Scalar& t, FootStat
   ankle_from(th, f.pitch_cos, f.pitch_sin, toe ? w.ankle_from_toe : w.ankle_from_heel, Vector2<Scalar>(x.value, z.value),
              Vector2<Scalar>(x.first, z.first), Vector2<Scalar>(x.second, z.second), f.ankle, f.ankle_d,
              f.ankle_dd);
-}
-
-template <class Scalar>
-void GaitPlan<Scalar>::require_feasible(const Model& model) const {
-  const Scalar period = std::min(Scalar(params_.sample_period), Scalar(0.005));
-  const std::optional<PlanFailure<Scalar>> failure = check(model, period);
-  if (!failure) return;
-  const auto feasible = [&](const GaitParams& p) {
-    try {
-      validate(p);
-      return !GaitPlan(model, p, false, HipDesign<Scalar>::of(p), false).check(model, period).has_value();
-    } catch (const Error&) {
-      return false;
-    }
-  };
-  // Largest value of a parameter in [lo, hi] that is feasible (lo feasible, hi not).
-  const auto largest = [&](double lo, double hi, auto&& with) {
-    for (int i = 0; i < 40 && hi - lo > 1e-4; ++i) {
-      const double mid = (lo + hi) / 2;
-      (feasible(with(mid)) ? lo : hi) = mid;
-    }
-    return lo;
-  };
-  const auto mm = [](double v) { return format_value(std::floor(v * 1000 + 1e-9) / 1000); };
-  const std::string at_hip = " at hip_height_min = " + format_value(params_.hip_height_min) + " m";
-  if (failure->kind == PlanFailure<Scalar>::Kind::reach) {
-    // A stair riser the legs cannot climb: blame it if the same walk on flat treads works.
-    for (std::size_t i = 0; i < params_.terrain.size(); ++i) {
-      const TerrainSegment& s = params_.terrain[i];
-      if (s.type != TerrainType::stairs || s.riser == 0) continue;
-      const auto with = [&](double h) {
-        GaitParams q = params_;
-        q.terrain[i].riser = s.riser > 0 ? h : -h;
-        return q;
-      };
-      if (!feasible(with(0))) continue;
-      const double best = largest(0, std::abs(s.riser), with);
-      const std::string key = "terrain[" + std::to_string(i) + "].riser";
-      throw InfeasibleError(key, format_value(s.riser) + " m",
-                            key + " = " + format_value(s.riser) +
-                                " m is out of reach: the leg reaches at most " + mm(best) + " m" + at_hip);
-    }
-    // The step length, down to the shortest that validate() allows.
-    const double shortest = params_.x_ed + params_.x_sd + 1e-3;
-    const auto with_d = [&](double d) {
-      GaitParams q = params_;
-      q.step_length = d;
-      q.ankle_peak_distance = params_.ankle_peak_distance * d / params_.step_length;
-      return q;
-    };
-    if (shortest < params_.step_length && feasible(with_d(shortest))) {
-      const double best = largest(shortest, params_.step_length, with_d);
-      throw InfeasibleError("step_length", format_value(params_.step_length) + " m",
-                            "step_length = " + format_value(params_.step_length) +
-                                " m is out of reach: the leg reaches at most " + mm(best) + " m" + at_hip);
-    }
-    const LegIk<Scalar>& ik = failure->ik;
-    throw InfeasibleError(
-        "hip_height_max", format_value(params_.hip_height_max) + " m",
-        "the gait is out of reach at t = " + format_value(scalar_value(failure->time)) + " s: the " +
-            side_name(ik.side) + " leg is asked to span " + mm(scalar_value(ik.distance)) + " m (" +
-            to_string(ik.status) + "), its reach is " + mm(scalar_value(ik.reach)) +
-            " m; check hip_height_min = " + format_value(params_.hip_height_min) + " m, hip_height_max = " +
-            format_value(params_.hip_height_max) + " m, x_ed and x_sd");
-  }
-  throw InfeasibleError(
-      "ankle_peak_height", format_value(params_.ankle_peak_height) + " m",
-      "ankle_peak_height = " + format_value(params_.ankle_peak_height) + " m: the " + side_name(failure->side) +
-          " foot would go " + format_value(scalar_value(failure->depth)) + " m into the ground at t = " +
-          format_value(scalar_value(failure->time)) +
-          " s; " +
-          (params_.interpolation == Interpolation::vandermonde
-               ? std::string("the Vandermonde polynomials of this swing oscillate, use interpolation: spline")
-               : std::string("raise ankle_peak_height (or the stairs' clearance)")));
-}
-
-// The fixed ZMP (torso_balance.hpp): the per-sample terms of eq. (30) apart from the torso
-// pitch, the target regions and the torso range, then the auto detector.
-template <class Scalar>
-void GaitPlan<Scalar>::balance_torso(const Model& model) {
-  for (Side side : {Side::left, Side::right})
-    if (!model.leg(side).hip_origin.isZero())
-      throw Error("zmp_mode", "fixed",
-                  std::string("zmp_mode = fixed needs the hip joints at the torso frame's origin (CONVENTIONS.md), so "
-                              "that the legs' motion does not depend on the torso pitch; the URDF puts ") +
-                      side_name(side) + "_hip at (" + format_value(model.leg(side).hip_origin.x()) + ", " +
-                      format_value(model.leg(side).hip_origin.y()) + ") m");
-  const auto d = [](const Scalar& v) { return scalar_value(v); };
-  const auto d2 = [&](const Vector2<Scalar>& v) { return Vector2d(d(v.x()), d(v.y())); };
-  const TorsoBody body{model.torso.mass, model.torso.inertia, model.torso.com, params_.gravity};
-  std::vector<TorsoZmpTerms> terms;
-  GaitSample<Scalar> s;
-  JointMotion<Scalar> joints;
-  RobotKinematics<Scalar> kin;
-  double range_lo = -torso_pitch_limit, range_hi = torso_pitch_limit;
-  const std::string region = zmp_region_text(params_.zmp_region);
-  for (const Scalar& t : sample_times()) {
-    evaluate(t, s);  // constant torso pitch: the legs' motion does not depend on it
-    if (solve_ik(model, s, joints) != IkStatus::ok) {
-      require_feasible(model);  // names the parameter to blame
-      throw InfeasibleError("walk", "t = " + format_value(d(t)) + " s",
-                            "a leg cannot reach at t = " + format_value(d(t)) + " s");
-    }
-    forward_kinematics(model, s, joints, kin);
-    TorsoZmpTerms tm;
-    tm.time = d(t);
-    tm.step = s.step;
-    tm.phase = s.phase;
-    // Contacts as the walk finds them (walk.hpp): the heel and toe on the terrain; in single
-    // support only the stance foot.
-    Vector2d points[4];
-    int n = 0;
-    bool contact[2] = {false, false};
-    double foot_rear[2] = {0, 0};
-    for (Side side : {Side::left, Side::right}) {
-      const auto k = static_cast<std::size_t>(side);
-      if (!s.foot(side).on_ground) continue;
-      if (s.phase == Phase::single_support && side != s.support) continue;
-      for (const Vector2<Scalar>* p : {&kin.heel[k], &kin.toe[k]})
-        if (std::abs(d(p->y() - bp_.terrain.height(p->x()))) < 1e-7) {
-          points[n++] = d2(*p);
-          contact[k] = true;
-        }
-    }
-    if (n == 0) {
-      throw InfeasibleError("walk", "t = " + format_value(d(t)) + " s",
-                            "no foot touches the ground at t = " + format_value(d(t)) + " s");
-    }
-    const SupportPolygon<double> polygon = hull_along(points, n, Vector2d(1, 0));
-    const double length = polygon.length();
-    tm.line_point = polygon.rear;
-    tm.line_tangent = length > 0 ? Vector2d((polygon.front - polygon.rear) / length) : Vector2d(1, 0);
-    tm.polygon_length = length;
-    // The legs' share of eq. (30) (zmp.hpp): Σ m (a − g⃗) and its moment with Σ I α.
-    for (std::size_t i = 1; i < link_count; ++i) {
-      const LinkInertia& b = link_inertia(model, static_cast<LinkId>(i));
-      const LinkState<Scalar>& l = kin.links[i];
-      const Vector2d f(b.mass * d(l.com_acceleration.x()), b.mass * (d(l.com_acceleration.y()) + params_.gravity));
-      tm.legs_force += f;
-      tm.legs_moment += d(l.com.y()) * f.x() - d(l.com.x()) * f.y() + b.inertia * d(l.alpha);
-    }
-    tm.hip = d2(s.base.position);
-    tm.hip_acceleration = d2(s.base.acceleration);
-    // The target region along the polygon line (torso_balance.hpp): in single support the
-    // region on the stance foot, widening to the heel over the first and to the toe over the
-    // last zmp_handover_time of the phase; in double support the span between the feet.
-    const ZmpRegion& want = params_.zmp_region;
-    if (s.phase == Phase::single_support) {
-      const double sole = along_polygon(polygon, d2(kin.sole[static_cast<std::size_t>(s.support)]));
-      const double lo = want.automatic ? auto_region_inset * length : std::max(0.0, sole + want.min);
-      const double hi = want.automatic ? (1 - auto_region_inset) * length : std::min(length, sole + want.max);
-      if (!(lo < hi)) {
-        const Leg& leg = model.leg(s.support);
-        throw InfeasibleError("zmp_region", region,
-                              "zmp_region = " + region + " lies outside the stance foot at t = " +
-                                  format_value(d(t)) + " s (step " + std::to_string(s.step) +
-                                  ", single support): the sole spans " +
-                                  format_value(leg.heel.x() - leg.sole.x()) + " m to " +
-                                  format_value(leg.toe.x() - leg.sole.x()) + " m from the ankle");
-      }
-      const double t_single = d(t) - (d(bp_.step_begin(s.step)) + params_.double_support_time);
-      const double t_left = d(bp_.step_begin(s.step + 1)) - d(t);
-      const double handover = std::min(zmp_handover_time, 0.25 * (params_.cycle_time - params_.double_support_time));
-      tm.lo = lo * std::clamp(t_single / handover, 0.0, 1.0);
-      tm.hi = length - (length - hi) * std::clamp(t_left / handover, 0.0, 1.0);
-    } else if (want.automatic) {
-      tm.lo = 0;
-      tm.hi = length;
-    } else {
-      for (std::size_t k = 0; k < 2; ++k)
-        foot_rear[k] = std::min(along_polygon(polygon, d2(kin.heel[k])), along_polygon(polygon, d2(kin.toe[k])));
-      const bool both = contact[0] && contact[1];
-      const std::size_t rear = both ? (foot_rear[0] <= foot_rear[1] ? 0 : 1) : (contact[0] ? 0 : 1);
-      const std::size_t front = both ? 1 - rear : rear;
-      tm.lo = std::max(0.0, along_polygon(polygon, d2(kin.sole[rear])) + want.min);
-      tm.hi = std::min(length, along_polygon(polygon, d2(kin.sole[front])) + want.max);
-      if (!(tm.lo <= tm.hi))
-        throw InfeasibleError("zmp_region", region,
-                              "zmp_region = " + region + " lies outside the support polygon at t = " +
-                                  format_value(d(t)) + " s (step " + std::to_string(s.step) +
-                                  ", double support)");
-    }
-    // The torso range: both hip joints within their URDF limits (hip = thigh pitch − θ).
-    for (Side side : {Side::left, Side::right}) {
-      const JointLimits& hip = model.leg(side).limits[0];
-      const double thigh = d(joints.legs[static_cast<std::size_t>(side)].thigh_pitch);
-      range_lo = std::max(range_lo, thigh - hip.upper);
-      range_hi = std::min(range_hi, thigh - hip.lower);
-    }
-    terms.push_back(tm);
-  }
-  if (!(range_lo <= range_hi))
-    throw InfeasibleError("zmp_mode", "fixed",
-                          "zmp_mode = fixed: the hip joint limits leave the torso no pitch that suits the whole "
-                          "walk (it would need at least " + format_value(range_lo) + " rad and at most " +
-                              format_value(range_hi) + " rad)");
-  std::vector<double> bounds;
-  for (int k = 0; k < step_count(); ++k) {
-    if (k > 0) bounds.push_back(d(bp_.step_begin(k)));  // step 0's double support starts at 0
-    bounds.push_back(d(bp_.step_begin(k)) + params_.double_support_time);
-  }
-  bounds.push_back(d(bp_.step_begin(step_count())));
-  TorsoBalance balance = solve_torso_balance(body, terms, torso_profile_breaks(bounds, d(duration())), range_lo,
-                                             range_hi, params_.torso_pitch);
-  const TorsoBalanceReport& r = balance.report;
-  if (!r.held) {
-    const double out = -r.worst_distance;
-    const char* where = r.worst_zmp < r.worst_lo ? "behind" : "ahead of";
-    throw InfeasibleError(
-        "zmp_region", region,
-        "zmp_mode = fixed: no torso motion within [" + format_value(std::round(r.range_lo * 1000) / 1000) + ", " +
-            format_value(std::round(r.range_hi * 1000) / 1000) + "] rad holds the ZMP in zmp_region = " + region +
-            ": at t = " + format_value(std::round(r.worst_time * 1e6) / 1e6) + " s (step " + std::to_string(r.worst_step) + ", " +
-            phase_name(r.worst_phase) + " support) it stays " + format_value(std::round(out * 10000) / 10000) +
-            " m " + where + " the region (" + format_value(std::round(r.worst_lo * 10000) / 10000) + " to " +
-            format_value(std::round(r.worst_hi * 10000) / 10000) +
-            " m from the polygon's rear end); slow the hip down (x_ed, x_sd, hip heights) or widen the region");
-  }
-  for (std::size_t i = 0; i < balance.pitch.piece_count(); ++i) {
-    typename PiecewisePolynomial<Scalar>::Coefficients c;
-    for (Eigen::Index j = 0; j < c.size(); ++j) c[j] = Scalar(balance.pitch.coefficients(i)[j]);
-    torso_.append(Scalar(balance.pitch.breaks()[i]), Scalar(balance.pitch.breaks()[i + 1]), c);
-  }
-  balance_report_ = r;
 }
 
 // The double-precision plan is compiled once, in the library (src/motion/gait_plan.cpp); other scalar

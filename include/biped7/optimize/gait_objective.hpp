@@ -1,13 +1,13 @@
 #pragma once
 /// \file gait_objective.hpp
-/// The gait objectives of the hip optimization (issue 6), evaluated over a whole walk without
-/// writing files: the peak or RMS knee torque over both legs, the actuator energy
+/// The gait objectives of the hip optimization, passes over a whole walk that write no files: the peak or RMS knee torque over both legs, the actuator energy
 /// ∫ Σ_j |τ_j q̇_j| dt, and the stability margin (Huang's choice, to be maximized: returned
 /// negated so that every objective is minimized).
 
 #include <cmath>
 
-#include "biped7/walk/walk_evaluator.hpp"
+#include "biped7/walk/walk.hpp"
+#include "biped7/walk/walk_summary.hpp"
 
 namespace biped7 {
 
@@ -50,23 +50,34 @@ struct GaitObjectives {
   }
 };
 
+/// The actuator energy ∫ Σ_j |τ_j q̇_j| dt of the samples added, in time order, by the
+/// trapezoidal rule [J].
+class ActuatorEnergy {
+ public:
+  void add(const WalkSample<double>& s) noexcept {
+    double power = 0;
+    for (Eigen::Index j = 0; j < 6; ++j) power += std::abs(s.tau(j) * s.joints.qd(j));
+    if (!first_) joules_ += 0.5 * (power + last_power_) * (s.plan.time - last_time_);
+    first_ = false;
+    last_power_ = power;
+    last_time_ = s.plan.time;
+  }
+  double joules() const noexcept { return joules_; }
+
+ private:
+  double joules_ = 0, last_time_ = 0, last_power_ = 0;
+  bool first_ = true;
+};
+
 /// Walks the whole gait once (run_walk, no output) and returns every objective. Throws
 /// InfeasibleError like run_walk.
 inline GaitObjectives evaluate_objectives(const WalkEvaluator<double>& walk) {
   GaitObjectives o;
-  double last_time = 0, last_power = 0;
-  bool first = true;
-  o.summary = run_walk(walk, [&](const WalkSample<double>& s) {
-    double power = 0;
-    for (Eigen::Index j = 0; j < 6; ++j) power += std::abs(s.tau(j) * s.joints.qd(j));
-    if (!first) o.energy += 0.5 * (power + last_power) * (s.plan.time - last_time);
-    first = false;
-    last_power = power;
-    last_time = s.plan.time;
-  });
+  ActuatorEnergy energy;
+  o.summary = run_walk(walk, [&](const WalkSample<double>& s) { energy.add(s); });
+  o.energy = energy.joules();
   o.knee_peak = o.summary.peak_knee_torque();
-  // Both knees over every sample, from the summary's per-joint RMS (joints 1 and 4 are the knees).
-  o.knee_rms = std::sqrt(0.5 * (o.summary.rms_tau[1] * o.summary.rms_tau[1] + o.summary.rms_tau[4] * o.summary.rms_tau[4]));
+  o.knee_rms = o.summary.knee_rms();
   o.min_margin = o.summary.min_margin;
   return o;
 }

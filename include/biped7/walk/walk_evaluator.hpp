@@ -1,16 +1,16 @@
 #pragma once
 /// \file walk_evaluator.hpp
-/// The whole walk, sample by sample: the planned motion (trajectory.hpp), both legs' IK
-/// (ik.hpp), the links' motion (kinematics.hpp), the ground reactions and joint torques from the
-/// floating-base dynamics (dynamics.hpp), the ZMP two ways (zmp.hpp) and the stability margin
-/// (support_polygon.hpp); and the heel-strike impact of every step (impact.hpp).
+/// The walk's evaluator: one sample of the whole walk, filled in order into one workspace
+/// (WalkSample) — the planned motion (motion/gait_plan.hpp), both legs' IK (motion/ik.hpp), the
+/// links' motion (motion/kinematics.hpp), the contacts (contacts.hpp), the ZMP two ways (zmp.hpp)
+/// and the stability margin (support_polygon.hpp), the ground reactions and joint torques from
+/// the floating-base dynamics (dynamics/dynamics.hpp); and the heel-strike impact of every step
+/// (dynamics/impact.hpp). A sample that cannot be evaluated returns a failure record (WalkFailure:
+/// when, which leg, what failed and by how much), so that no caller re-plans to explain it.
+/// Feasibility (feasibility.hpp), the fixed ZMP's torso (fixed_zmp.hpp), the summaries
+/// (walk_summary.hpp) and the objectives (optimize/) are passes over this evaluator.
 ///
-/// Contacts: a foot touches the ground at those of its heel and toe that lie on the terrain
-/// (within 1e-7 m), so a flat foot contacts along heel–toe and a foot turning about its toe or
-/// heel at that one point. The support polygon is the hull of all contact points; the ZMP lies
-/// on its line (the ground surface, or on stairs the line through the two feet's contacts).
-///
-/// Torques are those of the gait as planned with the feet held by the ground (CONVENTIONS.md):
+/// Torques are those of the gait as planned with the feet held by the ground (docs/conventions.md):
 /// - single support: the stance foot's ground wrench (f_x, f_z, n_y) and the six torques are the
 ///   unique solution of H q̈ + C q̇ + G = Sᵀτ + J_stanceᵀ λ;
 /// - double support (more unknowns than equations), the **distribution rule**: the total ground
@@ -33,6 +33,7 @@
 #include <cmath>
 #include <string>
 #include <utility>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -46,11 +47,13 @@
 #include "biped7/model/model.hpp"
 #include "biped7/walk/support_polygon.hpp"
 #include "biped7/motion/gait_plan.hpp"
+#include "biped7/walk/contacts.hpp"
+#include "biped7/walk/torso_balance.hpp"
 #include "biped7/walk/zmp.hpp"
 
 namespace biped7 {
 
-/// Outcome of evaluating one sample of the walk.
+/// What failed at one sample of the walk.
 enum class WalkStatus : int {
   ok = 0,
   ik_failed = 1,           ///< a leg cannot reach (see WalkSample::joints.legs)
@@ -59,15 +62,31 @@ enum class WalkStatus : int {
   foot_below_ground = 4,   ///< a foot would cut into the ground (more than ground_tolerance)
 };
 
-/// How the ground holds one foot at one sample.
-template <class Scalar>
-struct FootReaction {
-  bool in_contact = false;
-  bool heel_down = false;   ///< the heel touches the ground
-  bool toe_down = false;    ///< the toe touches the ground
-  Scalar rear{0}, front{0}; ///< the foot's contact interval along the polygon line [m]
-  Vector2<Scalar> force{Vector2<Scalar>::Zero()};  ///< ground force on the foot, world [N]
-  Vector2<Scalar> cop{Vector2<Scalar>::Zero()};    ///< its centre of pressure, world [m]
+/// How far WalkEvaluator::evaluate goes, in the order of its work; each stage includes those
+/// before it.
+enum class WalkStage : int {
+  kinematics = 0,  ///< the plan sample, the IK, the links' motion and the ground check
+  contacts = 1,    ///< and the floating-base coordinates, the contacts and the support polygon
+  zmp = 2,         ///< and the ZMP of eq. (30) and the stability margin
+  dynamics = 3,    ///< and the ground reactions, the joint torques and the ZMP from the reactions
+};
+
+/// The record of a sample that could not be evaluated: when, where, what and by how much.
+struct WalkFailure {
+  WalkStatus what = WalkStatus::ok;  ///< ok: the sample was evaluated
+  double time = 0;                   ///< [s]
+  int step = 0;                      ///< step index of the sample (GaitSample::step)
+  Phase phase = Phase::double_support;
+  Side side = Side::left;  ///< ik_failed: the leg; foot_below_ground: the foot
+  /// By how much: ik_failed, the span asked beyond the leg's reach (too_close: the span short
+  /// of the shortest) [m]; foot_below_ground, the depth [m]; no_contact, the least height of a
+  /// foot meant to bear load [m]; no_ground_reaction, the normal ground reaction (≤ 0) [N].
+  double amount = 0;
+  IkStatus ik = IkStatus::ok;  ///< ik_failed: the leg's IK status
+  double distance = 0;         ///< ik_failed: the hip-to-ankle span asked [m]
+  double reach = 0;            ///< ik_failed: the leg's reach [m] (its shortest, for too_close)
+
+  bool failed() const noexcept { return what != WalkStatus::ok; }
 };
 
 /// Everything about one sample of the walk.
@@ -92,21 +111,17 @@ struct WalkSample {
   FootReaction<Scalar>& foot(Side side) noexcept { return feet[static_cast<std::size_t>(side)]; }
 };
 
-/// The walk of a robot and a gait: built once (the plan, with its feasibility check, and the
-/// dynamics parameters), then evaluated at any time without allocation.
+/// The walk of a robot and a gait: built once (the plan and the dynamics parameters), then
+/// evaluated at any time without allocation. With zmp_mode: fixed the torso profile is the fixed
+/// ZMP pass's (fixed_zmp.hpp, which make_walk in walk.hpp applies); until it is set the torso
+/// holds the design's constant pitch.
 template <class Scalar>
 class WalkEvaluator {
  public:
-  /// Throws biped7::Error for invalid parameters. The plan's feasibility (every pose within
-  /// reach, no foot below the ground) is checked by evaluate() sample by sample, which does the
-  /// IK anyway, rather than by a second pass over the plan (GaitPlan's checked constructor):
-  /// run_walk turns the first failure into the checked plan's InfeasibleError, which names the
-  /// parameter to blame.
+  /// Throws biped7::Error for invalid parameters. Whether every sample can be evaluated is found
+  /// sample by sample (evaluate), or over the whole plan by feasibility.hpp.
   WalkEvaluator(const Model& model, const GaitParams& params)
-      : model_(model),
-        params_(params),
-        plan_(GaitPlan<Scalar>::unchecked(model, params)),
-        dynamics_(FloatingBaseParameters<Scalar>::from_model(model, params.gravity)) {}
+      : WalkEvaluator(model, params, HipDesign<Scalar>::of(params)) {}
 
   /// As above, with the hip variables (x_ed, x_sd, H_min, H_max, torso pitch) from `design`:
   /// with automatic-differentiation scalars seeded there, every output of evaluate() carries
@@ -114,26 +129,31 @@ class WalkEvaluator {
   WalkEvaluator(const Model& model, const GaitParams& params, const HipDesign<Scalar>& design)
       : model_(model),
         params_(params),
-        plan_(GaitPlan<Scalar>::unchecked(model, params, design)),
+        plan_(model, params, design),
         dynamics_(FloatingBaseParameters<Scalar>::from_model(model, params.gravity)) {}
+
+  /// Sets the torso pitch profile found by the fixed ZMP pass, and its report.
+  void set_torso(const TorsoBalance& balance) {
+    plan_.set_torso_pitch(balance.pitch);
+    torso_balance_ = balance.report;
+  }
+  /// The fixed ZMP's report, once set_torso was called.
+  const std::optional<TorsoBalanceReport>& torso_balance() const noexcept { return torso_balance_; }
 
   const Model& model() const noexcept { return model_; }
   const GaitParams& params() const noexcept { return params_; }
   const GaitPlan<Scalar>& plan() const noexcept { return plan_; }
   const FloatingBaseParameters<Scalar>& dynamics() const noexcept { return dynamics_; }
 
-  /// Evaluates the walk at time `t` [s]. No allocation, never throws.
-  WalkStatus evaluate(const Scalar& t, WalkSample<Scalar>& out) const noexcept;
+  /// Evaluates the walk at time `t` [s] up to stage `last` into `out`; returns the failure
+  /// record (failed() false when the sample was evaluated). No allocation, never throws.
+  WalkFailure evaluate(const Scalar& t, WalkSample<Scalar>& out, WalkStage last = WalkStage::dynamics) const noexcept;
 
   /// The heel strike that begins step `step` (1 … step_count()), at t_start + step · T_c: the foot
   /// that swung in step − 1 lands on its heel while the other stays flat.
   bool impact(int step, ImpactReport<Scalar>& out) const noexcept;
 
  private:
-  // Which of each foot's heel and toe touch the terrain (by the soles' gaps, indexed by
-  // Side); the polygon and its line.
-  bool find_contacts(const typename Terrain<Scalar>::SoleGaps (&gaps)[2], WalkSample<Scalar>& out) const noexcept;
-
   // Single support on a flat foot: the unique wrench of the held-foot dynamics. The base rows
   // of H q̈ + C q̇ + G = Sᵀτ + J_soleᵀ (f_x, f_z) + J_pitchᵀ n_y carry no torque, and their
   // Jacobian block is unit lower triangular (∂sole/∂(x, z) = I, ∂pitch/∂pitch = 1): solve down.
@@ -158,27 +178,55 @@ class WalkEvaluator {
   GaitParams params_;
   GaitPlan<Scalar> plan_;
   FloatingBaseParameters<Scalar> dynamics_;
+  std::optional<TorsoBalanceReport> torso_balance_;
 };
 
 template <class Scalar>
-WalkStatus WalkEvaluator<Scalar>::evaluate(const Scalar& t, WalkSample<Scalar>& out) const noexcept {
+WalkFailure WalkEvaluator<Scalar>::evaluate(const Scalar& t, WalkSample<Scalar>& out, WalkStage last) const noexcept {
   plan_.evaluate(t, out.plan);
-  if (solve_ik(model_, out.plan, out.joints) != IkStatus::ok) return WalkStatus::ik_failed;
+  const auto failure = [&](WalkStatus what, Side side, const Scalar& amount) noexcept {
+    WalkFailure f;
+    f.what = what;
+    f.time = scalar_value(out.plan.time);
+    f.step = out.plan.step;
+    f.phase = out.plan.phase;
+    f.side = side;
+    f.amount = scalar_value(amount);
+    return f;
+  };
+  if (solve_ik(model_, out.plan, out.joints) != IkStatus::ok) {
+    const LegIk<Scalar>& leg = out.joints.legs[0].status != IkStatus::ok ? out.joints.legs[0] : out.joints.legs[1];
+    WalkFailure f = failure(WalkStatus::ik_failed, leg.side,
+                            leg.status == IkStatus::too_close ? Scalar(leg.reach - leg.distance)
+                                                              : Scalar(leg.distance - leg.reach));
+    f.ik = leg.status;
+    f.distance = scalar_value(leg.distance);
+    f.reach = scalar_value(leg.reach);
+    return f;
+  }
   // The links' motion, reusing the IK's sines and cosines of the thigh and shank pitches.
   forward_kinematics(model_, out.plan, out.joints, out.kinematics);
   // Each sole's gaps above the ground, at its heel and toe from the kinematics (the IK's
   // 1e-12 m from the plan's): one terrain query for the check and for the contacts.
-  typename Terrain<Scalar>::SoleGaps gaps[2];
+  SolesGaps<Scalar> gaps;
   for (Side side : {Side::left, Side::right}) {
     const auto s = static_cast<std::size_t>(side);
     gaps[s] = plan_.terrain().sole_gaps(out.kinematics.heel[s], out.kinematics.toe[s]);
-    if (gaps[s].least < -Scalar(ground_tolerance)) return WalkStatus::foot_below_ground;
+    if (gaps[s].least < -Scalar(ground_tolerance))
+      return failure(WalkStatus::foot_below_ground, side, Scalar(-gaps[s].least));
   }
+  if (last == WalkStage::kinematics) return {};
   const BaseState<Scalar>& b = out.plan.base;
   out.q << b.position.x(), b.position.y(), b.pitch, out.joints.q;
   out.qd << b.velocity.x(), b.velocity.y(), b.pitch_d, out.joints.qd;
   out.qdd << b.acceleration.x(), b.acceleration.y(), b.pitch_dd, out.joints.qdd;
-  if (!find_contacts(gaps, out)) return WalkStatus::no_contact;
+  if (!find_contacts(out.plan, out.kinematics, gaps, out.feet, out.polygon, out.line_tangent)) {
+    const Side loaded = out.plan.phase == Phase::single_support ? out.plan.support
+                        : gaps[0].least < gaps[1].least      ? Side::left
+                                                             : Side::right;
+    return failure(WalkStatus::no_contact, loaded, gaps[static_cast<std::size_t>(loaded)].least);
+  }
+  if (last == WalkStage::contacts) return {};
 
   // The ZMP of eq. (30) on the polygon line, from the links' motion alone.
   LinkAccelerations<Scalar> links;
@@ -188,8 +236,9 @@ WalkStatus WalkEvaluator<Scalar>::evaluate(const Scalar& t, WalkSample<Scalar>& 
     links.angular_acc[i] = out.kinematics.links[i].alpha;
   }
   if (!zmp_from_links(model_, links, Scalar(params_.gravity), out.polygon.rear, out.line_tangent, out.zmp))
-    return WalkStatus::no_ground_reaction;
+    return failure(WalkStatus::no_ground_reaction, out.plan.support, out.zmp.normal_force);
   out.margin = stability_margin(out.polygon, out.zmp.point);
+  if (last == WalkStage::zmp) return {};
 
   // b = H q̈ + C q̇ + G, the generalized force the ground and the motors must supply, and both
   // feet's contact kinematics, in one generated call that never forms H.
@@ -232,60 +281,20 @@ WalkStatus WalkEvaluator<Scalar>::evaluate(const Scalar& t, WalkSample<Scalar>& 
   const Scalar rn = out.total_reaction.dot(normal);
   using std::abs;
   out.friction_ratio = rn > Scalar(0) ? abs(out.total_reaction.dot(out.line_tangent)) / rn : Scalar(0);
-  return WalkStatus::ok;
+  return {};
 }
 
 template <class Scalar>
 bool WalkEvaluator<Scalar>::impact(int step, ImpactReport<Scalar>& out) const noexcept {
   const Scalar t = plan_.breakpoints().step_begin(step);
   WalkSample<Scalar> s;
-  if (evaluate(t, s) != WalkStatus::ok) return false;
+  if (evaluate(t, s).failed()) return false;
   const Side striking = plan_.breakpoints().swings[static_cast<std::size_t>(step - 1)].side;
   const Vector2<Scalar> n(-s.line_tangent.y(), s.line_tangent.x());
   const bool ok = heel_strike(dynamics_, other(striking), s.q, s.qd, n, out);
   out.time = t;
   out.step = step;
   return ok;
-}
-
-template <class Scalar>
-bool WalkEvaluator<Scalar>::find_contacts(const typename Terrain<Scalar>::SoleGaps (&gaps)[2],
-                                          WalkSample<Scalar>& out) const noexcept {
-  using std::abs;
-  constexpr double tolerance = 1e-7;  // [m]: far above the IK's 1e-12, far below any lift
-  Vector2<Scalar> points[4];
-  int n = 0;
-  for (Side side : {Side::left, Side::right}) {
-    const auto s = static_cast<std::size_t>(side);
-    FootReaction<Scalar>& f = out.feet[s];
-    f = FootReaction<Scalar>{};
-    // In single support only the stance foot bears load, also at the lift-off instant itself,
-    // where the rear toe still touches the ground with zero force.
-    if (!out.plan.foot(side).on_ground) continue;
-    if (out.plan.phase == Phase::single_support && side != out.plan.support) continue;
-    const Vector2<Scalar>& heel = out.kinematics.heel[s];
-    const Vector2<Scalar>& toe = out.kinematics.toe[s];
-    f.heel_down = abs(gaps[s].heel) < Scalar(tolerance);
-    f.toe_down = abs(gaps[s].toe) < Scalar(tolerance);
-    f.in_contact = f.heel_down || f.toe_down;
-    if (f.heel_down) points[n++] = heel;
-    if (f.toe_down) points[n++] = toe;
-  }
-  if (n == 0) return false;
-  out.polygon = hull_along(points, n, Vector2<Scalar>(Scalar(1), Scalar(0)));
-  const Vector2<Scalar> d = out.polygon.front - out.polygon.rear;
-  const Scalar length = d.norm();
-  out.line_tangent = length > Scalar(0) ? Vector2<Scalar>(d / length) : Vector2<Scalar>(Scalar(1), Scalar(0));
-  for (Side side : {Side::left, Side::right}) {
-    const auto s = static_cast<std::size_t>(side);
-    FootReaction<Scalar>& f = out.feet[s];
-    if (!f.in_contact) continue;
-    const Scalar heel = along_polygon(out.polygon, out.kinematics.heel[s]);
-    const Scalar toe = along_polygon(out.polygon, out.kinematics.toe[s]);
-    f.rear = f.heel_down ? heel : toe;
-    f.front = f.toe_down ? toe : heel;
-  }
-  return true;
 }
 
 template <class Scalar>
@@ -335,7 +344,7 @@ void WalkEvaluator<Scalar>::distribute(const FootKinematics<Scalar> (&feet)[2], 
   f.force = (Scalar(1) - w_rear) * total;
   r.cop = origin + rear_at * out.line_tangent;
   f.cop = origin + front_at * out.line_tangent;
-  // Each foot is held by the ground (CONVENTIONS.md): its force at its centre of pressure is
+  // Each foot is held by the ground (docs/conventions.md): its force at its centre of pressure is
   // the force at its sole point plus the moment n_y that puts it there. For a foot turning on
   // its heel or toe with the ZMP inside the polygon that centre is the pivot itself; with the
   // ZMP outside, the foot carrying R has its centre of pressure off its contact (at the ZMP):
@@ -354,91 +363,5 @@ void WalkEvaluator<Scalar>::distribute(const FootKinematics<Scalar> (&feet)[2], 
 // The double-precision walk is compiled once, in the library (src/walk/walk_evaluator.cpp); other scalar
 // types (automatic differentiation) instantiate the definitions above.
 extern template class WalkEvaluator<double>;
-
-/// What a whole walk comes to (the CLI prints it on standard error).
-struct WalkSummary {
-  int steps = 0;                 ///< number of steps
-  double duration = 0;           ///< [s]
-  std::size_t samples = 0;       ///< rows evaluated
-  double min_margin = 1e300;     ///< smallest stability margin [m] ...
-  double min_margin_time = 0;    ///< ... at this time [s] ...
-  int min_margin_step = 0;       ///< ... in this step ...
-  Phase min_margin_phase = Phase::double_support;  ///< ... and phase
-  std::array<double, joint_count> peak_tau{};       ///< largest |τ| per joint [N·m]
-  std::array<double, joint_count> peak_tau_time{};  ///< when [s]
-  std::array<double, joint_count> rms_tau{};        ///< root mean square τ per joint over the samples [N·m]
-  double peak_friction_ratio = 0;                   ///< largest |R_t| / R_n
-  double max_eom_residual = 0;                      ///< largest |EOM residual| [N or N·m]
-  std::vector<ImpactReport<double>> impacts;        ///< one per heel strike
-  double impact_energy_lost = 0;                    ///< Σ energy lost [J]
-
-  /// Peak |knee torque| over both legs [N·m].
-  double peak_knee_torque() const noexcept {
-    return peak_tau[1] > peak_tau[4] ? peak_tau[1] : peak_tau[4];
-  }
-};
-
-/// The output times of a walk: 0, sample_period, 2 sample_period, … and its end.
-struct WalkTimes {
-  double period = 0;      ///< [s]
-  double end = 0;         ///< [s]
-  std::size_t count = 0;  ///< number of samples
-
-  explicit WalkTimes(const WalkEvaluator<double>& walk)
-      : period(walk.params().sample_period), end(walk.plan().duration()) {
-    const auto whole = static_cast<std::size_t>(std::floor(end / period + 1e-9));
-    // the end is a sample of its own unless the last period lands on it
-    count = whole + (end - static_cast<double>(whole) * period <= 1e-9 * period ? 1 : 2);
-  }
-  /// Time of sample i [s].
-  double at(std::size_t i) const noexcept {
-    const double t = static_cast<double>(i) * period;
-    return i + 1 == count || t > end ? end : t;
-  }
-};
-
-/// Throws the InfeasibleError of a sample that could not be evaluated: the checked plan's, which
-/// names the parameter to blame and the legs' reach, or else one naming the time and the leg.
-[[noreturn]] void throw_walk_failure(const WalkEvaluator<double>& walk, WalkStatus status, double t,
-                                            const WalkSample<double>& sample);
-
-/// Adds one sample to a summary (rms_tau holds sums of squares until finish_summary).
-void accumulate(WalkSummary& summary, const WalkSample<double>& sample) noexcept;
-
-/// Merges the summary of a later stretch of samples into `summary` (ties keep the earlier).
-void merge(WalkSummary& summary, const WalkSummary& later) noexcept;
-
-/// Completes a summary: the RMS torques, the walk's steps and duration, and its heel strikes.
-void finish_summary(const WalkEvaluator<double>& walk, WalkSummary& summary);
-
-/// Evaluates samples [begin, end) of the walk, calling `sink(const WalkSample<double>&)` for each
-/// in time order, and returns their (unfinished) summary. Throws InfeasibleError on a sample that
-/// cannot be evaluated.
-template <class Sink>
-WalkSummary run_walk_samples(const WalkEvaluator<double>& walk, const WalkTimes& times, std::size_t begin,
-                             std::size_t end, Sink&& sink) {
-  WalkSummary summary;
-  WalkSample<double> sample;
-  for (std::size_t i = begin; i < end; ++i) {
-    const double t = times.at(i);
-    const WalkStatus status = walk.evaluate(t, sample);
-    if (status != WalkStatus::ok) throw_walk_failure(walk, status, t, sample);
-    accumulate(summary, sample);
-    sink(static_cast<const WalkSample<double>&>(sample));
-  }
-  return summary;
-}
-
-/// Evaluates the whole walk at its output times (every sample_period, and its end) and calls
-/// `sink(const WalkSample<double>&)` for each, in time order; returns the summary. The
-/// optimizer calls it with a sink that does nothing, the CLI streams the CSV (walk_csv.hpp).
-/// Throws biped7::InfeasibleError naming the time and the leg if a sample cannot be evaluated.
-template <class Sink>
-WalkSummary run_walk(const WalkEvaluator<double>& walk, Sink&& sink) {
-  const WalkTimes times(walk);
-  WalkSummary summary = run_walk_samples(walk, times, 0, times.count, std::forward<Sink>(sink));
-  finish_summary(walk, summary);
-  return summary;
-}
 
 }  // namespace biped7

@@ -55,6 +55,21 @@ bool zero_moment_point_on_line(const Vector2<Scalar>& force, const Scalar& momen
   return true;
 }
 
+/// Adds one link's terms of eq. (30): its share m (a − g⃗) of the ground reaction to `force` [N]
+/// and that force's moment about the world origin with the link's I θ̈ to `moment` [N·m], from
+/// its centre of mass `com` [m], that point's acceleration `com_acc` [m/s²] and its pitch
+/// acceleration `angular_acc` [rad/s²].
+template <class Scalar>
+void add_link_reaction(const LinkInertia& body, const Vector2<Scalar>& com, const Vector2<Scalar>& com_acc,
+                       const Scalar& angular_acc, const Scalar& gravity, Vector2<Scalar>& force,
+                       Scalar& moment) noexcept {
+  const Scalar m(body.mass);
+  // m (a − g⃗) with g⃗ = (0, −g)
+  const Vector2<Scalar> f(m * com_acc.x(), m * (com_acc.y() + gravity));
+  force += f;
+  moment += com.y() * f.x() - com.x() * f.y() + Scalar(body.inertia) * angular_acc;
+}
+
 /// The ZMP from the links' motion, eq. (30) of the chapter generalised to any ground line:
 /// x_zmp = [Σ m_i (g cos λ + z̈_i) x_i − Σ m_i (g sin λ + ẍ_i) z_i − Σ I_i θ̈_i] / Σ m_i (g cos λ + z̈_i)
 /// in the F.C.S. Here the ground reaction is R = Σ m_i (a_i − g⃗) and its moment about the origin
@@ -66,14 +81,9 @@ bool zmp_from_links(const Model& model, const LinkAccelerations<Scalar>& links, 
                     ZmpPoint<Scalar>& out) noexcept {
   Vector2<Scalar> force(Scalar(0), Scalar(0));
   Scalar moment(0);
-  for (std::size_t i = 0; i < link_count; ++i) {
-    const LinkInertia& body = link_inertia(model, static_cast<LinkId>(i));
-    const Scalar m(body.mass);
-    // m (a − g⃗) with g⃗ = (0, −g)
-    const Vector2<Scalar> f(m * links.com_acc[i].x(), m * (links.com_acc[i].y() + gravity));
-    force += f;
-    moment += links.com[i].y() * f.x() - links.com[i].x() * f.y() + Scalar(body.inertia) * links.angular_acc[i];
-  }
+  for (std::size_t i = 0; i < link_count; ++i)
+    add_link_reaction(link_inertia(model, static_cast<LinkId>(i)), links.com[i], links.com_acc[i],
+                      links.angular_acc[i], gravity, force, moment);
   return zero_moment_point_on_line(force, moment, line_point, line_tangent, out);
 }
 

@@ -1,0 +1,45 @@
+#pragma once
+/// \file walk.hpp
+/// The walk as biped7-cli plans it: the evaluator of a robot and a gait with, under
+/// zmp_mode: fixed, the torso profile of the fixed ZMP pass; and the passes over it.
+
+#include "biped7/walk/feasibility.hpp"
+#include "biped7/walk/fixed_zmp.hpp"
+#include "biped7/walk/walk_evaluator.hpp"
+#include "biped7/walk/walk_summary.hpp"
+
+namespace biped7 {
+
+/// The walk of `model` and `params`, with the hip variables of `design`: the plan and the
+/// dynamics (WalkEvaluator) and, with zmp_mode fixed, the torso that holds the ZMP, found on
+/// the double-precision walk of the same design values. Throws biped7::Error for invalid
+/// parameters and biped7::InfeasibleError where the fixed ZMP cannot be held.
+template <class Scalar>
+WalkEvaluator<Scalar> make_walk(const Model& model, const GaitParams& params, const HipDesign<Scalar>& design) {
+  WalkEvaluator<Scalar> walk(model, params, design);
+  if (params.zmp_mode != ZmpMode::fixed) return walk;
+  if constexpr (std::is_same_v<Scalar, double>) {
+    walk.set_torso(fixed_zmp_torso(walk));
+  } else {
+    const HipDesign<double> values{scalar_value(design.x_ed), scalar_value(design.x_sd),
+                                   scalar_value(design.hip_height_min), scalar_value(design.hip_height_max),
+                                   scalar_value(design.torso_pitch)};
+    walk.set_torso(fixed_zmp_torso(WalkEvaluator<double>(model, params, values)));
+  }
+  return walk;
+}
+
+/// make_walk with the hip variables of `params`.
+inline WalkEvaluator<double> make_walk(const Model& model, const GaitParams& params) {
+  return make_walk(model, params, HipDesign<double>::of(params));
+}
+
+/// The plan of make_walk(model, params), once require_feasible (feasibility.hpp) found every
+/// pose within reach and no foot below the ground; throws biped7::InfeasibleError otherwise.
+inline GaitPlan<double> feasible_plan(const Model& model, const GaitParams& params) {
+  const WalkEvaluator<double> walk = make_walk(model, params);
+  require_feasible(walk);
+  return walk.plan();
+}
+
+}  // namespace biped7
