@@ -68,16 +68,9 @@ namespace biped7 {
 inline Model model_with_mass_error(const Model& model, const std::array<double, link_count>& mass_error) {
   Model m = model;
   for (std::size_t i = 0; i < link_count; ++i) {
-    const LinkInertia& li = link_inertia(model, static_cast<LinkId>(i));
-    LinkInertia scaled = li;
-    scaled.mass *= 1 + mass_error[i];
-    scaled.inertia *= 1 + mass_error[i];
-    if (i == 0) {
-      m.torso = scaled;
-    } else {
-      Leg& leg = m.legs[(i - 1) / 3];
-      ((i - 1) % 3 == 0 ? leg.thigh : ((i - 1) % 3 == 1 ? leg.shank : leg.foot)) = scaled;
-    }
+    LinkInertia& link = link_inertia(m, static_cast<LinkId>(i));
+    link.mass *= 1 + mass_error[i];
+    link.inertia *= 1 + mass_error[i];
   }
   return m;
 }
@@ -409,10 +402,10 @@ class Simulation {
       const FootContact f = side == Side::left ? c.left : c.right;
       if (f == FootContact::free) continue;
       foot_kinematics(truth_, side, q, zero, fk);
-      const int point = f == FootContact::heel ? 0 : (f == FootContact::toe ? 1 : 2);
+      const int point = static_cast<int>(contact_point(f));
       out(r++) = fk.position(2 * point);
       out(r++) = fk.position(2 * point + 1);
-      if (f == FootContact::flat) out(r++) = q(2) + q.segment<3>(3 + 3 * static_cast<int>(side)).sum();
+      if (f == FootContact::flat) out(r++) = q(2) + q.segment<3>(first_joint_coordinate(side)).sum();
     }
   }
   void anchor() noexcept { contact_positions(schedule_[segment_].contacts, q_, anchor_); }

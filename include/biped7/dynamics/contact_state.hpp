@@ -16,6 +16,12 @@ enum class FootContact : int {
   toe = 3,   ///< pivoting about the toe point, which is fixed (2 constraints)
 };
 
+/// The point of the foot that a contact holds: its heel or toe, or for a flat foot its sole
+/// point (with the foot's pitch).
+inline constexpr FootPoint contact_point(FootContact c) noexcept {
+  return c == FootContact::heel ? FootPoint::heel : (c == FootContact::toe ? FootPoint::toe : FootPoint::sole);
+}
+
 /// Number of scalar constraints that a foot contact imposes.
 inline constexpr int constraint_count(FootContact c) noexcept {
   return c == FootContact::flat ? 3 : (c == FootContact::free ? 0 : 2);

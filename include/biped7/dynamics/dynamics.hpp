@@ -317,7 +317,7 @@ template <class Scalar>
 void append_foot_constraint(Side side, FootContact contact, const FootKinematics<Scalar>& fk,
                             ContactConstraints<Scalar>& out) noexcept {
   if (contact == FootContact::free) return;
-  const int point = contact == FootContact::heel ? 0 : (contact == FootContact::toe ? 1 : 2);
+  const int point = static_cast<int>(contact_point(contact));
   const int r0 = out.rows;
   const int n = constraint_count(contact);
   out.jacobian.conservativeResize(r0 + n, 9);  // within the fixed maximum: no allocation
@@ -328,7 +328,7 @@ void append_foot_constraint(Side side, FootContact contact, const FootKinematics
     // The foot pitch is base_pitch + hip + knee + ankle of that leg: a constant row.
     out.jacobian.row(r0 + 2).setZero();
     out.jacobian(r0 + 2, 2) = Scalar(1);
-    const auto j0 = static_cast<Eigen::Index>(3 + 3 * static_cast<int>(side));
+    const auto j0 = static_cast<Eigen::Index>(first_joint_coordinate(side));
     out.jacobian.row(r0 + 2).template segment<3>(j0).setOnes();
     out.jdot_qd(r0 + 2) = Scalar(0);
   }
@@ -447,7 +447,7 @@ DynamicsStatus forward_dynamics(const FloatingBaseParameters<Scalar>& par,
     const FootContact c = side == Side::left ? contacts.left : contacts.right;
     if (c == FootContact::free) continue;
     const FootKinematics<Scalar>& fk = feet[static_cast<std::size_t>(side)];
-    const int point = c == FootContact::heel ? 0 : (c == FootContact::toe ? 1 : 2);
+    const int point = static_cast<int>(contact_point(c));
     for (int r = 0; r < 2; ++r) {
       z.col(rows) = fk.jacobian.row(2 * point + r).transpose();
       rhs(rows) = fk.jdot_qd(2 * point + r);
@@ -457,7 +457,7 @@ DynamicsStatus forward_dynamics(const FloatingBaseParameters<Scalar>& par,
       // The foot pitch is base_pitch + hip + knee + ankle of that leg: a constant row.
       z.col(rows).setZero();
       z(2, rows) = Scalar(1);
-      z.col(rows).template segment<3>(3 + 3 * static_cast<int>(side)).setOnes();
+      z.col(rows).template segment<3>(first_joint_coordinate(side)).setOnes();
       rhs(rows) = Scalar(0);
       ++rows;
     }

@@ -190,6 +190,14 @@ inline const LinkInertia& link_inertia(const Model& model, LinkId link) noexcept
   const Leg& leg = model.legs[static_cast<std::size_t>(i / 3)];
   return i % 3 == 0 ? leg.thigh : (i % 3 == 1 ? leg.shank : leg.foot);
 }
+inline LinkInertia& link_inertia(Model& model, LinkId link) noexcept {
+  return const_cast<LinkInertia&>(link_inertia(static_cast<const Model&>(model), link));
+}
+
+/// Index in the floating-base coordinates q = (base x, base z, base pitch, joints in
+/// joint_names order) of the hip joint of `side`'s leg; its knee and ankle follow. A foot's
+/// world pitch is q(2) plus its leg's three joints.
+inline constexpr int first_joint_coordinate(Side side) noexcept { return 3 + 3 * static_cast<int>(side); }
 
 /// A link's length in [m]: torso hip to top, thigh hip to knee, shank knee to ankle, foot heel
 /// to toe.

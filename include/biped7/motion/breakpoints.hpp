@@ -190,6 +190,10 @@ struct HipDesign {
   }
 };
 
+/// How far a leg may be stretched at the designed start, as a fraction of thigh + shank: the
+/// knees stay bent, off the straight-knee singularity of the IK.
+inline constexpr double start_reach_fraction = 0.95;
+
 /// Huang's periodic hip state of the steady step of `segment` (see the file comment).
 template <class Scalar>
 SteadyHip<Scalar> steady_hip(const GaitParams& p, const TerrainSegment& segment,
@@ -278,14 +282,14 @@ GaitBreakpoints<Scalar> make_breakpoints(const Model& model, const GaitParams& p
     // Eqs. (1)-(2), θ_a positive toe-up.
     w.angle = {w.start.angle, w.start.angle - qb, w.end.angle + qf, w.end.angle};
     // The contact points of the rotations (eqs. (3)-(7) are these rotations).
-    w.toe_pivot = w.start.sole + rotate_pitch(Scalar(-w.start.angle), Vector2<Scalar>(toe - sole));
-    w.heel_pivot = w.end.sole + rotate_pitch(Scalar(-w.end.angle), Vector2<Scalar>(heel - sole));
+    w.toe_pivot = w.start.point(toe - sole);
+    w.heel_pivot = w.end.point(heel - sole);
     w.ankle_from_toe = -toe;
     w.ankle_from_heel = -heel;
-    w.ankle[0] = w.start.sole + rotate_pitch(Scalar(-w.start.angle), Vector2<Scalar>(-sole));
+    w.ankle[0] = w.start.point(-sole);
     w.ankle[1] = SwingBreakpoints<Scalar>::pivoted(w.toe_pivot, w.ankle_from_toe, w.angle[1]);
     w.ankle[3] = SwingBreakpoints<Scalar>::pivoted(w.heel_pivot, w.ankle_from_heel, w.angle[2]);
-    w.ankle[4] = w.end.sole + rotate_pitch(Scalar(-w.end.angle), Vector2<Scalar>(-sole));
+    w.ankle[4] = w.end.point(-sole);
     // The peak, eqs. (3)-(7): L_ao along the stride (scaled by stride / 2 D_s), H_ao cos λ up.
     const Scalar fraction = Scalar(p.ankle_peak_distance) / (Scalar(2) * d);
     const Vector2<Scalar> base = w.start.sole + (w.end.sole - w.start.sole) * fraction;
@@ -353,14 +357,17 @@ GaitBreakpoints<Scalar> make_breakpoints(const Model& model, const GaitParams& p
     // H_min above the first foothold's surface, each leg at most 95 % stretched (off the
     // straight-knee singularity of the IK). The torso frame is at the hip joints.
     const Foothold<Scalar>& f0 = terrain.foothold(0);
+    const auto standing_ankle = [&](Side side) {
+      return terrain.foothold(side == Side::left ? 0 : 1).point(-model.leg(side).sole.cast<Scalar>());
+    };
+    const auto start_reach = [&](Side side) {
+      const Leg& leg = model.leg(side);
+      return start_reach_fraction * (leg.thigh_length() + leg.shank_length());
+    };
     const auto reachable = [&](const Scalar& x) {
       const Vector2<Scalar> hip(x, hip_z(0, (x - f0.sole.x()) / cos(f0.angle), hmin));
-      for (Side side : {Side::left, Side::right}) {
-        const Leg& leg = model.leg(side);
-        const Foothold<Scalar>& f = terrain.foothold(side == Side::left ? 0 : 1);
-        const Vector2<Scalar> ankle = f.sole + rotate_pitch(Scalar(-f.angle), Vector2<Scalar>(-leg.sole.cast<Scalar>()));
-        if ((hip - ankle).norm() > Scalar(0.95 * (leg.thigh_length() + leg.shank_length()))) return false;
-      }
+      for (Side side : {Side::left, Side::right})
+        if ((hip - standing_ankle(side)).norm() > Scalar(start_reach(side))) return false;
       return true;
     };
     if (reachable(want) || !reachable(lift_x)) return reachable(want) ? want : lift_x;
@@ -382,11 +389,8 @@ GaitBreakpoints<Scalar> make_breakpoints(const Model& model, const GaitParams& p
       Scalar f(0), fx(1);
       double worst = -1e300;
       for (Side side : {Side::left, Side::right}) {
-        const Leg& leg = model.leg(side);
-        const Foothold<Scalar>& fs = terrain.foothold(side == Side::left ? 0 : 1);
-        const Vector2<Scalar> ankle = fs.sole + rotate_pitch(Scalar(-fs.angle), Vector2<Scalar>(-leg.sole.cast<Scalar>()));
-        const double reach = 0.95 * (leg.thigh_length() + leg.shank_length());
-        const Vector2<Scalar> v = hip - ankle;
+        const double reach = start_reach(side);
+        const Vector2<Scalar> v = hip - standing_ankle(side);
         if (scalar_value(Scalar(v.norm())) - reach > worst) {
           worst = scalar_value(Scalar(v.norm())) - reach;
           f = v.squaredNorm() - Scalar(reach * reach);

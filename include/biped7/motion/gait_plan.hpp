@@ -235,9 +235,8 @@ GaitPlan<Scalar>::GaitPlan(const Model& model, const GaitParams& params, const H
   build(model);
   for (Side side : {Side::left, Side::right}) {
     const Foothold<Scalar>& f = bp_.terrain.foothold(side == Side::left ? 0 : 1);
-    const Vector2<Scalar> sole = model.leg(side).sole.cast<Scalar>();
     FootState<Scalar>& standing = standing_[static_cast<std::size_t>(side)];
-    standing.ankle = f.sole + rotate_pitch(Scalar(-f.angle), Vector2<Scalar>(-sole));
+    standing.ankle = f.point(-model.leg(side).sole.cast<Scalar>());
     standing.set_pitch(Scalar(-f.angle));
   }
 }

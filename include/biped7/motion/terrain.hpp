@@ -37,6 +37,12 @@ struct Foothold {
   Vector2<Scalar> sole{Vector2<Scalar>::Zero()};  ///< sole point under the ankle, world (x, z) in [m]
   Scalar angle{0};   ///< surface angle λ in [rad], positive uphill
   int segment = 0;   ///< index of the terrain segment it lies on
+
+  /// The world position of a point of a foot standing flat here, given in the foot frame
+  /// relative to the foot's sole point [m]: the foot's pitch is −λ.
+  Vector2<Scalar> point(const Vector2<Scalar>& from_sole) const noexcept {
+    return sole + rotate_pitch(Scalar(-angle), from_sole);
+  }
 };
 
 /// The ground profile and the footholds of a walk.

@@ -168,10 +168,10 @@ class WalkEvaluator {
   // about +y (the flat-foot constraint rows of dynamics.hpp: sole x, z and the foot pitch).
   static void add_foot_force(Side side, const Vector2<Scalar>& force, const Scalar& n_y,
                              const FootKinematics<Scalar>& fk, Vector9<Scalar>& ground) noexcept {
-    ground.noalias() += fk.jacobian.template middleRows<2>(4).transpose() * force;
+    ground.noalias() += fk.jacobian.template middleRows<2>(2 * static_cast<int>(FootPoint::sole)).transpose() * force;
     // The foot pitch is base pitch + hip + knee + ankle of that leg.
     ground(2) += n_y;
-    ground.template segment<3>(3 + 3 * static_cast<Eigen::Index>(side)).array() += n_y;
+    ground.template segment<3>(first_joint_coordinate(side)).array() += n_y;
   }
 
   Model model_;
