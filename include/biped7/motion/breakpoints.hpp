@@ -1,74 +1,11 @@
 #pragma once
 /// \file breakpoints.hpp
 /// The gait breakpoints of the chapter (§2.1-2.5, eqs. (1)-(13)) for every step of a walk over
-/// any terrain list, in world coordinates. Interpolating them is GaitPlan's job (trajectory.hpp).
-///
-/// ## The swing foot of step k (eqs. (1)-(8))
-/// Step k moves foot k mod 2 (left first) from foothold f_k to f_(k+2) (terrain.hpp). Its five
-/// instants are t_0 = k T_c (starts turning about its toe), t_lift = k T_c + T_d (leaves the
-/// ground), t_peak = k T_c + T_m, t_strike = (k+1) T_c (heel strike) and t_flat = (k+1) T_c + T_d
-/// (flat again). With θ_a the chapter's foot angle (positive toe-up; world foot pitch = −θ_a):
-///   θ_a = λ_start, λ_start − q_b, λ_end + q_f, λ_end at t_0, t_lift, t_strike, t_flat
-/// which is eq. (1) with q_gs = λ_start, q_gf = λ_end (the printed −q_gs is read as the ground
-/// angle at the start, as eq. (2) has it) and eq. (2) on a slope. The ankle at t_lift is the
-/// foot turned by q_b about its toe, at t_strike turned by q_f about its heel: that is exactly
-/// eqs. (3)-(7) (e.g. x = k D_s + l_an sin q_b + l_af (1 − cos q_b) on level ground), written
-/// once for any surface angle from the URDF's heel, toe and sole points. The OCR'd eq. (7)
-/// misprints l_an as l_am and the strike term l_an sin(q_f + λ) for l_an cos(q_f + λ); the
-/// rotation gives the latter. The peak: at t_peak the ankle is at the fraction L_ao/(2 D_s) of
-/// the way from the start sole point to the end one (eqs. (3), (6): k D_s + L_ao, scaled by
-/// cos λ on a slope; in the half-length last stride L_ao scales with the stride), and
-/// at H_ao cos λ above that point (eqs. (4), (7)); a stride that crosses a stair riser peaks
-/// instead at H_st (the segment's `clearance`) above the highest tread it spans, i.e. H_st is
-/// read as the ankle's height above the upper stair level. (Eq. (5) puts the peak at H_st above
-/// the middle tread, k h_s + H_st, which with Table 1 (h_s = 0.1, H_st = 0.15) would drag the
-/// toe over the next nosing 5 cm above the sole.) Over a crest the peak is measured from the
-/// ground under it rather than from the chord. A stride over a convex corner of the ground (a
-/// stair nosing or a crest) also gets, for each, ankle z breakpoints at H_st (nosing) or H_ao
-/// (crest) above it when the toe reaches it and when the heel leaves it (times found on the
-/// interpolated ankle x; GaitPlan adds them). Eq. (8): zero foot velocities at t_0 and
-/// t_flat; the plan also makes the accelerations zero there, so the foot leaves and rejoins
-/// rest with continuous acceleration.
-///
-/// ## The hip (eqs. (9)-(13)) in blocks, one per step
-/// Block k spans [k T_c, (k+1) T_c], counted from t_start (see the designed first step; block 0
-/// starts at 0, the last one runs on to the end of the walk, t_start + N T_c + T_d).
-/// Its x breakpoints are eq. (9)/(10) for any surface: f_k.x + x_ed cos λ_k at k T_c and
-/// f_(k+1).x − x_sd cos λ_(k+1) at k T_c + T_d. Its z breakpoints put the hip H cos λ vertically
-/// above the support plane under it: H_min at k T_c (above the lower of the rear and front
-/// surfaces: on a descent of stairs the front tread, see boundary_z), H_max at
-/// k T_c + (T_c + T_d)/2, the middle of single support (eq. (11) prints k T_c + .5(T_c − T_d), 0.18 s
-/// after lift-off with Table 1; Huang et al., whose hip the chapter takes, put H_max in the
-/// middle of single support, when the hip passes over the support foot, and with the printed
-/// time the hip rises while the rear foot is still pushing off and the rear leg runs out of
-/// reach on stairs after a slope),
-/// which reproduces eq. (12) (whose printed (k D_s − x_ed) sin λ is read as (k D_s + x_ed) sin λ,
-/// the hip's own along-slope position, and whose middle term uses the hip's x at that instant)
-/// and eq. (13) on stairs (the rear tread's height at k T_c, the support tread's after).
-/// Each block is fitted with given velocity and acceleration at both ends, so the hip is C²
-/// across steps. Those boundary states are:
-/// - Huang's periodic values (equal velocity and acceleration at k T_c and (k+1) T_c) of the
-///   steady step of the segment, from the periodic cubic spline through that step's
-///   breakpoints, when both neighbouring steps belong to the same segment; a steady block is
-///   then exactly Huang's periodic spline;
-/// - the mean of the two segments' periodic values at a boundary between two segments (the
-///   designed terrain transition);
-/// - zero at t = 0 and at the end: the walk starts and ends standing.
-/// Designed first step: the walk starts standing in a stride stance (terrain.hpp: the left foot
-/// one step length behind the right), both feet flat, the hip at rest H_min cos λ above the
-/// ground. Its first double support lasts a whole cycle, T_c instead of T_d: step k begins at
-/// t_start + k T_c with t_start = T_c − T_d, and the left foot starts turning about its toe at
-/// t_start. Over that double support the hip accelerates from rest into Huang's periodic motion
-/// (the spline through its lift-off position), starting half the distance its periodic lift-off
-/// speed would cover in T_c behind its
-/// lift-off position (a steady acceleration; no farther back than both legs reach). With
-/// only T_d to accelerate in (the earlier design) the hip needed several m/s² and threw the ZMP
-/// up to 0.3 m behind the rear foot; with both feet flat for T_c the ZMP stays between them.
-/// Step 0 is otherwise a full stride with every breakpoint of eqs. (1)-(13) (with the feet
-/// together instead, the hip could not keep up with a full-length swing and the swing leg ran
-/// out of reach). Designed last step: the swing foot lands beside the support foot
-/// at t_start + N T_c (f_(N+1) = f_N), the hip has no x breakpoint then and comes to rest over
-/// the feet at f_N, H_min cos λ_N above the ground, T_d later, when the landed foot is flat.
+/// any terrain list, in world coordinates: per step the swing foot's five instants, foot angles
+/// and ankle positions (eqs. (1)-(8)) and the hip's x and z breakpoints with their boundary
+/// states (eqs. (9)-(13)), including the designed first and last steps. docs/method.md says how
+/// each equation is read, where the printed ones are misprinted, and why. Interpolating the
+/// breakpoints is GaitPlan's job (gait_plan.hpp).
 
 #include <algorithm>
 #include <array>
@@ -242,16 +179,14 @@ CurvePoint<Scalar> steady_lift_off_state(const GaitParams& p, const HipDesign<Sc
   return x.evaluate(td);
 }
 
-/// Computes every breakpoint of the walk described by `params` for `model` (foot geometry from
-/// the URDF's heel, toe and sole points; the legs may differ). Throws biped7::Error on a
-/// parameter the breakpoints cannot be built from.
-/// `design` replaces the hip variables of `p` (the overload below takes them from `p`).
+namespace detail {
+
+// The swing of step k (eqs. (1)-(8)): its five instants, foot angles, pivots and ankle
+// breakpoints, the peak (eqs. (3)-(7)) and the ground corners it passes over.
 template <class Scalar>
-GaitBreakpoints<Scalar> make_breakpoints(const Model& model, const GaitParams& p, const HipDesign<Scalar>& design) {
+SwingBreakpoints<Scalar> swing_breakpoints(const Model& model, const GaitParams& p, const GaitBreakpoints<Scalar>& g,
+                                           int k) {
   using std::cos;
-  using std::sin;
-  GaitBreakpoints<Scalar> g;
-  g.terrain = Terrain<Scalar>(p);
   const Terrain<Scalar>& terrain = g.terrain;
   const int n = terrain.step_count();
   const Scalar tc = Scalar(p.cycle_time);
@@ -260,176 +195,89 @@ GaitBreakpoints<Scalar> make_breakpoints(const Model& model, const GaitParams& p
   const Scalar d = Scalar(p.step_length);
   const Scalar qb = Scalar(p.lift_off_angle);
   const Scalar qf = Scalar(p.strike_angle);
-  // The designed start (file comment): the first double support lasts T_c.
-  g.tc = tc;
-  g.t_start = tc - td;
-  g.t_end = g.step_begin(n) + td;
-  for (const TerrainSegment& s : p.terrain) g.steady.push_back(steady_hip<Scalar>(p, s, design));
-
-  for (int k = 0; k < n; ++k) {
-    SwingBreakpoints<Scalar> w;
-    w.step = k;
-    w.side = k % 2 == 0 ? Side::left : Side::right;
-    w.start = terrain.foothold(k);
-    w.end = terrain.foothold(k + 2);
-    const Foothold<Scalar>& support = terrain.foothold(k + 1);
-    const Leg& leg = model.leg(w.side);
-    const Vector2<Scalar> sole = leg.sole.cast<Scalar>();
-    const Vector2<Scalar> toe = leg.toe.cast<Scalar>();
-    const Vector2<Scalar> heel = leg.heel.cast<Scalar>();
-    const Scalar t0 = g.step_begin(k);
-    w.time = {t0, t0 + td, t0 + tm, t0 + tc, t0 + tc + td};
-    // Eqs. (1)-(2), θ_a positive toe-up.
-    w.angle = {w.start.angle, w.start.angle - qb, w.end.angle + qf, w.end.angle};
-    // The contact points of the rotations (eqs. (3)-(7) are these rotations).
-    w.toe_pivot = w.start.point(toe - sole);
-    w.heel_pivot = w.end.point(heel - sole);
-    w.ankle_from_toe = -toe;
-    w.ankle_from_heel = -heel;
-    w.ankle[0] = w.start.point(-sole);
-    w.ankle[1] = SwingBreakpoints<Scalar>::pivoted(w.toe_pivot, w.ankle_from_toe, w.angle[1]);
-    w.ankle[3] = SwingBreakpoints<Scalar>::pivoted(w.heel_pivot, w.ankle_from_heel, w.angle[2]);
-    w.ankle[4] = w.end.point(-sole);
-    // The peak, eqs. (3)-(7): L_ao along the stride (scaled by stride / 2 D_s), H_ao cos λ up.
-    const Scalar fraction = Scalar(p.ankle_peak_distance) / (Scalar(2) * d);
-    const Vector2<Scalar> base = w.start.sole + (w.end.sole - w.start.sole) * fraction;
-    // Over a crest (a slope change that bends down) the chord between the soles runs under
-    // the ground: measure from whichever is higher.
-    const Scalar ground = std::max(base.y(), terrain.height(base.x()));
-    Scalar peak_z = ground + Scalar(p.ankle_peak_height) * cos(support.angle);
-    // A stride over a riser: H_st above the highest tread it spans.
-    for (int j : {k - 1, k}) {
-      if (j < 0 || j >= n || terrain.riser_of_step(j) == Scalar(0)) continue;
-      const TerrainSegment& stairs = p.terrain[static_cast<std::size_t>(terrain.segment_of_step(j))];
-      const Scalar top = std::max({w.start.sole.y(), support.sole.y(), w.end.sole.y()});
-      peak_z = std::max(peak_z, Scalar(top + Scalar(stairs.clearance)));
-      w.clearance = std::max(w.clearance, Scalar(stairs.clearance));
-    }
-    // Corners the stride passes over: a stair nosing (H_st above it) or a crest (H_ao).
-    for (const Vector2<Scalar>& corner : terrain.corners()) {
-      if (!(corner.x() > w.start.sole.x() && corner.x() < w.end.sole.x())) continue;
-      bool nosing = false;
-      for (const Vector2<Scalar>& e : terrain.edges()) nosing = nosing || (e - corner).norm() < Scalar(1e-12);
-      w.nosings.push_back(corner);
-      w.nosing_clearance.push_back(nosing ? w.clearance : Scalar(p.ankle_peak_height));
-    }
-    w.ankle[2] = Vector2<Scalar>(base.x(), peak_z);
-    g.swings.push_back(w);
+  SwingBreakpoints<Scalar> w;
+  w.step = k;
+  w.side = k % 2 == 0 ? Side::left : Side::right;
+  w.start = terrain.foothold(k);
+  w.end = terrain.foothold(k + 2);
+  const Foothold<Scalar>& support = terrain.foothold(k + 1);
+  const Leg& leg = model.leg(w.side);
+  const Vector2<Scalar> sole = leg.sole.cast<Scalar>();
+  const Vector2<Scalar> toe = leg.toe.cast<Scalar>();
+  const Vector2<Scalar> heel = leg.heel.cast<Scalar>();
+  const Scalar t0 = g.step_begin(k);
+  w.time = {t0, t0 + td, t0 + tm, t0 + tc, t0 + tc + td};
+  // Eqs. (1)-(2), θ_a positive toe-up.
+  w.angle = {w.start.angle, w.start.angle - qb, w.end.angle + qf, w.end.angle};
+  // The contact points of the rotations (eqs. (3)-(7) are these rotations).
+  w.toe_pivot = w.start.point(toe - sole);
+  w.heel_pivot = w.end.point(heel - sole);
+  w.ankle_from_toe = -toe;
+  w.ankle_from_heel = -heel;
+  w.ankle[0] = w.start.point(-sole);
+  w.ankle[1] = SwingBreakpoints<Scalar>::pivoted(w.toe_pivot, w.ankle_from_toe, w.angle[1]);
+  w.ankle[3] = SwingBreakpoints<Scalar>::pivoted(w.heel_pivot, w.ankle_from_heel, w.angle[2]);
+  w.ankle[4] = w.end.point(-sole);
+  // The peak, eqs. (3)-(7): L_ao along the stride (scaled by stride / 2 D_s), H_ao cos λ up.
+  const Scalar fraction = Scalar(p.ankle_peak_distance) / (Scalar(2) * d);
+  const Vector2<Scalar> base = w.start.sole + (w.end.sole - w.start.sole) * fraction;
+  // Over a crest (a slope change that bends down) the chord between the soles runs under the
+  // ground: measure from whichever is higher.
+  const Scalar ground = std::max(base.y(), terrain.height(base.x()));
+  Scalar peak_z = ground + Scalar(p.ankle_peak_height) * cos(support.angle);
+  // A stride over a riser: H_st above the highest tread it spans.
+  for (int j : {k - 1, k}) {
+    if (j < 0 || j >= n || terrain.riser_of_step(j) == Scalar(0)) continue;
+    const TerrainSegment& stairs = p.terrain[static_cast<std::size_t>(terrain.segment_of_step(j))];
+    const Scalar top = std::max({w.start.sole.y(), support.sole.y(), w.end.sole.y()});
+    peak_z = std::max(peak_z, Scalar(top + Scalar(stairs.clearance)));
+    w.clearance = std::max(w.clearance, Scalar(stairs.clearance));
   }
+  // Corners the stride passes over: a stair nosing (H_st above it) or a crest (H_ao).
+  for (const Vector2<Scalar>& corner : terrain.corners()) {
+    if (!(corner.x() > w.start.sole.x() && corner.x() < w.end.sole.x())) continue;
+    bool nosing = false;
+    for (const Vector2<Scalar>& e : terrain.edges()) nosing = nosing || (e - corner).norm() < Scalar(1e-12);
+    w.nosings.push_back(corner);
+    w.nosing_clearance.push_back(nosing ? w.clearance : Scalar(p.ankle_peak_height));
+  }
+  w.ankle[2] = Vector2<Scalar>(base.x(), peak_z);
+  return w;
+}
 
-  // Hip blocks (eqs. (9)-(13)); see the file comment for the designed first and last steps.
-  const auto hip_x = [&](int j, const Scalar& along) {
-    const Foothold<Scalar>& f = terrain.foothold(j);
-    return f.sole.x() + along * cos(f.angle);
-  };
-  const auto hip_z = [&](int j, const Scalar& along, const Scalar& height) {
-    const Foothold<Scalar>& f = terrain.foothold(j);
-    return f.sole.y() + along * sin(f.angle) + height * cos(f.angle);
-  };
-  const Scalar xed = design.x_ed;
-  const Scalar xsd = design.x_sd;
-  const Scalar hmin = design.hip_height_min;
-  const Scalar hmax = design.hip_height_max;
-  // Hip z at k T_c (k ≥ 1): H_min cos λ above the lower of the rear (f_k) and front (f_(k+1))
-  // surfaces under the hip. Going up that is the rear one, as eq. (13) has it; going down it is
-  // the front one: eq. (13) read literally for a descent keeps the hip a riser too high for the
-  // front leg to reach the lower tread at heel strike. On a straight slope both planes agree.
-  const auto boundary_z = [&](int k) {
-    using std::tan;
-    const Scalar x = hip_x(k, xed);
-    Scalar best(0);
-    for (int j : {k, k + 1}) {
-      const Foothold<Scalar>& f = terrain.foothold(j);
-      const Scalar z = f.sole.y() + (x - f.sole.x()) * tan(f.angle) + hmin * cos(f.angle);
-      if (j == k || z < best) best = z;
-    }
-    return best;
-  };
-  // The designed start: the hip leaves rest with a steady acceleration over the first double
-  // support, so it starts half the distance that its speed at lift-off would cover in that time
-  // behind its position at lift-off (no farther back than both legs reach).
-  const CurvePoint<Scalar> lift = steady_lift_off_state<Scalar>(p, design);
-  const Scalar lift_scale = cos(terrain.foothold(1).angle);  // along the surface to world x
-  const auto start_x = [&]() {
-    const Scalar lift_x = hip_x(1, -xsd);
-    const Scalar want = lift_x - lift.first * lift_scale * (g.t_start + td) / Scalar(2);
-    // Both legs must reach their flat feet from there with the knees still bent: the hip
-    // H_min above the first foothold's surface, each leg at most 95 % stretched (off the
-    // straight-knee singularity of the IK). The torso frame is at the hip joints.
-    const Foothold<Scalar>& f0 = terrain.foothold(0);
-    const auto standing_ankle = [&](Side side) {
-      return terrain.foothold(side == Side::left ? 0 : 1).point(-model.leg(side).sole.cast<Scalar>());
-    };
-    const auto start_reach = [&](Side side) {
-      const Leg& leg = model.leg(side);
-      return start_reach_fraction * (leg.thigh_length() + leg.shank_length());
-    };
-    const auto reachable = [&](const Scalar& x) {
-      const Vector2<Scalar> hip(x, hip_z(0, (x - f0.sole.x()) / cos(f0.angle), hmin));
-      for (Side side : {Side::left, Side::right})
-        if ((hip - standing_ankle(side)).norm() > Scalar(start_reach(side))) return false;
-      return true;
-    };
-    if (reachable(want) || !reachable(lift_x)) return reachable(want) ? want : lift_x;
-    Scalar behind = want, ahead = lift_x;  // bisect for the farthest reachable start
-    for (int i = 0; i < 60; ++i) {
-      const Scalar mid = (behind + ahead) / Scalar(2);
-      (reachable(mid) ? ahead : behind) = mid;
-    }
-    if constexpr (std::is_floating_point_v<Scalar>) {
-      return ahead;
-    } else {
-      // An automatic-differentiation Scalar (optimize.hpp's gradients): the bisection carries
-      // no derivative of the reach boundary. The start x* solves F(x) = |hip(x) − ankle|² −
-      // (0.95 L)² = 0 for the leg at its limit; one Newton step from x*'s value, with F in
-      // Scalar, leaves the value (F ≈ 0) and gives dx*/dp = −F_p / F_x, the implicit
-      // function's derivative. hip z is linear in x with slope tan λ (hip_z above).
-      const Scalar x(scalar_value(ahead));
-      const Vector2<Scalar> hip(x, hip_z(0, (x - f0.sole.x()) / cos(f0.angle), hmin));
-      Scalar f(0), fx(1);
-      double worst = -1e300;
-      for (Side side : {Side::left, Side::right}) {
-        const double reach = start_reach(side);
-        const Vector2<Scalar> v = hip - standing_ankle(side);
-        if (scalar_value(Scalar(v.norm())) - reach > worst) {
-          worst = scalar_value(Scalar(v.norm())) - reach;
-          f = v.squaredNorm() - Scalar(reach * reach);
-          fx = Scalar(2) * (v.x() + v.y() * tan(f0.angle));
-        }
-      }
-      return Scalar(x - f / fx);
-    }
-  };
-  const auto boundary = [&](int k) -> SteadyHip<Scalar> {
-    // State at k T_c, 1 ≤ k ≤ N − 1.
-    const int a = terrain.segment_of_step(k - 1);
-    const int b = terrain.segment_of_step(k);
-    const SteadyHip<Scalar>& sa = g.steady[static_cast<std::size_t>(a)];
-    if (a == b) return sa;
-    const SteadyHip<Scalar>& sb = g.steady[static_cast<std::size_t>(b)];
-    SteadyHip<Scalar> m;
-    m.x = {Scalar(0), (sa.x.first + sb.x.first) / Scalar(2), (sa.x.second + sb.x.second) / Scalar(2)};
-    m.z = {Scalar(0), (sa.z.first + sb.z.first) / Scalar(2), (sa.z.second + sb.z.second) / Scalar(2)};
-    return m;
-  };
-  for (int k = 0; k < n; ++k) {
+// The hip blocks (eqs. (9)-(13)) of a walk whose swings and steady states are in `g`; see the
+// file comment for the designed first and last steps.
+template <class Scalar>
+class HipBlocks {
+ public:
+  HipBlocks(const Model& model, const GaitParams& p, const HipDesign<Scalar>& design, const GaitBreakpoints<Scalar>& g)
+      : model_(model), p_(p), g_(g), terrain_(g.terrain), xed_(design.x_ed), xsd_(design.x_sd),
+        hmin_(design.hip_height_min), hmax_(design.hip_height_max),
+        lift_(steady_lift_off_state<Scalar>(p, design)) {}
+
+  // The block of step k.
+  HipBlock<Scalar> block(int k) const {
+    using std::cos;
+    const int n = terrain_.step_count();
+    const Scalar tc = Scalar(p_.cycle_time);
+    const Scalar td = Scalar(p_.double_support_time);
     HipBlock<Scalar> b;
     b.step = k;
     const bool first = k == 0;
     const bool last = k == n - 1;  // the designed last step
-    b.t_begin = first ? Scalar(0) : g.step_begin(k);
-    b.t_end = last ? g.t_end : g.step_begin(k + 1);
-    const Scalar x0 = first ? start_x() : hip_x(k, xed);
+    b.t_begin = first ? Scalar(0) : g_.step_begin(k);
+    b.t_end = last ? g_.t_end : g_.step_begin(k + 1);
+    const Scalar x0 = first ? start_x() : hip_x(k, xed_);
     b.x.push_back({b.t_begin, x0});
-    b.x.push_back({g.step_begin(k) + td, hip_x(k + 1, -xsd)});
-    b.x.push_back({b.t_end, last ? hip_x(n, Scalar(0)) : hip_x(k + 1, xed)});
-    b.z_begin = {b.t_begin, first ? hip_z(0, (x0 - hip_x(0, Scalar(0))) / cos(terrain.foothold(0).angle), hmin)
+    b.x.push_back({g_.step_begin(k) + td, hip_x(k + 1, -xsd_)});
+    b.x.push_back({b.t_end, last ? hip_x(n, Scalar(0)) : hip_x(k + 1, xed_)});
+    b.z_begin = {b.t_begin, first ? hip_z(0, (x0 - hip_x(0, Scalar(0))) / cos(terrain_.foothold(0).angle), hmin_)
                                   : boundary_z(k)};
-    b.z_end = {b.t_end, last ? hip_z(n, Scalar(0), hmin) : boundary_z(k + 1)};
-    b.t_mid = g.step_begin(k) + (tc + td) / Scalar(2);
+    b.z_end = {b.t_end, last ? hip_z(n, Scalar(0), hmin_) : boundary_z(k + 1)};
+    b.t_mid = g_.step_begin(k) + (tc + td) / Scalar(2);
     b.z_hold = first;
-    b.support = terrain.foothold(k + 1);
-    b.z_mid_height = hmax * cos(b.support.angle);
+    b.support = terrain_.foothold(k + 1);
+    b.z_mid_height = hmax_ * cos(b.support.angle);
     if (!first) {
       const SteadyHip<Scalar> s = boundary(k);
       b.x_begin = s.x;
@@ -440,8 +288,144 @@ GaitBreakpoints<Scalar> make_breakpoints(const Model& model, const GaitParams& p
       b.x_end = s.x;
       b.z_end_rate = s.z;
     }
-    g.hip.push_back(b);
+    return b;
   }
+
+ private:
+  // Hip x and z `along` the surface of foothold j from its sole point, `height` above it.
+  Scalar hip_x(int j, const Scalar& along) const {
+    using std::cos;
+    const Foothold<Scalar>& f = terrain_.foothold(j);
+    return f.sole.x() + along * cos(f.angle);
+  }
+  Scalar hip_z(int j, const Scalar& along, const Scalar& height) const {
+    using std::cos;
+    using std::sin;
+    const Foothold<Scalar>& f = terrain_.foothold(j);
+    return f.sole.y() + along * sin(f.angle) + height * cos(f.angle);
+  }
+
+  // Hip z at k T_c (k ≥ 1): H_min cos λ above the lower of the rear (f_k) and front (f_(k+1))
+  // surfaces under the hip. Going up that is the rear one, as eq. (13) has it; going down it is
+  // the front one: eq. (13) read literally for a descent keeps the hip a riser too high for the
+  // front leg to reach the lower tread at heel strike. On a straight slope both planes agree.
+  Scalar boundary_z(int k) const {
+    using std::cos;
+    using std::tan;
+    const Scalar x = hip_x(k, xed_);
+    Scalar best(0);
+    for (int j : {k, k + 1}) {
+      const Foothold<Scalar>& f = terrain_.foothold(j);
+      const Scalar z = f.sole.y() + (x - f.sole.x()) * tan(f.angle) + hmin_ * cos(f.angle);
+      if (j == k || z < best) best = z;
+    }
+    return best;
+  }
+
+  // The state at k T_c, 1 ≤ k ≤ N − 1: the segment's periodic one, or at a boundary between
+  // two segments the mean of theirs.
+  SteadyHip<Scalar> boundary(int k) const {
+    const int a = terrain_.segment_of_step(k - 1);
+    const int b = terrain_.segment_of_step(k);
+    const SteadyHip<Scalar>& sa = g_.steady[static_cast<std::size_t>(a)];
+    if (a == b) return sa;
+    const SteadyHip<Scalar>& sb = g_.steady[static_cast<std::size_t>(b)];
+    SteadyHip<Scalar> m;
+    m.x = {Scalar(0), (sa.x.first + sb.x.first) / Scalar(2), (sa.x.second + sb.x.second) / Scalar(2)};
+    m.z = {Scalar(0), (sa.z.first + sb.z.first) / Scalar(2), (sa.z.second + sb.z.second) / Scalar(2)};
+    return m;
+  }
+
+  Vector2<Scalar> standing_ankle(Side side) const {
+    return terrain_.foothold(side == Side::left ? 0 : 1).point(-model_.leg(side).sole.cast<Scalar>());
+  }
+  double start_reach(Side side) const {
+    const Leg& leg = model_.leg(side);
+    return start_reach_fraction * (leg.thigh_length() + leg.shank_length());
+  }
+  // The hip at the designed start x: H_min above the first foothold's surface.
+  Vector2<Scalar> start_hip(const Scalar& x) const {
+    using std::cos;
+    const Foothold<Scalar>& f0 = terrain_.foothold(0);
+    return Vector2<Scalar>(x, hip_z(0, (x - f0.sole.x()) / cos(f0.angle), hmin_));
+  }
+  bool reachable(const Scalar& x) const {
+    const Vector2<Scalar> hip = start_hip(x);
+    for (Side side : {Side::left, Side::right})
+      if ((hip - standing_ankle(side)).norm() > Scalar(start_reach(side))) return false;
+    return true;
+  }
+
+  // The designed start: the hip leaves rest with a steady acceleration over the first double
+  // support, so it starts half the distance that its speed at lift-off would cover in that time
+  // behind its position at lift-off, no farther back than both legs reach their flat feet with
+  // the knees still bent (start_reach_fraction). The torso frame is at the hip joints.
+  Scalar start_x() const {
+    using std::cos;
+    using std::tan;
+    const Scalar td = Scalar(p_.double_support_time);
+    const Scalar lift_scale = cos(terrain_.foothold(1).angle);  // along the surface to world x
+    const Scalar lift_x = hip_x(1, -xsd_);
+    const Scalar want = lift_x - lift_.first * lift_scale * (g_.t_start + td) / Scalar(2);
+    if (reachable(want) || !reachable(lift_x)) return reachable(want) ? want : lift_x;
+    Scalar behind = want, ahead = lift_x;  // bisect for the farthest reachable start
+    for (int i = 0; i < 60; ++i) {
+      const Scalar mid = (behind + ahead) / Scalar(2);
+      (reachable(mid) ? ahead : behind) = mid;
+    }
+    if constexpr (std::is_floating_point_v<Scalar>) {
+      return ahead;
+    } else {
+      // An automatic-differentiation Scalar (the optimizer's gradients): the bisection carries
+      // no derivative of the reach boundary. The start x* solves F(x) = |hip(x) − ankle|² −
+      // (0.95 L)² = 0 for the leg at its limit; one Newton step from x*'s value, with F in
+      // Scalar, leaves the value (F ≈ 0) and gives dx*/dp = −F_p / F_x, the implicit
+      // function's derivative. hip z is linear in x with slope tan λ (hip_z).
+      const Scalar x(scalar_value(ahead));
+      const Vector2<Scalar> hip = start_hip(x);
+      Scalar f(0), fx(1);
+      double worst = -1e300;
+      for (Side side : {Side::left, Side::right}) {
+        const double reach = start_reach(side);
+        const Vector2<Scalar> v = hip - standing_ankle(side);
+        if (scalar_value(Scalar(v.norm())) - reach > worst) {
+          worst = scalar_value(Scalar(v.norm())) - reach;
+          f = v.squaredNorm() - Scalar(reach * reach);
+          fx = Scalar(2) * (v.x() + v.y() * tan(terrain_.foothold(0).angle));
+        }
+      }
+      return Scalar(x - f / fx);
+    }
+  }
+
+  const Model& model_;
+  const GaitParams& p_;
+  const GaitBreakpoints<Scalar>& g_;
+  const Terrain<Scalar>& terrain_;
+  Scalar xed_, xsd_, hmin_, hmax_;
+  CurvePoint<Scalar> lift_;  // Huang's periodic hip state at lift-off
+};
+
+}  // namespace detail
+
+/// Computes every breakpoint of the walk described by `params` for `model` (foot geometry from
+/// the URDF's heel, toe and sole points; the legs may differ). Throws biped7::Error on a
+/// parameter the breakpoints cannot be built from.
+/// `design` replaces the hip variables of `p` (the overload below takes them from `p`).
+template <class Scalar>
+GaitBreakpoints<Scalar> make_breakpoints(const Model& model, const GaitParams& p, const HipDesign<Scalar>& design) {
+  GaitBreakpoints<Scalar> g;
+  g.terrain = Terrain<Scalar>(p);
+  const int n = g.terrain.step_count();
+  const Scalar td = Scalar(p.double_support_time);
+  // The designed start (file comment): the first double support lasts T_c.
+  g.tc = Scalar(p.cycle_time);
+  g.t_start = g.tc - td;
+  g.t_end = g.step_begin(n) + td;
+  for (const TerrainSegment& s : p.terrain) g.steady.push_back(steady_hip<Scalar>(p, s, design));
+  for (int k = 0; k < n; ++k) g.swings.push_back(detail::swing_breakpoints(model, p, g, k));
+  const detail::HipBlocks<Scalar> hip(model, p, design, g);
+  for (int k = 0; k < n; ++k) g.hip.push_back(hip.block(k));
   return g;
 }
 

@@ -277,6 +277,13 @@ namespace detail {
 struct BalanceSampleBasis {
   std::size_t span = 0;
   double d[3][4] = {};  // value, first and second derivative of the four basis functions
+
+  // The profile's θ, θ̇ and θ̈ at this sample from the control points.
+  void evaluate(const Eigen::VectorXd& control, double (&u)[3]) const noexcept {
+    u[0] = u[1] = u[2] = 0;
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 4; ++j) u[k] += d[k][j] * control[static_cast<Eigen::Index>(span - 3) + j];
+  }
 };
 
 // Squared hinge excursion objective of the fit (see the file comment); fills the residual
@@ -293,9 +300,8 @@ inline double balance_objective(const TorsoBody& body, const std::vector<TorsoZm
   double phi = 0;
   for (std::size_t i = 0; i < terms.size(); ++i) {
     const BalanceSampleBasis& b = basis[i];
-    double u[3] = {0, 0, 0};
-    for (int k = 0; k < 3; ++k)
-      for (int j = 0; j < 4; ++j) u[k] += b.d[k][j] * control[static_cast<Eigen::Index>(b.span - 3) + j];
+    double u[3];
+    b.evaluate(control, u);
     double s = 0;
     Eigen::Vector3d g;
     const TorsoZmpTerms& tm = terms[i];
@@ -435,10 +441,8 @@ inline TorsoBalance solve_torso_balance(const TorsoBody& body, const std::vector
   const auto held = [&](const Eigen::VectorXd& q) {
     const Eigen::VectorXd c = controls(q);
     for (std::size_t i = 0; i < terms.size(); ++i) {
-      const auto& b = basis[i];
-      double u[3] = {0, 0, 0};
-      for (int k = 0; k < 3; ++k)
-        for (int j = 0; j < 4; ++j) u[k] += b.d[k][j] * c[static_cast<Eigen::Index>(b.span - 3) + j];
+      double u[3];
+      basis[i].evaluate(c, u);
       double s = 0;
       if (!torso_zmp(body, terms[i], u[0], u[1], u[2], s) || s < terms[i].lo || s > terms[i].hi) return false;
     }
