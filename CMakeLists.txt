@@ -54,6 +54,8 @@ add_library(biped7
   src/walk/walk_summary.cpp
   src/walk/feasibility.cpp
   src/walk/fixed_zmp.cpp
+  src/optimize/design_evaluation.cpp
+  src/optimize/nlopt_problem.cpp
   src/optimize/optimize.cpp
   src/io/atomic_file.cpp
   src/io/urdf_loader.cpp
