@@ -1,7 +1,7 @@
 #pragma once
 /// \file planar.hpp
 /// Small planar helpers shared by the motion code: the (x, z) vector of a scalar type and the
-/// pitch rotation of CONVENTIONS.md with its derivative.
+/// pitch rotation of docs/conventions.md with its derivative.
 ///
 /// A pitch θ about +y maps a vector (x, z) of the rotated frame to
 /// (x cos θ + z sin θ, −x sin θ + z cos θ) in the parent frame (see model.hpp): a positive pitch
@@ -10,6 +10,8 @@
 #include <cmath>
 
 #include <Eigen/Core>
+
+#include "biped7/core/vectors.hpp"
 
 namespace biped7 {
 
@@ -41,10 +43,6 @@ void sin_cos(const Scalar& x, Scalar& s, Scalar& c) noexcept {
   s = sin(x);
   c = cos(x);
 }
-
-/// A point or vector (x, z) in the sagittal plane of scalar type `Scalar`, in [m] or [m/s^k].
-template <class Scalar>
-using Vector2 = Eigen::Matrix<Scalar, 2, 1>;
 
 /// R(θ) v: the vector `v` of a frame pitched by `theta` [rad], expressed in the parent frame.
 template <class Scalar, class Derived>

@@ -22,7 +22,10 @@
 #include <Eigen/Core>
 
 #include "biped7/dynamics/contact_state.hpp"
+#include "biped7/dynamics/generated/floating_base_dynamics.hpp"
+#include "biped7/dynamics/generated/floating_base_fast.hpp"
 #include "biped7/dynamics/generated/floating_base_regressor.hpp"
+#include "biped7/dynamics/generated/stance_chain_dynamics.hpp"
 #include "biped7/dynamics/generated/stance_chain_regressor.hpp"
 #include "biped7/model/model.hpp"
 
@@ -178,5 +181,53 @@ stance_chain_base_parameters(const Model& model, Side stance, FootPoint pivot) {
   }
   return theta;
 }
+
+/// Parameters of the floating-base model, built once from a Model.
+template <class Scalar = double>
+struct FloatingBaseParameters {
+  /// Standard parameters, layout generated::floating_base::param::Param.
+  Eigen::Matrix<Scalar, generated::floating_base::param_count, 1> p;
+  /// Base inertial parameters of the regressor, layout generated::floating_base::base_param::BaseParam.
+  Eigen::Matrix<Scalar, generated::floating_base::base_param_count, 1> theta;
+  /// The robot-only subexpressions of the fast closed form, computed from p once per model
+  /// (generated::floating_base::fast::precompute); call update_constants() after changing p.
+  Eigen::Matrix<Scalar, generated::floating_base::fast::constant_count, 1> k;
+
+  /// Recomputes k from p.
+  void update_constants() noexcept { generated::floating_base::fast::precompute<Scalar>(p, k); }
+
+  /// \param gravity g along world −z [m/s²]
+  static FloatingBaseParameters from_model(const Model& model, double gravity = default_gravity) {
+    FloatingBaseParameters r;
+    r.p = floating_base_parameter_vector(model, gravity).template cast<Scalar>();
+    r.theta = floating_base_base_parameters(model).template cast<Scalar>();
+    r.update_constants();
+    return r;
+  }
+};
+
+/// Parameters of the stance-pivot chain for one stance leg, pivot point and slope.
+template <class Scalar = double>
+struct StanceChainParameters {
+  /// Standard parameters, layout generated::stance_chain::param::Param.
+  Eigen::Matrix<Scalar, generated::stance_chain::param_count, 1> p;
+  /// Base inertial parameters of the regressor, layout generated::stance_chain::base_param::BaseParam.
+  Eigen::Matrix<Scalar, generated::stance_chain::base_param_count, 1> theta;
+  Side stance = Side::left;          ///< the stance leg
+  FootPoint pivot = FootPoint::sole; ///< the pivot point of its foot
+
+  /// \param slope ground slope λ [rad], positive uphill
+  /// \param gravity g along world −z [m/s²]
+  static StanceChainParameters from_model(const Model& model, Side stance, FootPoint pivot,
+                                          double slope = 0, double gravity = default_gravity) {
+    StanceChainParameters r;
+    r.p = stance_chain_parameter_vector(model, stance, pivot, slope, gravity)
+              .template cast<Scalar>();
+    r.theta = stance_chain_base_parameters(model, stance, pivot).template cast<Scalar>();
+    r.stance = stance;
+    r.pivot = pivot;
+    return r;
+  }
+};
 
 }  // namespace biped7

@@ -3,7 +3,7 @@
 /// The robot: a read-only description of the planar seven-link biped, loaded once from a URDF
 /// (see load_model in urdf_loader.hpp) and then shared by every algorithm.
 ///
-/// Planar convention (CONVENTIONS.md): every vector is the (x, z) pair of a 3-D vector in the
+/// Planar convention (docs/conventions.md): every vector is the (x, z) pair of a 3-D vector in the
 /// sagittal plane, y = 0. A pitch angle θ is a rotation about +y, which maps a vector
 /// (x, z) expressed in the rotated frame to (x cos θ + z sin θ, −x sin θ + z cos θ) in the
 /// parent frame, so that a positive torso pitch leans the torso's z axis forward (+x).
@@ -15,10 +15,9 @@
 
 #include <Eigen/Core>
 
-namespace biped7 {
+#include "biped7/core/vectors.hpp"
 
-/// A point or vector in the sagittal plane: (x, z), in metres.
-using Vector2d = Eigen::Matrix<double, 2, 1>;
+namespace biped7 {
 
 /// The two legs, in the order of the arrays of Model and of the joint vector.
 enum class Side : int { left = 0, right = 1 };
