@@ -1,6 +1,6 @@
 find_package(CLI11 REQUIRED)
 
-# biped7-cli: thin, one subcommand per file (STYLE.md, point 7).
+# biped7-cli: thin, one subcommand per file: parse, call the library, write output.
 add_executable(biped7-cli
   biped7-cli/main.cpp
   biped7-cli/cli_common.cpp

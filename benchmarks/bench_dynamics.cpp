@@ -1,4 +1,4 @@
-// Timings of the per-sample dynamics (issue 4 targets on the 2-core CI machine):
+// Timings of the per-sample dynamics (their targets on the 2-core CI machine):
 // H + C q̇ + G of the 9-coordinate model ≤ 250 ns, inverse dynamics ≤ 300 ns, forward
 // dynamics ≤ 700 ns. The recursive witness (rnea.hpp) is timed beside the closed form.
 #include <cmath>

@@ -1,4 +1,4 @@
-// One sample of the motion (issue 3): trajectory evaluation, both legs' IK with joint velocities
+// One sample of the motion: trajectory evaluation, both legs' IK with joint velocities
 // and accelerations, and the link kinematics of all seven links. Target: ≤ 300 ns.
 #include <vector>
 

@@ -1,4 +1,4 @@
-// The hip optimization (optimize.hpp, issue 6): the default `biped7-cli optimize` on the level
+// The hip optimization (optimize.hpp): the default `biped7-cli optimize` on the level
 // scenario (target < 2 s), the same with a feasible constraint, and the evaluations per second of
 // the optimizer's inner call (evaluate_design) at the search sampling and the configured one.
 #include <benchmark/benchmark.h>

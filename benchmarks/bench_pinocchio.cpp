@@ -1,4 +1,4 @@
-// Side by side with Pinocchio (issue 7): the same robot, the same states, the same quantities,
+// Side by side with Pinocchio: the same robot, the same states, the same quantities,
 // timed in the same binary as biped7's closed form.
 //
 // Pinocchio is compiled header-only here (no libpinocchio: its prebuilt library may not match

@@ -1,4 +1,4 @@
-// The per-sample pipeline end to end (issue 7): one gait sample (trajectory, both legs' IK, link
+// The per-sample pipeline end to end: one gait sample (trajectory, both legs' IK, link
 // kinematics, contacts, ZMP two ways, H q̈ + C q̇ + G with the feet's kinematics, the ground
 // reaction and the joint torques: WalkEvaluator<double>::evaluate), target < 1 µs; and one whole
 // walking step, run_walk_samples over the T_c / sample_period samples of a steady step with a

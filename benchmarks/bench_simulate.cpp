@@ -1,4 +1,4 @@
-// The closed-loop simulation (issue 9): 10 steps of the Table 1 walk at 1 kHz control with RK4
+// The closed-loop simulation: 10 steps of the Table 1 walk at 1 kHz control with RK4
 // (one integration step per control period), under each controller with a 30 % mass error, plan
 // and setup included, rows discarded (the CSV is the CLI's business); reported as the ratio of
 // simulated to computing time (target: at least 200× real time).

@@ -1,4 +1,4 @@
-// The walk end to end (issue 5): `walk` of N steps at the default 1 kHz sampling with its CSV
+// The walk end to end: `walk` of N steps at the default 1 kHz sampling with its CSV
 // (written to /dev/null through the same streaming writer as the CLI), reported as the ratio of
 // walking time to computing time, and the process's peak resident memory after each size, which
 // stays flat as the walk grows because the CSV is streamed in fixed blocks.

@@ -1,9 +1,9 @@
 #!/bin/bash
-# The three timed targets (issues 3, 5 and 9) again and again: this machine's speed changes
+# The three timed targets again and again: this machine's speed changes
 # from minute to minute, so one run says little about a figure near its target. Prints one
 # line per round (UTC time, then the median of 3 repetitions of each) and, at the end, how
 # many rounds met each target. The first column is a control: BM_HCqG_closed_form, whose code
-# has not changed since issue 4, shows how fast the machine is in that round (about 145 ns in
+# has not changed in a long time, shows how fast the machine is in that round (about 145 ns in
 # its usual state). Build the bench preset first.
 #   benchmarks/run_to_run.sh [ROUNDS [PAUSE_SECONDS]]      (default 10 rounds, 30 s apart)
 set -euo pipefail

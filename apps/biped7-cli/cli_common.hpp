@@ -1,6 +1,6 @@
 #pragma once
 // What every subcommand shares: the common options (--urdf, --config, --output), the exit
-// statuses of CONVENTIONS.md, and the one-line error format.
+// statuses of docs/conventions.md, and the one-line error format.
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -11,7 +11,7 @@
 
 namespace biped7::cli {
 
-/// Exit statuses (CONVENTIONS.md, CLI).
+/// Exit statuses (docs/conventions.md, CLI).
 enum ExitStatus : int { exit_success = 0, exit_usage = 2, exit_invalid_input = 3, exit_infeasible = 4 };
 
 /// Options most subcommands take.

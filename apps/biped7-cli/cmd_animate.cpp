@@ -28,7 +28,7 @@ struct AnimateOptions {
   double rate = 100;  ///< frames per second of gait time kept in the page [Hz]
 };
 
-// The numeric columns the page draws from (CONVENTIONS.md names).
+// The numeric columns the page draws from (docs/conventions.md names).
 const std::vector<std::string> numeric_columns = {
     "t", "step", "base_x", "base_z", "base_pitch",
     "q_left_hip", "q_left_knee", "q_left_ankle", "q_right_hip", "q_right_knee", "q_right_ankle",
@@ -64,7 +64,7 @@ std::string gait_json(const std::string& path, double rate) {
   const std::vector<std::string> header = split(line);
   if (header.empty() || header[0] != "t")
     throw Error("GAIT.csv", path, "GAIT.csv = " + path + ": not a gait CSV: its header row must "
-                "start with t,step,phase,support (CONVENTIONS.md, the CSV of biped7-cli walk)");
+                "start with t,step,phase,support (docs/conventions.md, the CSV of biped7-cli walk)");
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < header.size(); ++i) index[header[i]] = i;
   std::vector<std::string> wanted = numeric_columns;
@@ -72,7 +72,7 @@ std::string gait_json(const std::string& path, double rate) {
   for (const std::string& name : wanted)
     if (!index.count(name))
       throw Error("GAIT.csv", path, "GAIT.csv = " + path + ": column " + name + " is missing: a "
-                  "gait CSV has the required columns of CONVENTIONS.md (biped7-cli walk)");
+                  "gait CSV has the required columns of docs/conventions.md (biped7-cli walk)");
 
   std::vector<std::string> arrays(numeric_columns.size());
   std::string phase, support;

@@ -146,7 +146,7 @@ void register_optimize_command(CLI::App& app) {
       throw Error("--search-period", format_value(o->search_period),
                   "--search-period = " + format_value(o->search_period) + " s must be zero or positive");
     settings.search_sample_period = o->search_period;
-    // Progress only for a person watching (CONVENTIONS.md): a terminal on standard error.
+    // Progress only for a person watching (docs/conventions.md): a terminal on standard error.
     const bool terminal = ::isatty(2) != 0;
     if (terminal)
       settings.progress = [](const OptimizeProgress& p) {

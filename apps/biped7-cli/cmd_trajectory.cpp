@@ -1,4 +1,4 @@
-// biped7-cli trajectory: the planned motion (issue 3) as CSV: phase and support, each foot's
+// biped7-cli trajectory: the planned motion as CSV: phase and support, each foot's
 // ankle and pitch, the hip (base) and the URDF joint angles, with first and second derivatives.
 #include <cstdio>
 #include <memory>

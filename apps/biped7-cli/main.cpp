@@ -1,4 +1,4 @@
-// biped7-cli: parse, call the library, write output (CONVENTIONS.md, CLI). Each subcommand lives
+// biped7-cli: parse, call the library, write output (docs/conventions.md, CLI). Each subcommand lives
 // in its own cmd_*.cpp; this file maps failures to the documented exit statuses:
 // 0 success, 2 usage error, 3 invalid input, 4 infeasible request.
 #include <cstdio>

@@ -329,7 +329,7 @@ std::string to_yaml(const GaitParams& p) {
   auto line = [&](const char* key, double value, const char* comment) {
     out << key << ": " << format_value(value) << "  # " << comment << "\n";
   };
-  out << "# biped7 gait configuration: keys and Table 1 defaults in CONVENTIONS.md\n";
+  out << "# biped7 gait configuration: keys and Table 1 defaults in docs/conventions.md\n";
   line("step_length", p.step_length, "D_s [m]");
   line("cycle_time", p.cycle_time, "T_c [s]");
   line("double_support_time", p.double_support_time, "T_d [s]");

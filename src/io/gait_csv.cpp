@@ -1,6 +1,6 @@
 // The gait CSV writer. Rows are formatted into a stack buffer and handed to stdio in one fwrite.
 // Numbers of magnitude 1e-4 to 1e15 (nearly all of a walk's) are written as printf's "%.17g"
-// would (CONVENTIONS.md allows it) by exact integer arithmetic, one 64 × 64-bit product a
+// would (docs/conventions.md allows it) by exact integer arithmetic, one 64 × 64-bit product a
 // number, and SSE2 for the digits: ~9 ns a number (BM_AppendNumber), about six times faster
 // than a shortest round-trip formatter; the rest go through fmt's compiled "{}" (Dragonbox:
 // shortest round trip, locale-independent, no allocation), ~51 ns a double on this machine.

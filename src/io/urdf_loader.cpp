@@ -101,7 +101,7 @@ class Loader {
     if (!root || root->name != "torso")
       fail("root link", root ? root->name : "(none)",
            "root link = " + (root ? root->name : std::string("(none)")) +
-               ", must be 'torso' (the hip-centred torso frame of CONVENTIONS.md)");
+               ", must be 'torso' (the hip-centred torso frame of docs/conventions.md)");
     check_joint_set();
     model.torso = inertia_of("torso");
     model.torso_length = torso_length();

@@ -10,7 +10,7 @@
   const sides = ["left", "right"];
 
   // A pitch θ about +y maps local (x, z) to (x cos θ + z sin θ, −x sin θ + z cos θ)
-  // (CONVENTIONS.md: a positive angle turns a link's z axis forward).
+  // (docs/conventions.md: a positive angle turns a link's z axis forward).
   const rot = (th, p) => [p[0] * Math.cos(th) + p[1] * Math.sin(th), -p[0] * Math.sin(th) + p[1] * Math.cos(th)];
   const add = (a, b) => [a[0] + b[0], a[1] + b[1]];
 

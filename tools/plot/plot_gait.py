@@ -79,13 +79,13 @@ def read_gait(path, np):
         raise InvalidInput(f"GAIT.csv = {path}: cannot read: {e.strerror}")
     if not header or header[0].strip() != "t":
         raise InvalidInput(f"GAIT.csv = {path}: not a gait CSV: its header row must start with "
-                           "t,step,phase,support (CONVENTIONS.md, the CSV of biped7-cli walk)")
+                           "t,step,phase,support (docs/conventions.md, the CSV of biped7-cli walk)")
     header = [h.strip() for h in header]
     index = {name: i for i, name in enumerate(header)}
     for name in required_columns():
         if name not in index:
             raise InvalidInput(f"GAIT.csv = {path}: column {name} is missing: a gait CSV has "
-                               "the required columns of CONVENTIONS.md (biped7-cli walk)")
+                               "the required columns of docs/conventions.md (biped7-cli walk)")
     if len(rows) < 2:
         raise InvalidInput(f"GAIT.csv = {path}: {len(rows)} sample rows: at least 2 are needed")
     for k, r in enumerate(rows):
@@ -159,7 +159,7 @@ def read_geometry(path):
             joint = f"{side}_{name}"
             if joint not in origins:
                 raise InvalidInput(f"--urdf = {path}: joint {joint} is missing: the robot needs "
-                                   "the joints and contact frames of CONVENTIONS.md")
+                                   "the joints and contact frames of docs/conventions.md")
             geo[f"{side}_{name.replace('_joint', '')}"] = origins[joint]
     return geo
 

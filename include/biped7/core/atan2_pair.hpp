@@ -1,7 +1,7 @@
 #pragma once
 /// \file atan2_pair.hpp
 /// Two atan2 at once: the leg IK's thigh and knee angles (ik.hpp), in the two lanes of one
-/// SSE2 register. glibc's atan2 is four of the motion sample's ~270 ns (issue 3); this does
+/// SSE2 register. glibc's atan2 is four of the motion sample's ~270 ns; this does
 /// two for the price of about one, with no call and no branch.
 ///
 /// Method, per lane, for finite y and x with |x| + |y| finite (below about 1.8e308):

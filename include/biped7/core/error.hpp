@@ -14,7 +14,7 @@
 namespace biped7 {
 
 /// What kind of problem an Error reports; the CLI maps it to its exit status
-/// (CONVENTIONS.md: 3 invalid input, 4 infeasible request).
+/// (docs/conventions.md: 3 invalid input, 4 infeasible request).
 enum class ErrorKind {
   invalid_input,  ///< a parameter, the URDF or the YAML is wrong (exit 3)
   infeasible,     ///< the request is well formed but cannot be met (exit 4)

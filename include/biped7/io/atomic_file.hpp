@@ -1,6 +1,6 @@
 #pragma once
 /// \file atomic_file.hpp
-/// Output files that are never left half-written (CONVENTIONS.md, CLI): the data is streamed to
+/// Output files that are never left half-written (docs/conventions.md, CLI): the data is streamed to
 /// a temporary file beside the target and renamed over it only when complete, so a failed or
 /// interrupted run neither leaves a truncated file nor clobbers an existing one.
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file gait_config.hpp
-/// The gait YAML (CONVENTIONS.md, "Gait configuration"), read with yaml-cpp in
+/// The gait YAML (docs/conventions.md, "Gait configuration"), read with yaml-cpp in
 /// src/io/gait_config.cpp. Every key has its Table 1 default, so an empty file is valid; an unknown
 /// key, a duplicate key, a wrong type or an out-of-range value is an Error naming the key, the
 /// value and what is valid.

@@ -1,6 +1,6 @@
 #pragma once
 /// \file gait_csv.hpp
-/// The gait CSV of CONVENTIONS.md, streamed row by row (memory stays flat however long the
+/// The gait CSV of docs/conventions.md, streamed row by row (memory stays flat however long the
 /// walk): one header row, the required columns in their fixed order, then any extra columns;
 /// numbers in shortest round-trip form (std::to_chars), `.` decimal point.
 
@@ -31,7 +31,7 @@ struct GaitCsvRow {
   std::array<bool, 2> in_contact{};         ///< false: grf is zero and cop is written empty
 };
 
-/// The required column names, in order (CONVENTIONS.md, "Gait CSV").
+/// The required column names, in order (docs/conventions.md, "Gait CSV").
 std::vector<std::string> gait_csv_required_columns();
 
 /// Streams a gait CSV to `stream`: the header on construction, then one row per call.
@@ -60,7 +60,7 @@ class GaitCsvWriter {
 
 /// Appends the full-precision text of `value` to the buffer at `at` and returns the new end:
 /// exactly printf's "%.17g" for 1e-4 ≤ |value| < 1e15, the shortest round-trip text otherwise,
-/// "0" for ±0 (CONVENTIONS.md allows either form; both read back to the same double). The
+/// "0" for ±0 (docs/conventions.md allows either form; both read back to the same double). The
 /// buffer must have 32 bytes free from `at`.
 char* append_number(char* at, double value) noexcept;
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file urdf_loader.hpp
-/// Reading the robot from a URDF through urdfdom (CONVENTIONS.md, "The robot description").
+/// Reading the robot from a URDF through urdfdom (docs/conventions.md, "The robot description").
 /// urdfdom's types stay in src/io/urdf_loader.cpp.
 
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
 /// \file gait_params.hpp
 /// The gait and terrain parameters of the chapter (Table 1 defaults), as read from the gait YAML
-/// (see gait_config.hpp). Keys spell out the paper's symbols in snake case (CONVENTIONS.md).
+/// (see gait_config.hpp). Keys spell out the paper's symbols in snake case (docs/conventions.md).
 
 #include <string>
 #include <vector>
@@ -18,7 +18,7 @@ enum class ZmpMode { moving, fixed };
 /// Kinds of surface a terrain segment can be.
 enum class TerrainType { level, slope, stairs };
 
-/// One stretch of ground walked in order (CONVENTIONS.md, `terrain`).
+/// One stretch of ground walked in order (docs/conventions.md, `terrain`).
 struct TerrainSegment {
   TerrainType type = TerrainType::level;
   int steps = 4;          ///< number of steps on this segment

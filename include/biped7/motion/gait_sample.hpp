@@ -2,7 +2,7 @@
 /// \file gait_sample.hpp
 /// One sample of the planned gait (the output of GaitPlan::evaluate, the input of the IK): the
 /// phase, the support foot, each foot's ankle and pitch, and the base (torso) motion, each with
-/// its first and second time derivatives, in world coordinates (CONVENTIONS.md).
+/// its first and second time derivatives, in world coordinates (docs/conventions.md).
 
 #include <array>
 #include <cstddef>
@@ -26,7 +26,7 @@ struct FootState {
   Vector2<Scalar> ankle{Vector2<Scalar>::Zero()};     ///< ankle joint centre (x, z) in [m]
   Vector2<Scalar> ankle_d{Vector2<Scalar>::Zero()};   ///< its velocity in [m/s]
   Vector2<Scalar> ankle_dd{Vector2<Scalar>::Zero()};  ///< its acceleration in [m/s²]
-  /// World pitch of the foot in [rad], CONVENTIONS.md sense (positive turns the toe down): the
+  /// World pitch of the foot in [rad], docs/conventions.md sense (positive turns the toe down): the
   /// chapter's foot angle θ_a (eqs. (1)-(2), positive toe-up) is −pitch.
   Scalar pitch{0};
   Scalar pitch_d{0};   ///< [rad/s]
@@ -67,7 +67,7 @@ struct GaitSample {
   /// final double support, after the last step lands, has index step_count().
   int step = 0;
   Phase phase = Phase::double_support;
-  /// The stance foot of single support, the front foot of double support (CONVENTIONS.md).
+  /// The stance foot of single support, the front foot of double support (docs/conventions.md).
   Side support = Side::right;
   std::array<FootState<Scalar>, 2> feet{};  ///< indexed by Side
   BaseState<Scalar> base{};

@@ -1,6 +1,6 @@
 #pragma once
 /// \file terrain.hpp
-/// The ground a walk crosses and the footholds on it, in world coordinates (CONVENTIONS.md: x
+/// The ground a walk crosses and the footholds on it, in world coordinates (docs/conventions.md: x
 /// forward, z up, origin on the ground under the first support ankle at t = 0).
 ///
 /// Footholds. Foothold j is the sole point (the point of the sole under the ankle) of a foot

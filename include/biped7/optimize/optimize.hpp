@@ -1,6 +1,6 @@
 #pragma once
 /// \file optimize.hpp
-/// The hip optimization of the chapter (issue 6): which hip motion walks with the least knee
+/// The hip optimization of the chapter: which hip motion walks with the least knee
 /// torque (or energy, or the largest stability margin) while keeping a safe margin. The
 /// decision variables are the hip breakpoints of eqs. (9)-(13) — x_ed, x_sd, H_min and H_max —
 /// and optionally the constant torso pitch (a lean shifts the centre of mass, hence the ZMP).
@@ -13,7 +13,7 @@
 ///   - the URDF's joint limits: angle within [lower, upper], |q̇| ≤ velocity, |τ| ≤ effort,
 ///   - the parameter relations of validate(): H_min ≤ H_max, x_ed + x_sd < D_s.
 ///
-/// The solver is NLopt (its C++ API, kept in src/optimize/optimize.cpp so that nlopt.hpp stays out of
+/// The solver is NLopt (its C++ API, kept in src/optimize/ so that nlopt.hpp stays out of
 /// the public headers). The default algorithm is a global stage (DIRECT-L over the bounds on a
 /// penalized objective, deterministic) followed by local ones (COBYLA with the constraints as
 /// such, from the global stage's best few basins and from the start), both on a walk sampled every `search_sample_period` (coarser than the configured

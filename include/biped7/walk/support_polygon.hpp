@@ -1,6 +1,6 @@
 #pragma once
 /// \file support_polygon.hpp
-/// The support polygon of a phase and the signed stability margin (CONVENTIONS.md, `zmp_margin`).
+/// The support polygon of a phase and the signed stability margin (docs/conventions.md, `zmp_margin`).
 ///
 /// In the sagittal plane the convex hull of the contact points is a segment: in single support
 /// the stance sole from heel to toe; in double support the hull of both feet's contact points

@@ -4,7 +4,7 @@
 /// finds the torso pitch motion that keeps the ZMP of eq. (30) inside a target region for the
 /// whole walk.
 ///
-/// Why this works: the hip (the torso frame's origin, CONVENTIONS.md) is prescribed by the plan,
+/// Why this works: the hip (the torso frame's origin, docs/conventions.md) is prescribed by the plan,
 /// so the legs' IK and every leg link's world motion do not depend on the torso pitch θ. In
 /// eq. (30) only the torso's centre of mass c_T = hip + R(θ) r_c, its acceleration
 /// a_T = ä_hip + R'(θ) r_c θ̈ − R(θ) r_c θ̇² and its own angular acceleration θ̈ change with θ, so
