@@ -33,7 +33,7 @@ find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
-# NLopt (the optimizer, src/optimize/optimize.cpp). Debian 12 ships two package configs named NLopt:
+# NLopt (the optimizer, src/optimize/). Debian 12 ships two package configs named NLopt:
 # lib/<arch>/cmake/nlopt (libnlopt-dev, target NLopt::nlopt) and .../cmake/nlopt_cxx
 # (libnlopt-cxx-dev, target NLopt::nlopt_cxx, which also holds the C++-only algorithms); either
 # may be found first. nlopt.hpp wraps the C API, and biped7 uses only C algorithms, so either will do.

@@ -23,7 +23,7 @@ struct CurvePoint {
   Scalar second{0};  ///< d²/dt²
 };
 
-/// Highest polynomial degree a piece may have (8 coefficients): enough for the sixth- and
+/// Highest polynomial degree a piece may have (12 coefficients): enough for the sixth- and
 /// seventh-order Vandermonde fits of the chapter's breakpoints with eq. (8) conditions.
 inline constexpr int max_piece_degree = 11;
 
