@@ -35,6 +35,10 @@
 #include "biped7/control/control_config.hpp"
 #include "biped7/control/controller.hpp"
 #include "biped7/control/adaptive_control.hpp"
+#include "biped7/control/contact_schedule.hpp"
+#include "biped7/control/simulation_result.hpp"
+#include "biped7/control/plant.hpp"
+#include "biped7/control/model_error.hpp"
 #include "biped7/control/simulate.hpp"
 // optimize: objectives and the hip optimization
 #include "biped7/optimize/gait_objective.hpp"
