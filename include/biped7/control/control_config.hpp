@@ -1,10 +1,10 @@
 #pragma once
 /// \file control_config.hpp
 /// The options of a closed-loop simulation (simulate.hpp): which controller, its gains, its rate,
-/// the integrator's substeps, the model error put in on purpose; and the `control:` section of
-/// the gait YAML that sets them (read by the same strict parser as the gait, src/io/gait_config.cpp:
-/// an unknown key, a wrong type or an out-of-range value is an Error naming the key, its value
-/// and what is valid). Plain data: no Eigen, so that the YAML code does not compile the dynamics.
+/// the integrator's substeps, the model error put in on purpose, and their validation. The
+/// `control:` section of the gait YAML that sets them is read by io/gait_config.hpp (the same
+/// strict parser as the gait). Plain data: no Eigen, so that the YAML code does not compile the
+/// dynamics.
 ///
 /// ```yaml
 /// control:
@@ -125,19 +125,5 @@ inline void validate(const SimulationOptions& o) {
     }
   }
 }
-
-/// The `control:` section of a gait YAML (the rest of the file is the gait, gait_config.hpp),
-/// validated; the defaults above where the section or a key is absent. Throws biped7::Error.
-/// \param source names the text in messages (the file)
-SimulationOptions parse_control_config(const std::string& yaml_text, const std::string& source);
-
-/// As parse_control_config, from a file.
-SimulationOptions load_control_config(const std::string& path);
-
-/// The options as a `control:` section, every key in the order above, so that appended to a
-/// gait YAML it reads back (parse_control_config) to the same options. Of the state errors only
-/// one at t = 0 has a key (initial_error); later ones, which only the library can set, are
-/// left out.
-std::string to_yaml(const SimulationOptions& options);
 
 }  // namespace biped7
