@@ -24,7 +24,7 @@ struct WalkFixture {
   Model model = load_model(BIPED7_BENCH_URDF);
   GaitParams params{};
   WalkEvaluator<double> walk = make_walk(model, params);
-  WalkTimes times{walk};
+  SampleTimes times = walk.plan().sample_times();
 };
 
 const WalkFixture& walk_fixture() {
@@ -38,9 +38,9 @@ void BM_GaitSampleEndToEnd(benchmark::State& state) {
   WalkSample<double> s;
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(f.walk.evaluate(f.times.at(i), s));
+    benchmark::DoNotOptimize(f.walk.evaluate(f.times[i], s));
     benchmark::DoNotOptimize(s.tau);
-    if (++i == f.times.count) i = 0;
+    if (++i == f.times.size()) i = 0;
   }
 }
 BENCHMARK(BM_GaitSampleEndToEnd);

@@ -81,17 +81,19 @@ void BM_AppendNumber(benchmark::State& state) {
 }
 BENCHMARK(BM_AppendNumber);
 
-// The fixed ZMP (torso_balance.hpp): building the plan of a fixed-ZMP scenario, the torso's
-// auto detector included (6 steps, 6301 samples); the moving-ZMP plan of the same gait beside it.
+// The fixed ZMP (walk/fixed_zmp.hpp): planning a fixed-ZMP scenario as the CLI's trajectory
+// does (make_walk: the plan, then the torso's auto detector over the evaluator; and the
+// feasibility pass; 6 steps, 6301 samples); the moving-ZMP plan of the same gait beside it.
 void fixed_zmp_plan(benchmark::State& state, const char* name, bool fixed) {
   const biped7::Model model = biped7::load_model(BIPED7_BENCH_URDF);
   biped7::GaitParams params = biped7::load_gait_config(std::string(BIPED7_BENCH_SCENARIOS) + "/" + name + ".yaml");
   if (!fixed) params.zmp_mode = biped7::ZmpMode::moving;
   int iterations = 0;
   for (auto _ : state) {
-    const biped7::GaitPlan<double> plan(model, params);
-    iterations = plan.torso_balance() ? plan.torso_balance()->iterations : 0;
-    benchmark::DoNotOptimize(plan.duration());
+    const biped7::WalkEvaluator<double> walk = biped7::make_walk(model, params);
+    biped7::require_feasible(walk);
+    iterations = walk.torso_balance() ? walk.torso_balance()->iterations : 0;
+    benchmark::DoNotOptimize(walk.plan().duration());
   }
   state.counters["solver_iterations"] = iterations;
 }
