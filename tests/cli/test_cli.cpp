@@ -28,10 +28,10 @@ using ::testing::StartsWith;
 using testing::CliRun;
 using testing::expect_one_error_line;
 
-std::string read(const fs::path& path) { return testing::read_file(path); }
-void write(const fs::path& path, const std::string& text) { testing::write_file(path, text); }
-fs::path scratch() { return testing::scratch_dir("biped7_test_cli_"); }
-CliRun cli(const std::string& args) { return testing::run_cli(BIPED7_CLI, args, scratch()); }
+using testing::read_file;
+using testing::write_file;
+
+const testing::ScratchCli cli("biped7_test_cli_");
 
 TEST(Cli, VersionAndHelp) {
   const CliRun version = cli("--version");
@@ -67,27 +67,27 @@ TEST(Cli, ModelPrintsTheRobot) {
 }
 
 TEST(Cli, ModelWritesAnOutputFile) {
-  const fs::path path = scratch() / "model.txt";
+  const fs::path path = cli.dir() / "model.txt";
   fs::remove(path);
   const CliRun run = cli("model --output '" + path.string() + "'");
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_TRUE(run.out.empty());
-  EXPECT_THAT(read(path), HasSubstr("total mass 81 kg"));
+  EXPECT_THAT(read_file(path), HasSubstr("total mass 81 kg"));
 }
 
 TEST(Cli, ConfigRoundTripPrintsTheSameText) {
-  const fs::path a = scratch() / "a.yaml";
+  const fs::path a = cli.dir() / "a.yaml";
   const CliRun first = cli("config --output '" + a.string() + "'");
   ASSERT_EQ(first.status, 0) << first.err;
   const CliRun second = cli("config --config '" + a.string() + "'");
   ASSERT_EQ(second.status, 0) << second.err;
-  EXPECT_EQ(second.out, read(a));
+  EXPECT_EQ(second.out, read_file(a));
   // and for a configuration that is not the default
-  const fs::path b = scratch() / "b.yaml", c = scratch() / "c.yaml";
-  write(b, "x_ed: 0.2\nterrain: [{type: slope, angle_deg: -8, steps: 3}, {type: stairs, riser: 0.1}]\n");
+  const fs::path b = cli.dir() / "b.yaml", c = cli.dir() / "c.yaml";
+  write_file(b, "x_ed: 0.2\nterrain: [{type: slope, angle_deg: -8, steps: 3}, {type: stairs, riser: 0.1}]\n");
   ASSERT_EQ(cli("config --config '" + b.string() + "' -o '" + c.string() + "'").status, 0);
-  EXPECT_EQ(cli("config --config '" + c.string() + "'").out, read(c));
-  EXPECT_THAT(read(c), HasSubstr("angle_deg: -8"));
+  EXPECT_EQ(cli("config --config '" + c.string() + "'").out, read_file(c));
+  EXPECT_THAT(read_file(c), HasSubstr("angle_deg: -8"));
 }
 
 TEST(Cli, MissingFilesAreInvalidInput) {
@@ -100,13 +100,13 @@ TEST(Cli, MissingFilesAreInvalidInput) {
 }
 
 TEST(Cli, FailedRunLeavesAnExistingOutputUntouched) {
-  const fs::path bad = scratch() / "bad.yaml", out = scratch() / "keep.yaml";
-  write(bad, "step_length: -1\n");
-  write(out, "precious\n");
+  const fs::path bad = cli.dir() / "bad.yaml", out = cli.dir() / "keep.yaml";
+  write_file(bad, "step_length: -1\n");
+  write_file(out, "precious\n");
   const CliRun run = cli("config --config '" + bad.string() + "' --output '" + out.string() + "'");
   EXPECT_EQ(run.status, 3);
-  EXPECT_EQ(read(out), "precious\n");
-  for (const auto& entry : fs::directory_iterator(scratch()))
+  EXPECT_EQ(read_file(out), "precious\n");
+  for (const auto& entry : fs::directory_iterator(cli.dir()))
     EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
 }
 
@@ -116,8 +116,8 @@ TEST_P(CliBadUrdf, ExitsWithStatus3AndOneLine) {
   bool found = false;
   const std::string text = testing::apply(GetParam(), found);
   ASSERT_TRUE(found);
-  const fs::path path = scratch() / (std::string(GetParam().name) + ".urdf");
-  write(path, text);
+  const fs::path path = cli.dir() / (std::string(GetParam().name) + ".urdf");
+  write_file(path, text);
   const CliRun run = cli("model --urdf '" + path.string() + "'");
   EXPECT_EQ(run.status, 3);
   expect_one_error_line(run, GetParam().message);
@@ -131,8 +131,8 @@ INSTANTIATE_TEST_SUITE_P(BadUrdfs, CliBadUrdf, ::testing::ValuesIn(testing::bad_
 class CliBadYaml : public ::testing::TestWithParam<testing::BadYaml> {};
 
 TEST_P(CliBadYaml, ExitsWithStatus3AndOneLine) {
-  const fs::path path = scratch() / "bad_case.yaml";
-  write(path, GetParam().yaml);
+  const fs::path path = cli.dir() / "bad_case.yaml";
+  write_file(path, GetParam().yaml);
   const CliRun run = cli("config --config '" + path.string() + "'");
   EXPECT_EQ(run.status, 3);
   expect_one_error_line(run, GetParam().message);
@@ -158,11 +158,11 @@ std::vector<std::string> csv_header(const std::string& text) {
 class CliWalkScenario : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CliWalkScenario, WritesEveryRequiredColumnInOrder) {
-  const fs::path out = scratch() / (std::string(GetParam()) + ".csv");
+  const fs::path out = cli.dir() / (std::string(GetParam()) + ".csv");
   const CliRun run = cli(std::string("walk --config '") + BIPED7_SOURCE_DIR + "/scenarios/" + GetParam() +
                          ".yaml' --output '" + out.string() + "'");
   ASSERT_EQ(run.status, 0) << run.err;
-  // CONVENTIONS.md, "Gait CSV", typed out independently of the library's list.
+  // docs/conventions.md, "Gait CSV", typed out independently of the library's list.
   std::vector<std::string> expected = {"t", "step", "phase", "support", "base_x", "base_z", "base_pitch",
                                        "base_xd", "base_zd", "base_pitchd", "base_xdd", "base_zdd", "base_pitchdd"};
   for (const char* j : {"left_hip", "left_knee", "left_ankle", "right_hip", "right_knee", "right_ankle"})
@@ -170,7 +170,7 @@ TEST_P(CliWalkScenario, WritesEveryRequiredColumnInOrder) {
   for (const char* c : {"zmp_x", "zmp_z", "zmp_margin", "grf_left_x", "grf_left_z", "cop_left_x", "grf_right_x",
                         "grf_right_z", "cop_right_x"})
     expected.emplace_back(c);
-  const std::string text = read(out);
+  const std::string text = read_file(out);
   EXPECT_EQ(csv_header(text), expected);
   // time strictly increasing, every row complete
   std::stringstream in(text);
@@ -204,13 +204,13 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, CliWalkScenario,
                          });
 
 TEST(CliWalk, FixedZmpSaysTheRegionWasHeldAndTheTorsoMoves) {
-  const fs::path out = scratch() / "fixed.csv";
+  const fs::path out = cli.dir() / "fixed.csv";
   const CliRun run = cli(std::string("walk --config '") + BIPED7_SOURCE_DIR +
                          "/scenarios/level-fixed-zmp.yaml' --output '" + out.string() + "'");
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_THAT(run.err, HasSubstr("fixed ZMP: held zmp_region = auto (the central 80 % of the stance sole) at all "));
   // base_pitch (column 7) and the hip joint angle q_left_hip (column 14) follow the torso.
-  std::stringstream in(read(out));
+  std::stringstream in(read_file(out));
   std::string line;
   std::getline(in, line);
   double pitch_min = 1e300, pitch_max = -1e300;
@@ -243,19 +243,19 @@ struct InfeasibleWalk {
 class CliInfeasibleWalk : public ::testing::TestWithParam<InfeasibleWalk> {};
 
 TEST_P(CliInfeasibleWalk, ExitsWith4AndLeavesNoFile) {
-  const fs::path config = scratch() / "infeasible.yaml", fresh = scratch() / "fresh.csv",
-                 existing = scratch() / "existing.csv";
-  write(config, GetParam().yaml);
+  const fs::path config = cli.dir() / "infeasible.yaml", fresh = cli.dir() / "fresh.csv",
+                 existing = cli.dir() / "existing.csv";
+  write_file(config, GetParam().yaml);
   fs::remove(fresh);
   const CliRun first = cli("walk --config '" + config.string() + "' --output '" + fresh.string() + "'");
   EXPECT_EQ(first.status, 4);
   expect_one_error_line(first, GetParam().message);
   EXPECT_FALSE(fs::exists(fresh));
-  write(existing, "t,step\n0,0\n");
+  write_file(existing, "t,step\n0,0\n");
   const CliRun second = cli("walk --config '" + config.string() + "' --output '" + existing.string() + "'");
   EXPECT_EQ(second.status, 4);
-  EXPECT_EQ(read(existing), "t,step\n0,0\n");
-  for (const auto& entry : fs::directory_iterator(scratch()))
+  EXPECT_EQ(read_file(existing), "t,step\n0,0\n");
+  for (const auto& entry : fs::directory_iterator(cli.dir()))
     EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
 }
 

@@ -25,14 +25,13 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-using ::testing::StartsWith;
 
 using testing::CliRun;
 using testing::expect_one_error_line;
 
-std::string read(const fs::path& path) { return testing::read_file(path); }
-fs::path scratch() { return testing::scratch_dir("biped7_test_cli_optimize_"); }
-CliRun cli(const std::string& args) { return testing::run_cli(BIPED7_CLI, args, scratch()); }
+using testing::read_file;
+
+const testing::ScratchCli cli("biped7_test_cli_optimize_");
 
 double number_after(const std::string& text, const std::string& pattern) {
   std::smatch m;
@@ -50,13 +49,13 @@ const std::string level = std::string(BIPED7_SOURCE_DIR) + "/scenarios/level.yam
 // the margin no worse than Table 1's -0.2967 m and without the bundled ankle limits that Table 1
 // itself exceeds; then `walk` on the written YAML.
 TEST(CliOptimize, WritesAYamlThatWalkConfirms) {
-  const fs::path yaml = scratch() / "opt.yaml", input = scratch() / "level-with-control.yaml";
+  const fs::path yaml = cli.dir() / "opt.yaml", input = cli.dir() / "level-with-control.yaml";
   // A control: section in the input goes along to the optimum's YAML.
-  testing::write_file(input, read(level) + "control:\n  controller: computed-torque\n");
+  testing::write_file(input, read_file(level) + "control:\n  controller: computed-torque\n");
   const CliRun run = cli("optimize --config '" + input.string() +
                          "' --min-margin -0.2967 --no-joint-limits --output '" + yaml.string() + "'");
   ASSERT_EQ(run.status, 0) << run.err;
-  EXPECT_THAT(read(yaml), HasSubstr("\ncontrol:\n  controller: computed-torque\n"));
+  EXPECT_THAT(read_file(yaml), HasSubstr("\ncontrol:\n  controller: computed-torque\n"));
   // The table: every objective, the margin and the peak torque of every joint, before and after.
   for (const char* row : {"knee-peak [N m]", "knee-rms [N m]", "energy [J]", "min margin [m]", "x_ed [m]",
                           "hip_height_max [m]", "peak |tau| left_hip [N m]", "peak |tau| right_ankle [N m]"})
@@ -68,19 +67,19 @@ TEST(CliOptimize, WritesAYamlThatWalkConfirms) {
   ASSERT_TRUE(std::regex_search(run.out, m, std::regex(R"(min margin \[m\]\s+(-?[0-9.]+)\s+(-?[0-9.]+))")));
   const double margin_after = std::stod(m[2].str());
 
-  const CliRun walk = cli("walk --config '" + yaml.string() + "' --output '" + (scratch() / "opt.csv").string() + "'");
+  const CliRun walk = cli("walk --config '" + yaml.string() + "' --output '" + (cli.dir() / "opt.csv").string() + "'");
   ASSERT_EQ(walk.status, 0) << walk.err;
   const double margin = number_after(walk.err, "min stability margin");
   const double left = number_after(walk.err, "left_knee"), right = number_after(walk.err, "right_knee");
   EXPECT_GE(margin, -0.2967);
   EXPECT_NEAR(margin, margin_after, 1e-4);
   EXPECT_NEAR(std::max(left, right), after, 0.01);
-  const CliRun table1 = cli("walk --config '" + level + "' --output '" + (scratch() / "t1.csv").string() + "'");
+  const CliRun table1 = cli("walk --config '" + level + "' --output '" + (cli.dir() / "t1.csv").string() + "'");
   EXPECT_NEAR(std::max(number_after(table1.err, "left_knee"), number_after(table1.err, "right_knee")), before, 0.01);
 }
 
 TEST(CliOptimize, ImpossibleMarginExitsWith4NamingTheBestMarginAndWritesNothing) {
-  const fs::path fresh = scratch() / "never.yaml", existing = scratch() / "existing.yaml";
+  const fs::path fresh = cli.dir() / "never.yaml", existing = cli.dir() / "existing.yaml";
   fs::remove(fresh);
   const CliRun first = cli("optimize --config '" + level + "' --min-margin 0.2 --no-joint-limits --search-period 0.05 "
                            "--output '" + fresh.string() + "'");
@@ -92,14 +91,14 @@ TEST(CliOptimize, ImpossibleMarginExitsWith4NamingTheBestMarginAndWritesNothing)
   const CliRun second = cli("optimize --config '" + level + "' --min-margin 0.2 --no-joint-limits --search-period 0.05 "
                             "--output '" + existing.string() + "'");
   EXPECT_EQ(second.status, 4);
-  EXPECT_EQ(read(existing), "x_ed: 0.2\n");
-  for (const auto& entry : fs::directory_iterator(scratch()))
+  EXPECT_EQ(read_file(existing), "x_ed: 0.2\n");
+  for (const auto& entry : fs::directory_iterator(cli.dir()))
     EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
 }
 
 TEST(CliOptimize, TheBundledJointLimitsExitWith4SayingWhichJoint) {
   const CliRun run = cli("optimize --config '" + level + "' --min-margin -1 --search-period 0.02 --output '" +
-                         (scratch() / "limits.yaml").string() + "'");
+                         (cli.dir() / "limits.yaml").string() + "'");
   EXPECT_EQ(run.status, 4);
   expect_one_error_line(run, "rad beyond its URDF limit");
 }
@@ -115,7 +114,7 @@ TEST(CliOptimize, HelpNamesEveryOption) {
 class CliOptimizeBadArgs : public ::testing::TestWithParam<testing::BadOptimizeArgs> {};
 
 TEST_P(CliOptimizeBadArgs, ExitWithStatus3AndOneLine) {
-  const fs::path out = scratch() / "bad.yaml";
+  const fs::path out = cli.dir() / "bad.yaml";
   fs::remove(out);
   const CliRun run = cli(std::string("optimize ") + GetParam().args + " --output '" + out.string() + "'");
   EXPECT_EQ(run.status, 3);

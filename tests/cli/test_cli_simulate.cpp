@@ -19,6 +19,7 @@
 
 #include "support/bad_inputs.hpp"
 #include "support/cli_run.hpp"
+#include "support/csv_fields.hpp"
 
 namespace {
 
@@ -27,22 +28,16 @@ using ::testing::HasSubstr;
 
 using biped7::testing::CliRun;
 
-fs::path scratch() { return biped7::testing::scratch_dir("biped7_cli_simulate_"); }
-CliRun run(const std::string& args) { return biped7::testing::run_cli(BIPED7_CLI, args, scratch()); }
-void write(const fs::path& path, const std::string& text) { biped7::testing::write_file(path, text); }
+using biped7::testing::write_file;
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
+const biped7::testing::ScratchCli cli("biped7_cli_simulate_");
+
+using biped7::testing::split_csv_line;
 
 std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
   std::ifstream in(path);
   std::vector<std::vector<std::string>> rows;
-  for (std::string line; std::getline(in, line);) rows.push_back(split(line));
+  for (std::string line; std::getline(in, line);) rows.push_back(split_csv_line(line));
   return rows;
 }
 
@@ -54,11 +49,11 @@ std::size_t column(const std::vector<std::string>& head, const std::string& name
 }
 
 TEST(CliSimulate, WritesTheCsvAndASummaryPerStep) {
-  const fs::path cfg = scratch() / "two_steps.yaml";
-  write(cfg, "terrain: [{type: level, steps: 2}]\ncontrol: {controller: computed-torque}\n");
-  const fs::path out = scratch() / "sim.csv";
+  const fs::path cfg = cli.dir() / "two_steps.yaml";
+  write_file(cfg, "terrain: [{type: level, steps: 2}]\ncontrol: {controller: computed-torque}\n");
+  const fs::path out = cli.dir() / "sim.csv";
   // The flags override the YAML's controller and mass error.
-  const CliRun r = run("simulate --config " + cfg.string() + " --controller adaptive --mass-error 0.3 --output " +
+  const CliRun r = cli("simulate --config " + cfg.string() + " --controller adaptive --mass-error 0.3 --output " +
                        out.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = read_csv(out);
@@ -95,10 +90,10 @@ TEST(CliSimulate, WritesTheCsvAndASummaryPerStep) {
 }
 
 TEST(CliSimulate, ComputedTorqueFromTheYaml) {
-  const fs::path cfg = scratch() / "ct.yaml";
-  write(cfg, "terrain: [{type: level, steps: 1}]\ncontrol: {controller: computed-torque, kp: 900, kv: 60}\n");
-  const fs::path out = scratch() / "ct.csv";
-  const CliRun r = run("simulate --config " + cfg.string() + " --quiet --output " + out.string());
+  const fs::path cfg = cli.dir() / "ct.yaml";
+  write_file(cfg, "terrain: [{type: level, steps: 1}]\ncontrol: {controller: computed-torque, kp: 900, kv: 60}\n");
+  const fs::path out = cli.dir() / "ct.csv";
+  const CliRun r = cli("simulate --config " + cfg.string() + " --quiet --output " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
   const auto rows = read_csv(out);
@@ -109,11 +104,11 @@ TEST(CliSimulate, ComputedTorqueFromTheYaml) {
 class CliSimulateBadYaml : public ::testing::TestWithParam<biped7::testing::BadYaml> {};
 
 TEST_P(CliSimulateBadYaml, ExitsWithStatus3AndLeavesNoFile) {
-  const fs::path cfg = scratch() / "bad.yaml";
-  write(cfg, GetParam().yaml);
-  const fs::path out = scratch() / "bad.csv";
+  const fs::path cfg = cli.dir() / "bad.yaml";
+  write_file(cfg, GetParam().yaml);
+  const fs::path out = cli.dir() / "bad.csv";
   fs::remove(out);
-  const CliRun r = run("simulate --config " + cfg.string() + " --output " + out.string());
+  const CliRun r = cli("simulate --config " + cfg.string() + " --output " + out.string());
   EXPECT_EQ(r.status, 3) << r.err;
   EXPECT_THAT(r.err, HasSubstr(GetParam().message));
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -130,15 +125,15 @@ std::vector<biped7::testing::BadYaml> control_cases() {
 INSTANTIATE_TEST_SUITE_P(BadYamls, CliSimulateBadYaml, ::testing::ValuesIn(control_cases()));
 
 TEST(CliSimulate, BadFlags) {
-  const fs::path out = scratch() / "keep.csv";
-  write(out, "precious\n");
-  CliRun r = run("simulate --controller pid --output " + out.string());
+  const fs::path out = cli.dir() / "keep.csv";
+  write_file(out, "precious\n");
+  CliRun r = cli("simulate --controller pid --output " + out.string());
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_THAT(r.err, HasSubstr("--controller: pid not in {adaptive,computed-torque}"));
-  r = run("simulate --mass-error -1.5 --output " + out.string());
+  r = cli("simulate --mass-error -1.5 --output " + out.string());
   EXPECT_EQ(r.status, 3) << r.err;
   EXPECT_THAT(r.err, HasSubstr("--mass-error = -1.5 must be a number greater than -1"));
-  r = run("simulate --mass-error heavy --output " + out.string());
+  r = cli("simulate --mass-error heavy --output " + out.string());
   EXPECT_EQ(r.status, 2) << r.err;
   std::ifstream in(out);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

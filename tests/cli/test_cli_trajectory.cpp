@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "support/cli_run.hpp"
+#include "support/csv_fields.hpp"
 
 namespace {
 
@@ -23,24 +24,18 @@ namespace fs = std::filesystem;
 
 using biped7::testing::CliRun;
 
-fs::path scratch() { return biped7::testing::scratch_dir("biped7_cli_trajectory_"); }
-CliRun run(const std::string& args) { return biped7::testing::run_cli(BIPED7_CLI, args, scratch()); }
+const biped7::testing::ScratchCli cli("biped7_cli_trajectory_");
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
-  return out;
-}
+using biped7::testing::split_csv_line;
 
 TEST(CliTrajectory, WritesTheCsv) {
-  const fs::path out = scratch() / "trajectory.csv";
-  const CliRun r = run("trajectory --output " + out.string());
+  const fs::path out = cli.dir() / "trajectory.csv";
+  const CliRun r = cli("trajectory --output " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
   std::ifstream in(out);
   std::string line;
   ASSERT_TRUE(std::getline(in, line));
-  const std::vector<std::string> head = split(line);
+  const std::vector<std::string> head = split_csv_line(line);
   ASSERT_EQ(head.size(), 4u + 18u + 6u + 3u + 18u);
   EXPECT_EQ(head[0], "t");
   EXPECT_EQ(head[3], "support");
@@ -52,7 +47,7 @@ TEST(CliTrajectory, WritesTheCsv) {
   double last_t = -1;
   bool saw_single = false;
   while (std::getline(in, line)) {
-    const std::vector<std::string> cells = split(line);
+    const std::vector<std::string> cells = split_csv_line(line);
     ASSERT_EQ(cells.size(), head.size()) << line;
     const double t = std::stod(cells[0]);
     EXPECT_GT(t, last_t);
@@ -73,19 +68,19 @@ TEST(CliTrajectory, WritesTheCsv) {
 }
 
 TEST(CliTrajectory, TheFixedZmpTorsoPitchMovesAndStartsAndEndsAtRest) {
-  const fs::path out = scratch() / "fixed.csv";
-  const CliRun r = run(std::string("trajectory --config ") + BIPED7_SOURCE_DIR +
+  const fs::path out = cli.dir() / "fixed.csv";
+  const CliRun r = cli(std::string("trajectory --config ") + BIPED7_SOURCE_DIR +
                        "/scenarios/level-fixed-zmp.yaml --output " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
   std::ifstream in(out);
   std::string line;
   ASSERT_TRUE(std::getline(in, line));
-  ASSERT_EQ(split(line)[28], "torso_pitch");
+  ASSERT_EQ(split_csv_line(line)[28], "torso_pitch");
   double lo = 1e300, hi = -1e300;
   std::vector<std::string> cells;
   bool first = true;
   while (std::getline(in, line)) {
-    cells = split(line);
+    cells = split_csv_line(line);
     const double pitch = std::stod(cells[28]);
     lo = std::min(lo, pitch);
     hi = std::max(hi, pitch);
@@ -99,11 +94,11 @@ TEST(CliTrajectory, TheFixedZmpTorsoPitchMovesAndStartsAndEndsAtRest) {
 }
 
 TEST(CliTrajectory, UnreachableStepExitsWithStatus4AndTheReach) {
-  const fs::path config = scratch() / "long_step.yaml";
+  const fs::path config = cli.dir() / "long_step.yaml";
   std::ofstream(config) << "step_length: 1.2\n";
-  const fs::path out = scratch() / "refused.csv";
+  const fs::path out = cli.dir() / "refused.csv";
   fs::remove(out);
-  const CliRun r = run("trajectory --config " + config.string() + " --output " + out.string());
+  const CliRun r = cli("trajectory --config " + config.string() + " --output " + out.string());
   EXPECT_EQ(r.status, 4);
   EXPECT_EQ(r.err.rfind("biped7-cli: error: step_length = 1.2 m is out of reach: at t = ", 0), 0u) << r.err;
   EXPECT_NE(r.err.find(" m beyond its reach of 0.6"), std::string::npos) << r.err;
@@ -112,9 +107,9 @@ TEST(CliTrajectory, UnreachableStepExitsWithStatus4AndTheReach) {
 }
 
 TEST(CliTrajectory, UnreachableRiserExitsWithStatus4) {
-  const fs::path config = scratch() / "high_riser.yaml";
+  const fs::path config = cli.dir() / "high_riser.yaml";
   std::ofstream(config) << "terrain:\n  - {type: stairs, riser: 0.5, clearance: 0.15, steps: 4}\n";
-  const CliRun r = run("trajectory --config " + config.string() + " --output -");
+  const CliRun r = cli("trajectory --config " + config.string() + " --output -");
   EXPECT_EQ(r.status, 4);
   EXPECT_EQ(r.err.rfind("biped7-cli: error: terrain[0].riser = 0.5 m is out of reach: at t = ", 0), 0u) << r.err;
 }

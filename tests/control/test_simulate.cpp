@@ -1,4 +1,4 @@
-// Closed-loop simulation (issue 9): simulate.hpp with the controllers of controller.hpp and
+// Closed-loop simulation: simulate.hpp with the controllers of controller.hpp and
 // adaptive_control.hpp. The issue's list — exact tracking up to the first heel strike, impact
 // disturbances that decay within the next single support, the adaptive controller against
 // computed torque under a 30 % mass error, the Lyapunov function of Slotine–Li, the energy

@@ -7,7 +7,9 @@
 // automatic-differentiation scalar for the gradient of the potential.
 #include <biped7/dynamics/dynamics.hpp>
 #include <witness/rnea.hpp>
-#include <biped7/io/urdf_loader.hpp>
+
+#include "support/motion_fixtures.hpp"
+#include "support/random_vector.hpp"
 
 #include <gtest/gtest.h>
 #include <unsupported/Eigen/AutoDiff>
@@ -27,23 +29,10 @@ using biped7::FootPoint;
 using biped7::Model;
 using biped7::Side;
 
-const Model& bundled() {
-  static const Model m = biped7::load_model(BIPED7_TEST_URDF);
-  return m;
-}
-const Model& asymmetric() {
-  static const Model m =
-      biped7::load_model(std::string(BIPED7_TEST_DATA) + "/biped7_asymmetric.urdf");
-  return m;
-}
-std::vector<const Model*> models() { return {&bundled(), &asymmetric()}; }
+using biped7::testing::random_vector;
 
-template <class Scalar, int N>
-Eigen::Matrix<Scalar, N, 1> random_vector(std::mt19937& rng, double lo, double hi) {
-  std::uniform_real_distribution<double> d(lo, hi);
-  Eigen::Matrix<Scalar, N, 1> v;
-  for (int i = 0; i < N; ++i) v(i) = Scalar(d(rng));
-  return v;
+std::vector<const Model*> models() {
+  return {&biped7::testing::table1_model(), &biped7::testing::asymmetric_model()};
 }
 
 /// ‖a − b‖ / ‖b‖ (norm-wise relative error), in double.

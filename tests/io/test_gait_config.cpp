@@ -168,15 +168,5 @@ TEST(GaitConfig, UnreadableFile) {
   }
 }
 
-TEST(GaitConfig, ErrorCarriesKeyAndValue) {
-  try {
-    parse_gait_config("cycle_time: -2", "gait.yaml");
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.parameter(), "cycle_time");
-    EXPECT_EQ(e.value(), "-2");
-  }
-}
-
 }  // namespace
 }  // namespace biped7

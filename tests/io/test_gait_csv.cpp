@@ -1,4 +1,4 @@
-// The gait CSV (gait_csv.hpp): the header is exactly CONVENTIONS.md's list, typed out here
+// The gait CSV (gait_csv.hpp): the header is exactly docs/conventions.md's list, typed out here
 // independently; every number reads back to the same double, and is exactly printf's "%.17g"
 // where the fast formatter writes it; a foot in the air has zero force
 // and an empty centre of pressure; extra columns follow the required ones.
@@ -16,18 +16,12 @@
 #include <gtest/gtest.h>
 
 #include "biped7/io/gait_csv.hpp"
+#include "support/csv_fields.hpp"
 
 namespace biped7 {
 namespace {
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  std::string field;
-  while (std::getline(in, field, ',')) fields.push_back(field);
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
+using testing::split_csv_line;
 
 std::string written(const std::vector<GaitCsvRow>& rows, std::vector<std::string> extra = {},
                     const std::vector<double>& extra_values = {}) {
@@ -77,7 +71,7 @@ TEST(GaitCsv, NumbersReadBackExactly) {
   for (std::size_t f = 0; f < 2; ++f) { fill(row.grf_x[f]); fill(row.grf_z[f]); fill(row.cop_x[f]); }
   const std::string text = written({row});
   const std::string line = text.substr(text.find('\n') + 1, text.size() - text.find('\n') - 2);
-  const std::vector<std::string> f = split(line);
+  const std::vector<std::string> f = split_csv_line(line);
   ASSERT_EQ(f.size(), gait_csv_required_columns().size());
   EXPECT_EQ(f[0], "0.30000000000000004");
   EXPECT_EQ(f[1], "3");
@@ -241,7 +235,8 @@ TEST(GaitCsv, FootInTheAirHasNoForceAndAnEmptyCentreOfPressure) {
   row.cop_x = {0.1, 99};
   row.base[0] = -0.0;
   const std::string text = written({row});
-  const std::vector<std::string> f = split(text.substr(text.find('\n') + 1, text.size() - text.find('\n') - 2));
+  const std::vector<std::string> f =
+      split_csv_line(text.substr(text.find('\n') + 1, text.size() - text.find('\n') - 2));
   ASSERT_EQ(f.size(), 46u);
   EXPECT_EQ(f[4], "0");  // no "-0"
   EXPECT_EQ(f[40], "1.5");
@@ -262,14 +257,14 @@ TEST(GaitCsv, ExtraColumnsFollowTheRequiredOnes) {
   GaitCsvRow row;
   const std::string text = written({row, row}, names, values);
   const std::string header = text.substr(0, text.find('\n'));
-  EXPECT_EQ(split(header).size(), 46u + 300u);
-  EXPECT_EQ(split(header)[46], "extra_0");
+  EXPECT_EQ(split_csv_line(header).size(), 46u + 300u);
+  EXPECT_EQ(split_csv_line(header)[46], "extra_0");
   std::stringstream in(text);
   std::string line;
   std::getline(in, line);
   int rows = 0;
   while (std::getline(in, line)) {
-    const std::vector<std::string> f = split(line);
+    const std::vector<std::string> f = split_csv_line(line);
     ASSERT_EQ(f.size(), 346u);
     EXPECT_EQ(f[46 + 299], "74.75");
     ++rows;

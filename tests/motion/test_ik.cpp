@@ -14,13 +14,8 @@
 namespace {
 
 using namespace biped7;
+using biped7::testing::all_walks;
 using biped7::testing::table1_model;
-
-std::vector<std::pair<std::string, GaitParams>> all_walks() {
-  auto walks = biped7::testing::terrain_walks();
-  for (auto& w : biped7::testing::vandermonde_walks()) walks.push_back({"vandermonde_" + w.first, w.second});
-  return walks;
-}
 
 TEST(Ik, RoundTripThroughForwardKinematicsAtEverySampleOnEveryTerrain) {
   const Model& m = table1_model();

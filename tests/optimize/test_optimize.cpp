@@ -20,21 +20,18 @@
 #include "biped7/core/error.hpp"
 #include "biped7/io/gait_config.hpp"
 #include "biped7/optimize/optimize.hpp"
-#include "biped7/io/urdf_loader.hpp"
 #include "biped7/walk/walk.hpp"
+#include "support/motion_fixtures.hpp"
 
 namespace biped7 {
 namespace {
 
 using ::testing::HasSubstr;
 
-const Model& robot() {
-  static const Model model = load_model(BIPED7_TEST_URDF);
-  return model;
-}
+using testing::table1_model;
 
 GaitParams scenario(const std::string& name, double period = 0.005) {
-  GaitParams p = load_gait_config(std::string(BIPED7_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  GaitParams p = testing::scenario(name);
   p.sample_period = period;
   return p;
 }
@@ -43,8 +40,8 @@ TEST(EvaluateDesign, EqualsTheWalksObjectives) {
   for (const char* name : {"level", "slope-up-10"}) {
     SCOPED_TRACE(name);
     const GaitParams p = scenario(name);
-    const DesignEvaluation d = evaluate_design(robot(), p);
-    const GaitObjectives o = evaluate_objectives(make_walk(robot(), p));
+    const DesignEvaluation d = evaluate_design(table1_model(), p);
+    const GaitObjectives o = evaluate_objectives(make_walk(table1_model(), p));
     ASSERT_TRUE(d.valid) << d.failure;
     EXPECT_EQ(d.failed_samples, 0u);
     EXPECT_EQ(d.objectives.summary.samples, o.summary.samples);
@@ -62,14 +59,14 @@ TEST(EvaluateDesign, EqualsTheWalksObjectives) {
 // legs, and the joint angles against the URDF limits.
 TEST(EvaluateDesign, ReachAndJointLimitsFromTheSamples) {
   const GaitParams p = scenario("level");
-  const DesignEvaluation d = evaluate_design(robot(), p);
-  const WalkEvaluator<double> walk = make_walk(robot(), p);
+  const DesignEvaluation d = evaluate_design(table1_model(), p);
+  const WalkEvaluator<double> walk = make_walk(table1_model(), p);
   double slack = 1e300, excess = -1e300;
   std::size_t worst = 0;
   run_walk(walk, [&](const WalkSample<double>& s) {
     for (const LegIk<double>& leg : s.joints.legs) slack = std::min(slack, leg.reach - leg.distance);
     for (std::size_t j = 0; j < joint_count; ++j) {
-      const JointLimits& lim = robot().legs[j / 3].limits[j % 3];
+      const JointLimits& lim = table1_model().legs[j / 3].limits[j % 3];
       const double q = s.joints.q(static_cast<Eigen::Index>(j));
       if (std::max(q - lim.upper, lim.lower - q) > excess) {
         excess = std::max(q - lim.upper, lim.lower - q);
@@ -93,18 +90,18 @@ TEST(EvaluateDesign, OutOfReachIsAMeasuredDeficitNotAnException) {
   p.hip_height_min = 0.68;  // the legs are 0.6 m plus the 0.1 m ankle height: no room to walk
   p.hip_height_max = 0.70;
   DesignEvaluation d;
-  ASSERT_NO_THROW(d = evaluate_design(robot(), p));
+  ASSERT_NO_THROW(d = evaluate_design(table1_model(), p));
   EXPECT_FALSE(d.valid);
   EXPECT_GT(d.failed_samples, 0u);
   EXPECT_GT(d.reach_deficit, 0.0);
   EXPECT_FALSE(d.feasible(-1.0, false));
   // The walk itself refuses the same configuration.
-  EXPECT_THROW(evaluate_objectives(make_walk(robot(), p)), InfeasibleError);
+  EXPECT_THROW(evaluate_objectives(make_walk(table1_model(), p)), InfeasibleError);
 
   GaitParams bad = scenario("level", 0.01);
   bad.x_ed = 0.3;
   bad.x_sd = 0.3;
-  const DesignEvaluation invalid = evaluate_design(robot(), bad);
+  const DesignEvaluation invalid = evaluate_design(table1_model(), bad);
   EXPECT_FALSE(invalid.valid);
   EXPECT_THAT(invalid.failure, HasSubstr("must keep x_ed + x_sd below step_length"));
 }
@@ -115,23 +112,23 @@ class OptimumBeatsTable1 : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(OptimumBeatsTable1, AndTheWrittenYamlConfirmsIt) {
   const GaitParams start = scenario(GetParam());
-  const double table1_margin = evaluate_design(robot(), start).objectives.min_margin;
+  const double table1_margin = evaluate_design(table1_model(), start).objectives.min_margin;
   OptimizeSettings s;
   s.objective = GaitObjective::knee_peak;
   s.min_margin = table1_margin;
   s.joint_limits = false;
-  const OptimizeResult r = optimize_gait(robot(), start, s);
+  const OptimizeResult r = optimize_gait(table1_model(), start, s);
   ASSERT_TRUE(r.feasible) << r.message;
   // Independently: the YAML text, read back and walked.
   const GaitParams written = parse_gait_config(to_yaml(r.params), "optimized");
-  const GaitObjectives confirmed = evaluate_objectives(make_walk(robot(), written));
+  const GaitObjectives confirmed = evaluate_objectives(make_walk(table1_model(), written));
   EXPECT_EQ(written.sample_period, start.sample_period);
   EXPECT_NEAR(confirmed.knee_peak, r.after.knee_peak, 1e-9 * r.after.knee_peak);
   EXPECT_GE(confirmed.min_margin, table1_margin);
   // Better than Table 1 by a clear amount (measured at 5 ms with margin ≥ −0.2967 m: 207.7 → 182.7
   // N m on level, 239.3 → 197.3 on +10°, 188.1 → 158.9 on −8°; 10 % is inside that).
   EXPECT_LT(confirmed.knee_peak, 0.9 * r.before.knee_peak);
-  EXPECT_NEAR(r.before.knee_peak, evaluate_objectives(make_walk(robot(), start)).knee_peak, 1e-12);
+  EXPECT_NEAR(r.before.knee_peak, evaluate_objectives(make_walk(table1_model(), start)).knee_peak, 1e-12);
   // Only the decision variables changed.
   GaitParams same = written;
   same.x_ed = start.x_ed;
@@ -152,7 +149,7 @@ TEST(Optimize, EnergyAndKneeRmsOptimaBeatTable1) {
     s.min_margin = -0.3;
     s.joint_limits = false;
     s.global_evaluations = 300;
-    const OptimizeResult r = optimize_gait(robot(), start, s);
+    const OptimizeResult r = optimize_gait(table1_model(), start, s);
     ASSERT_TRUE(r.feasible) << r.message;
     EXPECT_LT(r.after.value(objective), r.before.value(objective));
     EXPECT_GE(r.after.min_margin, -0.3);
@@ -188,11 +185,12 @@ OptimizeSettings stability_settings(GaitObjective objective) {
 // each optimum is much better than the other in its own objective, and the default optimizer
 // finds the margin optimum from every starting configuration to within 1 mm.
 TEST(Optimize, MarginOptimumDiffersFromTheKneeOptimumAndIsStableAcrossStarts) {
-  const OptimizeResult knee = optimize_gait(robot(), starts()[0], stability_settings(GaitObjective::knee_peak));
+  const OptimizeResult knee =
+      optimize_gait(table1_model(), starts()[0], stability_settings(GaitObjective::knee_peak));
   ASSERT_TRUE(knee.feasible) << knee.message;
   std::vector<OptimizeResult> margin;
   for (const GaitParams& start : {starts()[0], starts()[2]}) {
-    margin.push_back(optimize_gait(robot(), start, stability_settings(GaitObjective::margin)));
+    margin.push_back(optimize_gait(table1_model(), start, stability_settings(GaitObjective::margin)));
     ASSERT_TRUE(margin.back().feasible) << margin.back().message;
   }
   const OptimizeResult& m = margin.front();
@@ -213,7 +211,7 @@ TEST(Optimize, MarginOptimumDiffersFromTheKneeOptimumAndIsStableAcrossStarts) {
 TEST(Optimize, KneePeakOptimumIsStableAcrossStartsWithinSixPercent) {
   std::vector<double> values;
   for (const GaitParams& start : {starts()[0], starts()[1]}) {
-    const OptimizeResult r = optimize_gait(robot(), start, stability_settings(GaitObjective::knee_peak));
+    const OptimizeResult r = optimize_gait(table1_model(), start, stability_settings(GaitObjective::knee_peak));
     ASSERT_TRUE(r.feasible) << r.message;
     EXPECT_GE(r.after.min_margin, -0.3);
     values.push_back(r.after.knee_peak);
@@ -223,7 +221,7 @@ TEST(Optimize, KneePeakOptimumIsStableAcrossStartsWithinSixPercent) {
   // Multistart (COBYLA from Table 1 and eight Halton points) ends within 6 % of the default too.
   OptimizeSettings s = stability_settings(GaitObjective::knee_peak);
   s.algorithm = OptimizeAlgorithm::multistart;
-  const OptimizeResult multi = optimize_gait(robot(), starts()[0], s);
+  const OptimizeResult multi = optimize_gait(table1_model(), starts()[0], s);
   ASSERT_TRUE(multi.feasible) << multi.message;
   ASSERT_EQ(multi.local_values.size(), 9u);
   EXPECT_NEAR(multi.after.knee_peak, values[0], 0.06 * values[0]);
@@ -235,13 +233,13 @@ TEST(Optimize, ImpossibleMarginIsInfeasibleWithTheBestMarginFound) {
   s.min_margin = 0.2;  // the foot is 0.25 m long: no ZMP keeps 0.2 m from both of its edges
   s.joint_limits = false;
   s.global_evaluations = 300;
-  const OptimizeResult r = optimize_gait(robot(), start, s);
+  const OptimizeResult r = optimize_gait(table1_model(), start, s);
   EXPECT_FALSE(r.feasible);
   EXPECT_LT(r.best_margin, 0.2);
-  EXPECT_GT(r.best_margin, evaluate_design(robot(), start).objectives.min_margin);
+  EXPECT_GT(r.best_margin, evaluate_design(table1_model(), start).objectives.min_margin);
   EXPECT_THAT(r.message, HasSubstr("min_margin = 0.2 m is infeasible: the largest minimum stability margin found"));
   // The point reported is that margin, evaluated again.
-  EXPECT_NEAR(evaluate_design(robot(), r.params).objectives.min_margin, r.best_margin, 1e-12);
+  EXPECT_NEAR(evaluate_design(table1_model(), r.params).objectives.min_margin, r.best_margin, 1e-12);
 }
 
 TEST(Optimize, WithTheBundledJointLimitsNothingIsFeasibleAndTheMessageSaysWhy) {
@@ -249,7 +247,7 @@ TEST(Optimize, WithTheBundledJointLimitsNothingIsFeasibleAndTheMessageSaysWhy) {
   OptimizeSettings s;
   s.min_margin = -1;
   s.global_evaluations = 200;
-  const OptimizeResult r = optimize_gait(robot(), start, s);
+  const OptimizeResult r = optimize_gait(table1_model(), start, s);
   EXPECT_FALSE(r.feasible);
   EXPECT_THAT(r.message, HasSubstr("no feasible point within the bounds"));
   EXPECT_THAT(r.message, HasSubstr("ankle is"));
@@ -277,9 +275,9 @@ TEST(DesignGradient, MatchesCentralDifferences) {
     p.hip_height_min = at.h_min;
     p.hip_height_max = at.h_max;
     p.torso_pitch = at.pitch;
-    const DesignEvaluation d = evaluate_design(robot(), p);
+    const DesignEvaluation d = evaluate_design(table1_model(), p);
     ASSERT_TRUE(d.valid) << d.failure;
-    const DesignGradient g = design_gradient(robot(), p, d);
+    const DesignGradient g = design_gradient(table1_model(), p, d);
     ASSERT_TRUE(g.valid);
     const double h = 1e-6;
     for (std::size_t i = 0; i < design_variable_count; ++i) {
@@ -288,7 +286,7 @@ TEST(DesignGradient, MatchesCentralDifferences) {
       GaitParams plus = p, minus = p;
       set(plus, v, get(p, v) + h);
       set(minus, v, get(p, v) - h);
-      const DesignEvaluation a = evaluate_design(robot(), plus), b = evaluate_design(robot(), minus);
+      const DesignEvaluation a = evaluate_design(table1_model(), plus), b = evaluate_design(table1_model(), minus);
       // Relative 1e-5; the energy 1e-4, as a sum of |τ q̇| it has a kink wherever a joint's
       // power changes sign, and a few of its thousands of terms do within ±h (measured: 0.008 %
       // on −8° for H_min).
@@ -322,12 +320,12 @@ TEST(Optimize, GradientBasedAlgorithmsReachTheSameOptimum) {
   OptimizeSettings s;
   s.min_margin = -0.2967;
   s.joint_limits = false;
-  const OptimizeResult reference = optimize_gait(robot(), start, s);
+  const OptimizeResult reference = optimize_gait(table1_model(), start, s);
   ASSERT_TRUE(reference.feasible) << reference.message;
   for (OptimizeAlgorithm a : {OptimizeAlgorithm::mma, OptimizeAlgorithm::slsqp}) {
     SCOPED_TRACE(to_string(a));
     s.algorithm = a;
-    const OptimizeResult r = optimize_gait(robot(), start, s);
+    const OptimizeResult r = optimize_gait(table1_model(), start, s);
     ASSERT_TRUE(r.feasible) << r.message;
     EXPECT_GE(r.after.min_margin, -0.2967);
     EXPECT_LT(r.after.knee_peak, 0.9 * r.before.knee_peak);
@@ -346,7 +344,7 @@ TEST(OptimizeSettings, BadSettingsNameTheSettingAndTheRange) {
   const GaitParams start = scenario("level", 0.01);
   OptimizeSettings s;
   s.bounds[static_cast<std::size_t>(DesignVariable::x_ed)] = {0.3, 0.1};
-  EXPECT_THAT([&] { optimize_gait(robot(), start, s); },
+  EXPECT_THAT([&] { optimize_gait(table1_model(), start, s); },
               ::testing::ThrowsMessage<Error>(HasSubstr("bounds of x_ed = 0.3..0.1 must be finite with lower < upper")));
   s = OptimizeSettings{};
   s.bounds[static_cast<std::size_t>(DesignVariable::hip_height_min)] = {0, 0.6};

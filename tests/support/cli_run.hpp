@@ -1,7 +1,7 @@
 #pragma once
 // Running biped7-cli from a test as a user would: its exit status and both streams, in a
 // scratch directory of the test process (ctest runs the cases of a file in parallel processes).
-// Shared by the test_cli*.cpp files.
+// Shared by the test_cli*.cpp files, each through its own ScratchCli.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -61,7 +62,21 @@ inline CliRun run_cli(const std::string& cli, const std::string& args, const std
   return run;
 }
 
-/// CONVENTIONS.md: one line on standard error, "biped7-cli: error: ...", holding `text`.
+#ifdef BIPED7_CLI
+/// This build's biped7-cli as one test file runs it: `cli(args)` is run_cli in the file's
+/// scratch directory `cli.dir()`, scratch_dir(prefix).
+class ScratchCli {
+ public:
+  explicit ScratchCli(std::string prefix) : prefix_(std::move(prefix)) {}
+  std::filesystem::path dir() const { return scratch_dir(prefix_); }
+  CliRun operator()(const std::string& args) const { return run_cli(BIPED7_CLI, args, dir()); }
+
+ private:
+  std::string prefix_;
+};
+#endif
+
+/// docs/conventions.md: one line on standard error, "biped7-cli: error: ...", holding `text`.
 inline void expect_one_error_line(const CliRun& run, const std::string& text) {
   EXPECT_THAT(run.err, ::testing::StartsWith("biped7-cli: error: "));
   EXPECT_THAT(run.err, ::testing::HasSubstr(text));

@@ -1,18 +1,31 @@
 #pragma once
-// Shared fixtures of the motion tests: the bundled Table 1 robot and one walk per terrain.
+// Shared fixtures of the tests: the bundled Table 1 robot and the robot whose legs differ, the
+// bundled scenarios, and one walk per terrain.
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "biped7/io/gait_config.hpp"
+#include "biped7/io/urdf_loader.hpp"
 #include "biped7/model/gait_params.hpp"
 #include "biped7/model/model.hpp"
-#include "biped7/io/urdf_loader.hpp"
 
 namespace biped7::testing {
 
 inline const Model& table1_model() {
   static const Model model = load_model(BIPED7_TEST_URDF);
   return model;
+}
+
+/// tests/data/biped7_asymmetric.urdf: the bundled robot with legs that differ.
+inline const Model& asymmetric_model() {
+  static const Model model = load_model(std::string(BIPED7_TEST_DATA) + "/biped7_asymmetric.urdf");
+  return model;
+}
+
+/// The bundled scenario scenarios/<name>.yaml.
+inline GaitParams scenario(const std::string& name) {
+  return load_gait_config(std::string(BIPED7_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
 }
 
 inline TerrainSegment level(int steps) {
@@ -49,7 +62,7 @@ inline GaitParams walk_on(std::vector<TerrainSegment> terrain,
 /// combined paths through every kind of transition (level→slope, slope→stairs, stairs→level,
 /// level→stairs, stairs→slope, slope→level, a crest), uphill and downhill. Table 1's legs
 /// (0.6 m with the hip at 0.60-0.62 m) reach downhill slopes of about 7° at most, so the descents
-/// use 6° (the plan refuses -8° with an InfeasibleError, tested in test_breakpoints).
+/// use 6° (the walk refuses -10° with an InfeasibleError, tested in test_feasibility).
 inline std::vector<std::pair<std::string, GaitParams>> terrain_walks(
     Interpolation interpolation = Interpolation::spline) {
   return {
@@ -72,6 +85,13 @@ inline std::vector<std::pair<std::string, GaitParams>> vandermonde_walks() {
       {"slope_up_10deg", walk_on({slope(10, 4)}, Interpolation::vandermonde)},
       {"stairs_up", walk_on({stairs(0.1, 4)}, Interpolation::vandermonde)},
   };
+}
+
+/// terrain_walks() and vandermonde_walks() (named "vandermonde_<terrain>").
+inline std::vector<std::pair<std::string, GaitParams>> all_walks() {
+  auto walks = terrain_walks();
+  for (auto& w : vandermonde_walks()) walks.push_back({"vandermonde_" + w.first, w.second});
+  return walks;
 }
 
 }  // namespace biped7::testing

@@ -1,4 +1,4 @@
-// Real-time proof (issue 7): every per-sample API — trajectory evaluation, IK, link kinematics,
+// Real-time proof: every per-sample API — trajectory evaluation, IK, link kinematics,
 // H / C / G and the regressors, contact kinematics, inverse and forward dynamics of the floating
 // base and of the stance-pivot chain, the ZMP and support-polygon functions and the walk sample
 // end to end — is noexcept (checked at compile time, below) and allocates nothing: each is called

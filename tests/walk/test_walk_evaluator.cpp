@@ -14,21 +14,14 @@
 
 #include <gtest/gtest.h>
 
-#include "biped7/io/gait_config.hpp"
-#include "biped7/io/urdf_loader.hpp"
 #include "biped7/walk/walk.hpp"
+#include "support/motion_fixtures.hpp"
 
 namespace biped7 {
 namespace {
 
-const Model& robot() {
-  static const Model model = load_model(BIPED7_TEST_URDF);
-  return model;
-}
-
-GaitParams scenario(const std::string& name) {
-  return load_gait_config(std::string(BIPED7_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
-}
+using testing::scenario;
+using testing::table1_model;
 
 // Moment about +y of force f at r relative to p: ((r − p) × f)_y.
 double moment_about(const Vector2d& p, const Vector2d& r, const Vector2d& f) {
@@ -43,7 +36,7 @@ double subtree_moment(const WalkSample<double>& s, const std::vector<LinkId>& li
                       double g, bool include_feet_of_side[2]) {
   double m_total = 0;
   for (LinkId id : links) {
-    const LinkInertia& b = link_inertia(robot(), id);
+    const LinkInertia& b = link_inertia(table1_model(), id);
     const LinkState<double>& l = s.kinematics.link(id);
     const Vector2d f = b.mass * (l.com_acceleration - Vector2d(0, -g));
     m_total += moment_about(p, l.com, f) + b.inertia * l.alpha;
@@ -63,8 +56,8 @@ class WalkScenario : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(WalkScenario, EquationOfMotionWithBothFeetHoldsAtEverySample) {
   const GaitParams params = scenario(GetParam());
-  const WalkEvaluator<double> walk = make_walk(robot(), params);
-  const double weight = robot().total_mass() * params.gravity;  // [N]; moments relative to weight · 1 m
+  const WalkEvaluator<double> walk = make_walk(table1_model(), params);
+  const double weight = table1_model().total_mass() * params.gravity;  // [N]; moments relative to weight · 1 m
   double worst = 0;
   std::size_t samples = 0;
   run_walk(walk, [&](const WalkSample<double>& s) {
@@ -72,7 +65,7 @@ TEST_P(WalkScenario, EquationOfMotionWithBothFeetHoldsAtEverySample) {
     // Whole robot: Σ m (a − g) = Σ ground forces, and zero net moment about the origin.
     Vector2d force(0, 0);
     for (std::size_t i = 0; i < link_count; ++i) {
-      const double m = link_inertia(robot(), static_cast<LinkId>(i)).mass;
+      const double m = link_inertia(table1_model(), static_cast<LinkId>(i)).mass;
       force += m * (s.kinematics.links[i].com_acceleration - Vector2d(0, -params.gravity));
     }
     for (const auto& f : s.feet)
@@ -102,7 +95,7 @@ TEST_P(WalkScenario, EquationOfMotionWithBothFeetHoldsAtEverySample) {
 }
 
 TEST_P(WalkScenario, ZmpOfEquation30EqualsTheZmpOfTheGroundReaction) {
-  const WalkEvaluator<double> walk = make_walk(robot(), scenario(GetParam()));
+  const WalkEvaluator<double> walk = make_walk(table1_model(), scenario(GetParam()));
   double worst = 0;
   run_walk(walk, [&](const WalkSample<double>& s) {
     worst = std::max(worst, (s.zmp.point - s.zmp_from_reaction.point).norm());
@@ -111,7 +104,7 @@ TEST_P(WalkScenario, ZmpOfEquation30EqualsTheZmpOfTheGroundReaction) {
 }
 
 TEST_P(WalkScenario, MarginIsTheSignedDistanceToThePolygon) {
-  const WalkEvaluator<double> walk = make_walk(robot(), scenario(GetParam()));
+  const WalkEvaluator<double> walk = make_walk(table1_model(), scenario(GetParam()));
   run_walk(walk, [&](const WalkSample<double>& s) {
     const double along = along_polygon(s.polygon, s.zmp.point);
     const double expected = std::min(along, s.polygon.length() - along);
@@ -127,7 +120,7 @@ TEST_P(WalkScenario, MarginIsTheSignedDistanceToThePolygon) {
 
 TEST_P(WalkScenario, SingleSupportTorquesEqualTheStancePivotChain) {
   const GaitParams params = scenario(GetParam());
-  const WalkEvaluator<double> walk = make_walk(robot(), params);
+  const WalkEvaluator<double> walk = make_walk(table1_model(), params);
   double worst = 0;
   int compared = 0;
   run_walk(walk, [&](const WalkSample<double>& s) {
@@ -135,7 +128,7 @@ TEST_P(WalkScenario, SingleSupportTorquesEqualTheStancePivotChain) {
     const Side stance = s.plan.support;
     const double slope = -s.plan.foot(stance).pitch;  // a flat foot lies along its surface
     const StanceChainParameters<double> chain =
-        StanceChainParameters<double>::from_model(robot(), stance, FootPoint::sole, slope, params.gravity);
+        StanceChainParameters<double>::from_model(table1_model(), stance, FootPoint::sole, slope, params.gravity);
     const Vector7<double> q = chain_coordinates(stance, 0.0, s.joints.q);
     const Vector7<double> qd = chain_coordinates(stance, 0.0, s.joints.qd);
     const Vector7<double> qdd = chain_coordinates(stance, 0.0, s.joints.qdd);
@@ -166,7 +159,7 @@ KneeTorque knee_torque(const char* name) {
   KneeTorque k;
   double sum = 0;
   std::size_t n = 0;
-  run_walk(make_walk(robot(), scenario(name)), [&](const WalkSample<double>& s) {
+  run_walk(make_walk(table1_model(), scenario(name)), [&](const WalkSample<double>& s) {
     const double knee = std::max(std::abs(s.tau(1)), std::abs(s.tau(4)));
     k.peak = std::max(k.peak, knee);
     if (s.margin >= 0) k.peak_balanced = std::max(k.peak_balanced, knee);
@@ -209,7 +202,7 @@ TEST(Walk, DesignedStartKeepsTheZmpBetweenTheFlatFeet) {
   shorter.hip_height_min = 0.55;
   shorter.hip_height_max = 0.57;
   for (const GaitParams& params : {GaitParams{}, shorter}) {
-    const WalkEvaluator<double> walk = make_walk(robot(), params);
+    const WalkEvaluator<double> walk = make_walk(table1_model(), params);
     const double lift_off = walk.plan().breakpoints().step_begin(0) + params.double_support_time;
     double lowest = 1e300;
     int samples = 0;
@@ -227,7 +220,7 @@ TEST(Walk, DesignedStartKeepsTheZmpBetweenTheFlatFeet) {
 
 TEST(Walk, HeelStrikeOfThePlanIsReportedForEveryStep) {
   const GaitParams params = scenario("level");
-  const WalkSummary s = run_walk(make_walk(robot(), params), [](const auto&) {});
+  const WalkSummary s = run_walk(make_walk(table1_model(), params), [](const auto&) {});
   ASSERT_EQ(static_cast<int>(s.impacts.size()), s.steps);
   for (const ImpactReport<double>& i : s.impacts) {
     EXPECT_GE(i.energy_lost, 0.0);
@@ -240,7 +233,7 @@ TEST(Walk, HeelStrikeOfThePlanIsReportedForEveryStep) {
 }
 
 TEST(Walk, SamplesAreStrictlyIncreasingAndCoverTheWalk) {
-  const WalkEvaluator<double> walk = make_walk(robot(), GaitParams{});
+  const WalkEvaluator<double> walk = make_walk(table1_model(), GaitParams{});
   double last = -1;
   run_walk(walk, [&](const WalkSample<double>& s) {
     ASSERT_GT(s.plan.time, last);
@@ -263,7 +256,8 @@ TEST(Walk, AnInfeasibleWalkNamesTheParameterToBlame) {
   riser.terrain = {TerrainSegment{TerrainType::stairs, 2, 0, 0.5, 0.15}};
   for (const auto& [params, message] : {std::pair{far, "step_length = 1.2 m is out of reach"},
                                         std::pair{riser, "terrain[0].riser = 0.5 m is out of reach"}}) {
-    const WalkEvaluator<double> walk = make_walk(robot(), params);  // the plan is built; the walk finds the failure
+    // the plan is built; the walk finds the failure
+    const WalkEvaluator<double> walk = make_walk(table1_model(), params);
     try {
       run_walk(walk, [](const WalkSample<double>&) {});
       ADD_FAILURE() << "walked: " << message;

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "biped7/io/urdf_loader.hpp"
 #include "biped7/walk/zmp.hpp"
+#include "support/motion_fixtures.hpp"
 
 namespace biped7 {
 namespace {
@@ -17,10 +17,7 @@ class ZmpTest : public ::testing::Test {};
 using Scalars = ::testing::Types<double, long double>;
 TYPED_TEST_SUITE(ZmpTest, Scalars);
 
-const Model& robot() {
-  static const Model model = load_model(BIPED7_TEST_URDF);
-  return model;
-}
+using testing::table1_model;
 
 template <class Scalar>
 LinkAccelerations<Scalar> random_links(std::mt19937& rng, double acc_scale) {
@@ -39,7 +36,7 @@ Vector2<Scalar> centre_of_mass(const LinkAccelerations<Scalar>& links) {
   Vector2<Scalar> c(Scalar(0), Scalar(0));
   Scalar m(0);
   for (std::size_t i = 0; i < link_count; ++i) {
-    const Scalar mi(link_inertia(robot(), static_cast<LinkId>(i)).mass);
+    const Scalar mi(link_inertia(table1_model(), static_cast<LinkId>(i)).mass);
     c += mi * links.com[i];
     m += mi;
   }
@@ -54,7 +51,7 @@ TYPED_TEST(ZmpTest, AtRestTheZmpIsUnderTheCentreOfMassOnAnySlope) {
     const double lambda = (trial % 5 - 2) * 0.1;  // −11.5° … +11.5°
     const Vector2<S> p0(S(0.05 * trial), S(0.01 * trial));
     ZmpPoint<S> zmp;
-    ASSERT_TRUE(zmp_from_links(robot(), links, S(9.81), p0, surface_tangent(S(lambda)), zmp));
+    ASSERT_TRUE(zmp_from_links(table1_model(), links, S(9.81), p0, surface_tangent(S(lambda)), zmp));
     // Statics: the ground reaction is the weight, vertical through the centre of mass.
     EXPECT_NEAR(double(zmp.point.x()), double(centre_of_mass(links).x()), 1e-12);
     EXPECT_NEAR(double(zmp.normal_force), 81.0 * 9.81 * std::cos(lambda), 1e-9);
@@ -77,7 +74,7 @@ TYPED_TEST(ZmpTest, MatchesEquation30WrittenInTheTiltedFrame) {
     const double p0x = 0.1, p0z = -0.02;
     double num = 0, den = 0;
     for (std::size_t i = 0; i < link_count; ++i) {
-      const LinkInertia& b = link_inertia(robot(), static_cast<LinkId>(i));
+      const LinkInertia& b = link_inertia(table1_model(), static_cast<LinkId>(i));
       const double rx = double(links.com[i].x()) - p0x, rz = double(links.com[i].y()) - p0z;
       const double x = c * rx + s * rz, z = -s * rx + c * rz;
       const double ax = c * double(links.com_acc[i].x()) + s * double(links.com_acc[i].y());
@@ -88,7 +85,8 @@ TYPED_TEST(ZmpTest, MatchesEquation30WrittenInTheTiltedFrame) {
     }
     const double x_zmp = num / den;
     ZmpPoint<S> zmp;
-    ASSERT_TRUE(zmp_from_links(robot(), links, S(g), Vector2<S>(S(p0x), S(p0z)), surface_tangent(S(lambda)), zmp));
+    ASSERT_TRUE(
+        zmp_from_links(table1_model(), links, S(g), Vector2<S>(S(p0x), S(p0z)), surface_tangent(S(lambda)), zmp));
     EXPECT_NEAR(double(zmp.along), x_zmp, 1e-10);
     EXPECT_NEAR(double(zmp.normal_force), den, 1e-9);
   }
@@ -123,7 +121,7 @@ TYPED_TEST(ZmpTest, BothMethodsAgreeForTheNewtonEulerGroundReaction) {
     Vector2<S> force(S(0), S(0));
     S moment(0);
     for (std::size_t i = 0; i < link_count; ++i) {
-      const LinkInertia& b = link_inertia(robot(), static_cast<LinkId>(i));
+      const LinkInertia& b = link_inertia(table1_model(), static_cast<LinkId>(i));
       const Vector2<S> f = S(b.mass) * (links.com_acc[i] - Vector2<S>(S(0), S(-9.81)));
       force += f;
       moment += links.com[i].y() * f.x() - links.com[i].x() * f.y() + S(b.inertia) * links.angular_acc[i];
@@ -132,7 +130,7 @@ TYPED_TEST(ZmpTest, BothMethodsAgreeForTheNewtonEulerGroundReaction) {
     const Vector2<S> at((-moment) / force.y(), S(0));
     ZmpPoint<S> from_links, from_forces;
     const Vector2<S> t = surface_tangent(S(0)), p0(S(0), S(0));
-    ASSERT_TRUE(zmp_from_links(robot(), links, S(9.81), p0, t, from_links));
+    ASSERT_TRUE(zmp_from_links(table1_model(), links, S(9.81), p0, t, from_links));
     ASSERT_TRUE(zmp_from_contact_forces(&force, &at, 1, p0, t, from_forces));
     EXPECT_NEAR(double(from_links.along), double(from_forces.along), 1e-10);
   }
@@ -144,7 +142,7 @@ TYPED_TEST(ZmpTest, NoZmpInFreeFall) {
   LinkAccelerations<S> links = random_links<S>(rng, 0.0);
   for (auto& a : links.com_acc) a = Vector2<S>(S(0), S(-9.81));  // everything falls with g
   ZmpPoint<S> zmp;
-  EXPECT_FALSE(zmp_from_links(robot(), links, S(9.81), Vector2<S>(S(0), S(0)), surface_tangent(S(0)), zmp));
+  EXPECT_FALSE(zmp_from_links(table1_model(), links, S(9.81), Vector2<S>(S(0), S(0)), surface_tangent(S(0)), zmp));
   EXPECT_NEAR(double(zmp.normal_force), 0.0, 1e-12);
 }
 

@@ -4,7 +4,9 @@
 // q̇ᵀτ = dE/dt, and the geometry of the two trees (the re-rooted stance chain sits where the
 // floating-base tree puts it). Every test runs for double and long double.
 #include <witness/rnea.hpp>
-#include <biped7/io/urdf_loader.hpp>
+
+#include "support/motion_fixtures.hpp"
+#include "support/random_vector.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,16 +21,9 @@ using biped7::Model;
 using biped7::PlanarTree;
 using biped7::Side;
 
-Model bundled() { return biped7::load_model(BIPED7_TEST_URDF); }
-Model asymmetric() { return biped7::load_model(std::string(BIPED7_TEST_DATA) + "/biped7_asymmetric.urdf"); }
-
-template <class Scalar, int N>
-Eigen::Matrix<Scalar, N, 1> random_vector(std::mt19937& rng, double lo, double hi) {
-  std::uniform_real_distribution<double> d(lo, hi);
-  Eigen::Matrix<Scalar, N, 1> v;
-  for (int i = 0; i < N; ++i) v(i) = Scalar(d(rng));
-  return v;
-}
+using biped7::testing::asymmetric_model;
+using biped7::testing::random_vector;
+using biped7::testing::table1_model;
 
 template <class T>
 class RneaTest : public ::testing::Test {};
@@ -58,7 +53,7 @@ void check_crba_against_rnea_columns(const PlanarTree<N>& tree, std::mt19937& rn
 
 TYPED_TEST(RneaTest, CrbaEqualsRneaColumns) {
   std::mt19937 rng(11);
-  for (const Model& m : {bundled(), asymmetric()}) {
+  for (const Model& m : {table1_model(), asymmetric_model()}) {
     check_crba_against_rnea_columns<TypeParam, 9>(biped7::make_floating_base_tree(m), rng);
     for (Side s : {Side::left, Side::right})
       for (FootPoint p : {FootPoint::heel, FootPoint::toe, FootPoint::sole})
@@ -111,7 +106,7 @@ void check_energies(const PlanarTree<N>& tree, std::mt19937& rng) {
 
 TYPED_TEST(RneaTest, EnergiesGravityAndPowerBalance) {
   std::mt19937 rng(12);
-  for (const Model& m : {bundled(), asymmetric()}) {
+  for (const Model& m : {table1_model(), asymmetric_model()}) {
     check_energies<TypeParam, 9>(biped7::make_floating_base_tree(m), rng);
     check_energies<TypeParam, 7>(biped7::make_stance_chain_tree(m, Side::right, FootPoint::toe, -0.1), rng);
   }
@@ -122,7 +117,7 @@ TYPED_TEST(RneaTest, EnergiesGravityAndPowerBalance) {
 TYPED_TEST(RneaTest, StanceChainGeometryMatchesFloatingBase) {
   using Scalar = TypeParam;
   std::mt19937 rng(13);
-  const Model m = asymmetric();
+  const Model& m = asymmetric_model();
   const PlanarTree<9> fb = biped7::make_floating_base_tree(m);
   for (Side s : {Side::left, Side::right}) {
     for (FootPoint p : {FootPoint::heel, FootPoint::toe, FootPoint::sole}) {
@@ -174,7 +169,7 @@ TYPED_TEST(RneaTest, StanceChainGeometryMatchesFloatingBase) {
 // A flat foot on level ground at q = 0: the sole point is the pivot, the hip is straight above
 // it at the height of the leg (ankle height + shank + thigh).
 TEST(Rnea, UprightChainGeometry) {
-  const Model m = bundled();
+  const Model& m = table1_model();
   const PlanarTree<7> ch = biped7::make_stance_chain_tree(m, Side::left, FootPoint::sole, 0);
   const Eigen::Matrix<double, 7, 1> zero = Eigen::Matrix<double, 7, 1>::Zero();
   biped7::PlanarTreeState<double, 7> s;
