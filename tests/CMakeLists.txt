@@ -70,6 +70,8 @@ biped7_add_test(io/test_gait_config)
 biped7_add_test(io/test_atomic_file)
 biped7_add_test(io/test_gait_csv)
 biped7_add_test(io/test_walk_csv)
+biped7_add_test(io/test_simulate_csv)
+biped7_add_test(io/test_urdf_loader)
 # The same CSV tests on the number formatter's portable fallback (no SSE2): this copy of
 # src/io/gait_csv.cpp, built with BIPED7_GAIT_CSV_SCALAR, takes the place of the library's.
 add_executable(test_gait_csv_scalar_fallback io/test_gait_csv.cpp ${PROJECT_SOURCE_DIR}/src/io/gait_csv.cpp)

@@ -9,8 +9,9 @@
 //   update) is V̇ = −κ sᵀ Ĥ₀ s ≤ 0 in single support;
 // - the adaptation law θ̂̇ = −Γ Yᵀ s as one Euler step, Γ's diagonal per parameter kind, and the
 //   projection that clamps θ̂ into its bounds (total mass and lumped inertias non-negative).
+#include <algorithm>
+#include <array>
 #include <cmath>
-#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,7 +20,7 @@
 
 #include "biped7/control/adaptive_control.hpp"
 #include "biped7/control/controller.hpp"
-#include "biped7/control/simulate.hpp"
+#include "biped7/control/model_error.hpp"
 #include "biped7/dynamics/dynamics.hpp"
 #include "support/control_fixtures.hpp"
 #include "support/motion_fixtures.hpp"
@@ -53,25 +54,22 @@ const WalkEvaluator<double>& walk() {
 // The controller's thigh length, the length scale of Γ [m].
 double leg_length() { return table1_model().leg(Side::left).thigh_length(); }
 
-// The robot with every link's mass and inertia scaled by 1 + error (simulate.hpp's model error).
+// The robot with every link's mass and inertia scaled by 1 + error (model_error.hpp).
 Model scaled(double error) {
   std::array<double, link_count> e;
   e.fill(error);
   return model_with_mass_error(table1_model(), e);
 }
 
-// The base parameters that the projection bounds below (lower bound 0), by name.
-const std::vector<int>& bounded() {
-  static const std::vector<int> k = {bp::total_mass,       bp::torso_inertia,       bp::left_thigh_inertia,
-                                     bp::left_shank_inertia, bp::left_foot_inertia,  bp::right_thigh_inertia,
-                                     bp::right_shank_inertia, bp::right_foot_inertia};
-  return k;
-}
-bool is_bounded(int k) {
-  for (int b : bounded())
-    if (b == k) return true;
+// The lumped pitch inertias, by name; with the total mass they are what the projection bounds
+// below by 0 (the first moments are signed).
+bool is_inertia(int k) {
+  for (int i : {bp::torso_inertia, bp::left_thigh_inertia, bp::left_shank_inertia, bp::left_foot_inertia,
+                bp::right_thigh_inertia, bp::right_shank_inertia, bp::right_foot_inertia})
+    if (i == k) return true;
   return false;
 }
+bool is_bounded(int k) { return k == bp::total_mass || is_inertia(k); }
 
 template <class A, class B>
 double rel(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
@@ -97,7 +95,7 @@ TEST(AdaptiveControl, AdaptationGainScalesEachParameterByItsKind) {
   int moments = 0, inertias = 0;
   for (int k = 0; k < controller_parameter_count; ++k) {
     double sigma = M;
-    if (k != bp::total_mass && is_bounded(k)) {
+    if (is_inertia(k)) {
       sigma = M * L * L;
       ++inertias;
     } else if (k != bp::total_mass) {
@@ -159,7 +157,7 @@ TEST(AdaptiveControl, ControlLawIsTheRegressorForceMinusTheInertialDamping) {
   for (const PlannedHold& h : planned_holds(walk(), {0.3, 0.7})) {
     const ContactState& c = h.segment.contacts;
     Vector9<double> q, qd;
-    off_plan_state(par, h, joint_error(), joint_velocity_error(), q, qd);
+    ASSERT_TRUE(off_plan_state(par, h, joint_error(), joint_velocity_error(), q, qd));
     sl.set_theta(floating_base_base_parameters(light));
     ASSERT_EQ(sl.theta(), floating_base_base_parameters(light));  // within the bounds: not projected
     const JointReference<double> ref = h.reference();
@@ -217,7 +215,7 @@ TEST(AdaptiveControl, LyapunovDerivativeIsMinusTheDampingInSingleSupport) {
     if (h.segment.phase != Phase::single_support) continue;
     SlotineLiController<double> sl(model, gains, leg_length());
     Vector9<double> q, qd;
-    off_plan_state(plant, h, joint_error(), joint_velocity_error(), q, qd);
+    ASSERT_TRUE(off_plan_state(plant, h, joint_error(), joint_velocity_error(), q, qd));
     const Theta before = sl.theta();
     Vector6<double> tau;
     ASSERT_EQ(sl.compute(h.segment.contacts, q, qd, h.reference(), period, tau), ControlStatus::ok);
@@ -227,14 +225,14 @@ TEST(AdaptiveControl, LyapunovDerivativeIsMinusTheDampingInSingleSupport) {
     const Vector9<double>& s = sl.s();
     const Vector9<double> sdot = fd.qdd - sl.qdd_r();
     const JointReference<double> ref = h.reference();
-    const auto s_at = [&](double dt) {
+    const auto s_at = [&](double t) {  // s at time t from now
       SlotineLiController<double> later(model, gains, leg_length());
       JointReference<double> r = ref;
-      r.q += dt * ref.qd + 0.5 * dt * dt * ref.qdd;
-      r.qd += dt * ref.qdd;
+      r.q += t * ref.qd + 0.5 * t * t * ref.qdd;
+      r.qd += t * ref.qdd;
       Vector6<double> unused;
-      EXPECT_EQ(later.compute(h.segment.contacts, Vector9<double>(q + dt * qd + 0.5 * dt * dt * fd.qdd),
-                              Vector9<double>(qd + dt * fd.qdd), r, period, unused),
+      EXPECT_EQ(later.compute(h.segment.contacts, Vector9<double>(q + t * qd + 0.5 * t * t * fd.qdd),
+                              Vector9<double>(qd + t * fd.qdd), r, period, unused),
                 ControlStatus::ok);
       return Vector9<double>(later.s());
     };
@@ -277,7 +275,7 @@ TEST(AdaptiveControl, ProjectionClampsTheEulerStepIntoTheBounds) {
   for (const PlannedHold& h : planned_holds(walk(), {0.5}))
     for (double sign : {1.0, -1.0}) {
       Vector9<double> q, qd;
-      off_plan_state(par, h, sign * joint_error(), sign * joint_velocity_error(), q, qd);
+      ASSERT_TRUE(off_plan_state(par, h, sign * joint_error(), sign * joint_velocity_error(), q, qd));
       for (bool projection : {false, true}) {
         SCOPED_TRACE(std::string(projection ? "projection" : "no projection") + " at t = " +
                      std::to_string(h.sample.plan.time) + ", sign " + std::to_string(sign));

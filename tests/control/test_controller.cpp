@@ -4,9 +4,10 @@
 // in single support the pinned stance chain's recursive inverse dynamics. Off the plan, with the
 // exact model, the plant's forward dynamics obeys the closed-loop equation ë + K_v ė + K_p e = 0 of
 // the file comment, and an initial error follows that equation's analytic solution. The pieces:
-// the lift returns an admissible motion unchanged, constraint_jdot is the rate of the Jacobian by
-// central differences, split_generalized_force is the least-norm split of any force, and
-// hold_feet refuses contacts that cannot hold the base.
+// the lift meets the optimality conditions of the nearest admissible motion, constraint_jdot is
+// the rate of the Jacobian by central differences, split_generalized_force is the least-norm split
+// of any force, and hold_feet refuses contacts that cannot hold the base.
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <utility>
@@ -137,7 +138,7 @@ TEST(Controller, ComputedTorqueClosedLoopObeysTheErrorEquation) {
   for (const PlannedHold& h : planned_holds(walk(), {0.3, 0.7})) {
     if (h.segment.phase != Phase::single_support) continue;
     Vector9<double> q, qd;
-    off_plan_state(par, h, dq, dv, q, qd);
+    ASSERT_TRUE(off_plan_state(par, h, dq, dv, q, qd));
     const JointReference<double> ref = h.reference();
     Vector6<double> tau;
     ASSERT_EQ(ct.compute(h.segment.contacts, q, qd, ref, tau), ControlStatus::ok);
@@ -172,7 +173,7 @@ TEST(Controller, ComputedTorqueTrackingErrorDecaysAtTheClosedLoopRates) {
   e0 << 0.02, -0.03, 0.01, 0.015, 0.025, -0.02;
   ed0 << 0.1, -0.2, 0.05, 0.3, -0.1, 0.2;
   Vector9<double> q, qd;
-  off_plan_state(par, h, e0, ed0 - h.sample.qd.tail<6>(), q, qd);
+  ASSERT_TRUE(off_plan_state(par, h, e0, ed0 - h.sample.qd.tail<6>(), q, qd));
   ASSERT_LT((qd.tail<6>() - ed0).norm(), 1e-12);
   const auto accel = [&](const Vector9<double>& x, const Vector9<double>& v) {
     Vector6<double> tau;

@@ -5,6 +5,7 @@
 // against the recursive Newton–Euler algorithms of witness/rnea.hpp, for robots whose masses,
 // centres of mass and inertias are drawn at random while their geometry stays (the regressor
 // sees the geometry only, so θ must carry every inertial value).
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <set>

@@ -16,11 +16,13 @@
 #include <gtest/gtest.h>
 
 #include "biped7/io/simulate_csv.hpp"
+#include "support/csv_fields.hpp"
 
 namespace biped7 {
 namespace {
 
 namespace bp = generated::floating_base::base_param;
+using testing::split_csv_line;
 
 // The base parameters in the order of the generated layout, typed out with their names.
 const std::vector<std::pair<int, std::string>>& typed_base_parameters() {
@@ -52,15 +54,6 @@ const std::vector<std::pair<int, std::string>>& typed_base_parameters() {
 }
 
 const char* const typed_joints[] = {"left_hip", "left_knee", "left_ankle", "right_hip", "right_knee", "right_ankle"};
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  std::string field;
-  while (std::getline(in, field, ',')) fields.push_back(field);
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
@@ -154,7 +147,7 @@ TEST(SimulateCsv, HeaderComesFirstAndEveryRowHasItsFieldCount) {
   const std::vector<std::string> lines = lines_of(text);
   ASSERT_EQ(lines.size(), 1 + rows.size());
   EXPECT_EQ(lines[0], header);
-  for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_EQ(split(lines[i]).size(), columns.size()) << "row " << i;
+  for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_EQ(split_csv_line(lines[i]).size(), columns.size()) << "row " << i;
 }
 
 // Each field read back by the name of its column: exactly the double that was written.
@@ -165,7 +158,7 @@ TEST(SimulateCsv, NumbersReadBackExactlyInTheirNamedColumns) {
   const SimulationRow row = random_row(rng);
   const std::vector<std::string> lines = lines_of(written(theta_true, {row}));
   ASSERT_EQ(lines.size(), 2u);
-  const std::vector<std::string> head = split(lines[0]), f = split(lines[1]);
+  const std::vector<std::string> head = split_csv_line(lines[0]), f = split_csv_line(lines[1]);
   ASSERT_EQ(f.size(), head.size());
   const auto field = [&](const std::string& name) -> std::string {
     for (std::size_t i = 0; i < head.size(); ++i)
@@ -211,7 +204,7 @@ TEST(SimulateCsv, LyapunovIsEmptyWithoutOne) {
   row.step = 0;
   const std::vector<std::string> lines = lines_of(written(BaseParameterVector<double>::Zero(), {row}));
   ASSERT_EQ(lines.size(), 2u);
-  const std::vector<std::string> f = split(lines[1]);
+  const std::vector<std::string> f = split_csv_line(lines[1]);
   const std::size_t n = simulation_csv_columns().size();
   ASSERT_EQ(f.size(), n);
   EXPECT_EQ(f[1], "0");

@@ -2,8 +2,10 @@
 // numbers typed out here, legs that differ, the pitch inertia of a rotated inertial frame, every
 // malformed file of the shared bad-input table rejected with a message naming the file, the link
 // or joint and the value, a file on disk named by its path, and the bundled robot's path.
+#include <cmath>
 #include <string>
 
+#include <Eigen/Geometry>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -104,6 +106,28 @@ TEST(UrdfLoader, PitchInertiaOfARotatedInertialFrameIsTakenInTheLinkFrame) {
       <inertia ixx="1.4" ixy="0" ixz="0" iyy="0.5" iyz="0" izz="2.0"/>)"),
       "rotated.urdf");
   EXPECT_NEAR(model.torso.inertia, 2.0, 1e-12);
+}
+
+// Any rotation of the inertial frame, the full tensor: the pitch inertia is the yy entry of
+// R I Rᵀ, with R = Rz(yaw) Ry(pitch) Rx(roll) (URDF's rpy) built here by Eigen's angle-axis.
+TEST(UrdfLoader, PitchInertiaIsTheYyEntryOfTheRotatedTensor) {
+  const double roll = 0.4, pitch = -0.7, yaw = 0.3;
+  Eigen::Matrix3d inertia;
+  inertia << 1.4, 0.05, -0.02, 0.05, 0.5, 0.03, -0.02, 0.03, 2.0;
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  const double expected = (R * inertia * R.transpose())(1, 1);
+  const Model model = parse_model(
+      mutated(R"(<origin xyz="0 0 0.15" rpy="0 0 0"/>
+      <mass value="43"/>
+      <inertia ixx="1.4" ixy="0" ixz="0" iyy="1.4" iyz="0" izz="1.4"/>)",
+              R"(<origin xyz="0 0 0.15" rpy="0.4 -0.7 0.3"/>
+      <mass value="43"/>
+      <inertia ixx="1.4" ixy="0.05" ixz="-0.02" iyy="0.5" iyz="0.03" izz="2.0"/>)"),
+      "rotated.urdf");
+  EXPECT_NEAR(model.torso.inertia, expected, 1e-12);
+  EXPECT_GT(std::abs(expected - 0.5), 0.1);  // the rotation matters
 }
 
 class UrdfLoaderErrors : public ::testing::TestWithParam<testing::BadUrdf> {};

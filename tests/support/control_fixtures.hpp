@@ -10,8 +10,8 @@
 #include <Eigen/SVD>
 #include <gtest/gtest.h>
 
+#include "biped7/control/contact_schedule.hpp"
 #include "biped7/control/controller.hpp"
-#include "biped7/control/simulate.hpp"
 #include "biped7/walk/walk_evaluator.hpp"
 #include "support/motion_fixtures.hpp"
 
@@ -50,15 +50,17 @@ inline std::vector<PlannedHold> planned_holds(const WalkEvaluator<double>& walk,
 
 /// A state off the plan that the held feet admit: the joints moved by `dq` from the plan, the
 /// velocity the admissible one whose joint part is the plan's plus `dv` (J q̇ = 0). The contact
-/// points are held wherever the moved joints put them.
-inline void off_plan_state(const FloatingBaseParameters<double>& par, const PlannedHold& h, const Vector6<double>& dq,
-                           const Vector6<double>& dv, Vector9<double>& q, Vector9<double>& qd) {
+/// points are held wherever the moved joints put them. False if the feet cannot be held there.
+[[nodiscard]] inline bool off_plan_state(const FloatingBaseParameters<double>& par, const PlannedHold& h,
+                                         const Vector6<double>& dq, const Vector6<double>& dv, Vector9<double>& q,
+                                         Vector9<double>& qd) {
   q = h.sample.q;
   q.tail<6>() += dq;
   HeldFeet<double> held;
-  ASSERT_EQ(hold_feet(par, h.segment.contacts, q, h.sample.qd, held), ControlStatus::ok);
+  if (hold_feet(par, h.segment.contacts, q, h.sample.qd, held) != ControlStatus::ok) return false;
   const Vector6<double> vj = h.sample.qd.tail<6>() + dv;
   lift(held, vj, Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>::Zero(held.c.rows), qd);
+  return true;
 }
 
 /// The witness of split_generalized_force: the contact multipliers of least norm with
