@@ -23,7 +23,6 @@ void target_region(const WalkEvaluator<double>& walk, const WalkSample<double>& 
   const GaitParams& p = walk.params();
   const Model& model = walk.model();
   const ZmpRegion& want = p.zmp_region;
-  const std::string region = zmp_region_text(want);
   const RobotKinematics<double>& kin = s.kinematics;
   const double length = tm.polygon_length;
   const double t = s.plan.time;
@@ -33,6 +32,7 @@ void target_region(const WalkEvaluator<double>& walk, const WalkSample<double>& 
     const double hi = want.automatic ? (1 - auto_region_inset) * length : std::min(length, sole + want.max);
     if (!(lo < hi)) {
       const Leg& leg = model.leg(s.plan.support);
+      const std::string region = zmp_region_text(want);
       throw InfeasibleError("zmp_region", region,
                             "zmp_region = " + region + " lies outside the stance foot at t = " + format_value(t) +
                                 " s (step " + std::to_string(s.plan.step) + ", single support): the sole spans " +
@@ -59,8 +59,8 @@ void target_region(const WalkEvaluator<double>& walk, const WalkSample<double>& 
     tm.lo = std::max(0.0, along_polygon(s.polygon, kin.sole[rear]) + want.min);
     tm.hi = std::min(length, along_polygon(s.polygon, kin.sole[front]) + want.max);
     if (!(tm.lo <= tm.hi))
-      throw InfeasibleError("zmp_region", region,
-                            "zmp_region = " + region + " lies outside the support polygon at t = " + format_value(t) +
+      throw InfeasibleError("zmp_region", zmp_region_text(want),
+                            "zmp_region = " + zmp_region_text(want) + " lies outside the support polygon at t = " + format_value(t) +
                                 " s (step " + std::to_string(s.plan.step) + ", double support)");
   }
 }
