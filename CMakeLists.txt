@@ -54,6 +54,8 @@ add_library(biped7
   src/walk/walk_summary.cpp
   src/walk/feasibility.cpp
   src/walk/fixed_zmp.cpp
+  src/walk/zmp_region.cpp
+  src/walk/hip_balance.cpp
   src/optimize/design_evaluation.cpp
   src/optimize/nlopt_problem.cpp
   src/optimize/optimize.cpp

@@ -6,6 +6,7 @@
 # infeasible/level-fixed-zmp-table1.yaml ends with status 4: the ZMP stays 0.064 m outside the
 # region in single support). With 0.20 m the hip accelerates less and the torso holds the region
 # at every sample.
+hip_motion: huang  # the chapter's hip, eqs. (9)-(10)
 x_ed: 0.20
 x_sd: 0.20
 zmp_mode: fixed

@@ -7,6 +7,7 @@
 # 0.23 m, 0.60/0.62 m): with the nominal hip no torso motion within its range keeps the ZMP on
 # the foot (it stays about 0.06 m outside the region in single support, every step); with
 # x = 0.20 m at H 0.60/0.62 m the legs cannot reach the step down the slope.
+hip_motion: huang  # the chapter's hip, eqs. (9)-(10)
 strike_angle: 0.3
 x_ed: 0.20
 x_sd: 0.20

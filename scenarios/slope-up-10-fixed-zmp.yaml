@@ -5,6 +5,7 @@
 # behind the region in single support, every step); with x = 0.20 m the legs reach the 0.5 m step
 # up the slope only with the hip lowered to 0.55/0.57 m (at 0.57/0.59 m they fall short).
 # Uphill the hip joint limits also narrow the torso's range (the swing thigh lifts far forward).
+hip_motion: huang  # the chapter's hip, eqs. (9)-(10)
 x_ed: 0.20
 x_sd: 0.20
 hip_height_min: 0.55

@@ -19,7 +19,9 @@
   - ixx and izz, which the planar model never uses, equal iyy.
   - Joint limits: hip [-1.6, 1.0] rad (positive swings the leg backward), knee [0, 2.6] rad
     (positive bends the knee forward of the shank, the human knee's only direction), ankle
-    [-0.8, 0.8] rad; effort 500 N m and velocity 20 rad/s, generous bounds for a 81 kg robot.
+    [-1.2, 1.2] rad (an assumption: the chapter gives no range, and Table 1's own gait reaches
+    -0.975 rad at toe-off); effort 500 N m and velocity 20 rad/s, generous bounds for a 81 kg
+    robot.
   Only the pitch inertia iyy and the x, z coordinates enter biped7.
 -->
 <robot name="biped7">
@@ -77,7 +79,7 @@
     <child link="left_foot"/>
     <origin xyz="0 0 -0.3" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.8" upper="0.8" effort="500" velocity="20"/>
+    <limit lower="-1.2" upper="1.2" effort="500" velocity="20"/>
   </joint>
   <link name="left_foot">
     <inertial>
@@ -151,7 +153,7 @@
     <child link="right_foot"/>
     <origin xyz="0 0 -0.3" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.8" upper="0.8" effort="500" velocity="20"/>
+    <limit lower="-1.2" upper="1.2" effort="500" velocity="20"/>
   </joint>
   <link name="right_foot">
     <inertial>

@@ -30,9 +30,23 @@ std::string summary_text(const WalkEvaluator<double>& walk, const WalkSummary& s
                   b->range_hi, b->peak_pitch_acceleration);
     out += line;
   }
-  std::snprintf(line, sizeof line, "min stability margin %.4f m at t = %.3f s (step %d, %s support)%s\n",
+  if (const auto& h = walk.hip_balance()) {
+    std::snprintf(line, sizeof line,
+                  "balanced hip: held zmp_region = %s at all %zu samples (closest to its ends %.4f m, at t = %.3f s); "
+                  "hip offset from eqs. (9)-(10) %.4f to %.4f m\n",
+                  zmp_region_text(walk.params().zmp_region).c_str(), h->samples, h->worst_distance, h->worst_time,
+                  h->offset_min, h->offset_max);
+    out += line;
+  }
+  const double handover = walk.params().handover_time;
+  std::snprintf(line, sizeof line,
+                "stability margin %.4f m at t = %.3f s (step %d, %s support; single support less %s s at each end)\n",
                 s.min_margin, s.min_margin_time, s.min_margin_step, phase_name(s.min_margin_phase),
-                s.min_margin < 0 ? "  WARNING: the ZMP leaves the support polygon" : "");
+                format_value(handover).c_str());
+  out += line;
+  std::snprintf(line, sizeof line, "least zmp_margin %.4f m at t = %.3f s (step %d, %s support): %s\n", s.least_margin,
+                s.least_margin_time, s.least_margin_step, phase_name(s.least_margin_phase),
+                s.balanced ? "balanced" : "NOT balanced, the ZMP leaves the support polygon (a held foot supplies a moment)");
   out += line;
   out += "peak |tau| [N m]:";
   for (std::size_t j = 0; j < joint_count; ++j) {

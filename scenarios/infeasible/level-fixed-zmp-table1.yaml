@@ -5,6 +5,7 @@
 # joint limits) keeps the ZMP in the central 80 % of the stance sole: biped7-cli walk ends with
 # status 4 naming the step, the time and how far out the ZMP stays. level-fixed-zmp.yaml is the
 # same walk with x_ed = x_sd = 0.20 m, which the torso can balance.
+hip_motion: huang  # the chapter's hip, eqs. (9)-(10)
 zmp_mode: fixed
 zmp_region: auto
 terrain:

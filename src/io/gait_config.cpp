@@ -263,6 +263,8 @@ class Parser {
         num("torso_pitch", p.torso_pitch),
         num("sample_period", p.sample_period),
         num("gravity", p.gravity),
+        num("handover_time", p.handover_time),
+        num("zmp_tolerance", p.zmp_tolerance),
         {"interpolation",
          [&](const YAML::Node& n) {
            p.interpolation = choice<Interpolation>(
@@ -275,6 +277,11 @@ class Parser {
                                         {{"moving", ZmpMode::moving}, {"fixed", ZmpMode::fixed}});
          }},
         {"zmp_region", [&](const YAML::Node& n) { p.zmp_region = zmp_region(n); }},
+        {"hip_motion",
+         [&](const YAML::Node& n) {
+           p.hip_motion = choice<HipMotion>("hip_motion", n,
+                                            {{"balanced", HipMotion::balanced}, {"huang", HipMotion::huang}});
+         }},
         // The closed-loop simulation's section (control_config.hpp): checked here too, so that
         // every subcommand reading the file rejects the same mistakes.
         {"control", [&](const YAML::Node& n) { static_cast<void>(control(n)); }},
@@ -350,6 +357,9 @@ std::string to_yaml(const GaitParams& p) {
   else
     out << "zmp_region: {min: " << format_value(p.zmp_region.min)
         << ", max: " << format_value(p.zmp_region.max) << "}\n";
+  out << "hip_motion: " << to_string(p.hip_motion) << "\n";
+  line("handover_time", p.handover_time, "[s]");
+  line("zmp_tolerance", p.zmp_tolerance, "[m]");
   line("sample_period", p.sample_period, "[s]");
   line("gravity", p.gravity, "g [m/s^2]");
   out << "terrain:\n";

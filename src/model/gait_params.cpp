@@ -91,13 +91,20 @@ void validate(const GaitParams& p, const std::string& source) {
            "must not exceed double_support_time = " + format_value(p.double_support_time) +
                " s, or double support is never sampled");
   c.positive("gravity", p.gravity, "m/s^2");
-  if (p.zmp_mode == ZmpMode::fixed && !p.zmp_region.automatic) {
+  if ((p.zmp_mode == ZmpMode::fixed || p.hip_motion == HipMotion::balanced) && !p.zmp_region.automatic) {
     c.finite("zmp_region.min", p.zmp_region.min, "m");
     c.finite("zmp_region.max", p.zmp_region.max, "m");
     if (!(p.zmp_region.min < p.zmp_region.max))
       c.fail("zmp_region.min", p.zmp_region.min, "m",
              "must be less than zmp_region.max = " + format_value(p.zmp_region.max) + " m");
   }
+  c.finite("handover_time", p.handover_time, "s");
+  const double single_support = p.cycle_time - p.double_support_time;
+  if (!(p.handover_time >= 0 && p.handover_time < 0.5 * single_support))
+    c.fail("handover_time", p.handover_time, "s",
+           "must lie in [0, " + format_value(0.5 * single_support) +
+               ") s, less than half the single support (cycle_time - double_support_time)");
+  c.non_negative("zmp_tolerance", p.zmp_tolerance, "m");
   if (p.terrain.empty())
     throw Error("terrain", "[]",
                 (source.empty() ? "" : source + ": ") +
@@ -122,6 +129,10 @@ const char* to_string(Interpolation value) noexcept {
 
 const char* to_string(ZmpMode value) noexcept {
   return value == ZmpMode::moving ? "moving" : "fixed";
+}
+
+const char* to_string(HipMotion value) noexcept {
+  return value == HipMotion::balanced ? "balanced" : "huang";
 }
 
 const char* to_string(TerrainType value) noexcept {

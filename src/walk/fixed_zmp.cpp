@@ -11,61 +11,9 @@
 
 #include "biped7/core/error.hpp"
 #include "biped7/walk/feasibility.hpp"
+#include "biped7/walk/zmp_region.hpp"
 
 namespace biped7 {
-
-namespace {
-
-// The target region along the polygon line of one sample (torso_balance.hpp): in single
-// support the region on the stance foot, widening to the heel over the first and to the toe
-// over the last zmp_handover_time of the phase; in double support the span between the feet.
-void target_region(const WalkEvaluator<double>& walk, const WalkSample<double>& s, TorsoZmpTerms& tm) {
-  const GaitParams& p = walk.params();
-  const Model& model = walk.model();
-  const ZmpRegion& want = p.zmp_region;
-  const RobotKinematics<double>& kin = s.kinematics;
-  const double length = tm.polygon_length;
-  const double t = s.plan.time;
-  if (s.plan.phase == Phase::single_support) {
-    const double sole = along_polygon(s.polygon, kin.sole[static_cast<std::size_t>(s.plan.support)]);
-    const double lo = want.automatic ? auto_region_inset * length : std::max(0.0, sole + want.min);
-    const double hi = want.automatic ? (1 - auto_region_inset) * length : std::min(length, sole + want.max);
-    if (!(lo < hi)) {
-      const Leg& leg = model.leg(s.plan.support);
-      const std::string region = zmp_region_text(want);
-      throw InfeasibleError("zmp_region", region,
-                            "zmp_region = " + region + " lies outside the stance foot at t = " + format_value(t) +
-                                " s (step " + std::to_string(s.plan.step) + ", single support): the sole spans " +
-                                format_value(leg.heel.x() - leg.sole.x()) + " m to " +
-                                format_value(leg.toe.x() - leg.sole.x()) + " m from the ankle");
-    }
-    const GaitBreakpoints<double>& bp = walk.plan().breakpoints();
-    const double t_single = t - (bp.step_begin(s.plan.step) + p.double_support_time);
-    const double t_left = bp.step_begin(s.plan.step + 1) - t;
-    const double handover = std::min(zmp_handover_time, 0.25 * (p.cycle_time - p.double_support_time));
-    tm.lo = lo * std::clamp(t_single / handover, 0.0, 1.0);
-    tm.hi = length - (length - hi) * std::clamp(t_left / handover, 0.0, 1.0);
-  } else if (want.automatic) {
-    tm.lo = 0;
-    tm.hi = length;
-  } else {
-    double foot_rear[2] = {0, 0};
-    for (std::size_t k = 0; k < 2; ++k)
-      foot_rear[k] = std::min(along_polygon(s.polygon, kin.heel[k]), along_polygon(s.polygon, kin.toe[k]));
-    const bool contact[2] = {s.feet[0].in_contact, s.feet[1].in_contact};
-    const bool both = contact[0] && contact[1];
-    const std::size_t rear = both ? (foot_rear[0] <= foot_rear[1] ? 0 : 1) : (contact[0] ? 0 : 1);
-    const std::size_t front = both ? 1 - rear : rear;
-    tm.lo = std::max(0.0, along_polygon(s.polygon, kin.sole[rear]) + want.min);
-    tm.hi = std::min(length, along_polygon(s.polygon, kin.sole[front]) + want.max);
-    if (!(tm.lo <= tm.hi))
-      throw InfeasibleError("zmp_region", zmp_region_text(want),
-                            "zmp_region = " + zmp_region_text(want) + " lies outside the support polygon at t = " + format_value(t) +
-                                " s (step " + std::to_string(s.plan.step) + ", double support)");
-  }
-}
-
-}  // namespace
 
 TorsoBalance fixed_zmp_torso(const WalkEvaluator<double>& walk) {
   const Model& model = walk.model();
@@ -104,7 +52,9 @@ TorsoBalance fixed_zmp_torso(const WalkEvaluator<double>& walk) {
     }
     tm.hip = s.plan.base.position;
     tm.hip_acceleration = s.plan.base.acceleration;
-    target_region(walk, s, tm);
+    const ZmpTarget target = zmp_target(walk, s);
+    tm.lo = target.lo;
+    tm.hi = target.hi;
     // The torso range: both hip joints within their URDF limits (hip = thigh pitch − θ).
     for (Side side : {Side::left, Side::right}) {
       const JointLimits& hip = model.leg(side).limits[0];

@@ -10,7 +10,13 @@ namespace biped7 {
 void accumulate(WalkSummary& summary, const WalkSample<double>& sample) noexcept {
   const double t = sample.plan.time;
   ++summary.samples;
-  if (sample.margin < summary.min_margin) {
+  if (sample.margin < summary.least_margin) {
+    summary.least_margin = sample.margin;
+    summary.least_margin_time = t;
+    summary.least_margin_step = sample.plan.step;
+    summary.least_margin_phase = sample.plan.phase;
+  }
+  if (sample.in_margin_window && sample.margin < summary.min_margin) {
     summary.min_margin = sample.margin;
     summary.min_margin_time = t;
     summary.min_margin_step = sample.plan.step;
@@ -31,6 +37,12 @@ void accumulate(WalkSummary& summary, const WalkSample<double>& sample) noexcept
 
 void merge(WalkSummary& summary, const WalkSummary& later) noexcept {
   summary.samples += later.samples;
+  if (later.least_margin < summary.least_margin) {
+    summary.least_margin = later.least_margin;
+    summary.least_margin_time = later.least_margin_time;
+    summary.least_margin_step = later.least_margin_step;
+    summary.least_margin_phase = later.least_margin_phase;
+  }
   if (later.min_margin < summary.min_margin) {
     summary.min_margin = later.min_margin;
     summary.min_margin_time = later.min_margin_time;
@@ -51,6 +63,7 @@ void merge(WalkSummary& summary, const WalkSummary& later) noexcept {
 void finish_summary(const WalkEvaluator<double>& walk, WalkSummary& summary) {
   summary.steps = walk.plan().step_count();
   summary.duration = walk.plan().duration();
+  summary.balanced = summary.least_margin >= -walk.params().zmp_tolerance;
   for (double& r : summary.rms_tau) r = std::sqrt(r / static_cast<double>(summary.samples));
   for (int step = 1; step <= summary.steps; ++step) {
     ImpactReport<double> impact;

@@ -187,7 +187,7 @@ TEST_P(CliWalkScenario, WritesEveryRequiredColumnInOrder) {
   }
   EXPECT_GT(rows, 1000u);
   // the summary on standard error
-  EXPECT_THAT(run.err, HasSubstr("min stability margin"));
+  EXPECT_THAT(run.err, HasSubstr("stability margin"));
   EXPECT_THAT(run.err, HasSubstr("peak |tau| [N m]: left_hip"));
   EXPECT_THAT(run.err, HasSubstr("heel strikes:"));
 }

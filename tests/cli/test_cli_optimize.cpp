@@ -69,7 +69,7 @@ TEST(CliOptimize, WritesAYamlThatWalkConfirms) {
 
   const CliRun walk = cli("walk --config '" + yaml.string() + "' --output '" + (cli.dir() / "opt.csv").string() + "'");
   ASSERT_EQ(walk.status, 0) << walk.err;
-  const double margin = number_after(walk.err, "min stability margin");
+  const double margin = number_after(walk.err, "stability margin");
   const double left = number_after(walk.err, "left_knee"), right = number_after(walk.err, "right_knee");
   EXPECT_GE(margin, -0.2967);
   EXPECT_NEAR(margin, margin_after, 1e-4);
@@ -96,9 +96,18 @@ TEST(CliOptimize, ImpossibleMarginExitsWith4NamingTheBestMarginAndWritesNothing)
     EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
 }
 
-TEST(CliOptimize, TheBundledJointLimitsExitWith4SayingWhichJoint) {
-  const CliRun run = cli("optimize --config '" + level + "' --min-margin -1 --search-period 0.02 --output '" +
-                         (cli.dir() / "limits.yaml").string() + "'");
+// With the ankles limited to ±0.8 rad, which Table 1's gait exceeds (the bundled URDF assumes ±1.2).
+TEST(CliOptimize, NarrowAnkleLimitsExitWith4SayingWhichJoint) {
+  std::ifstream in(std::string(BIPED7_SOURCE_DIR) + "/urdf/biped7.urdf");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string narrow = std::regex_replace(text.str(), std::regex("lower=\"-1.2\" upper=\"1.2\""),
+                                                "lower=\"-0.8\" upper=\"0.8\"");
+  ASSERT_NE(narrow, text.str());
+  const fs::path urdf = cli.dir() / "narrow_ankles.urdf";
+  std::ofstream(urdf) << narrow;
+  const CliRun run = cli("optimize --urdf '" + urdf.string() + "' --config '" + level +
+                         "' --min-margin -1 --search-period 0.02 --output '" + (cli.dir() / "limits.yaml").string() + "'");
   EXPECT_EQ(run.status, 4);
   expect_one_error_line(run, "rad beyond its URDF limit");
 }

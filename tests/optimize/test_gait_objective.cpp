@@ -60,7 +60,14 @@ TEST(GaitObjective, EqualsTheQuantitiesOfTheCsv) {
       if (i > 0) energy += 0.5 * (power + last_power) * (r.at("t") - last_t);
       last_power = power;
       last_t = r.at("t");
-      margin = std::min(margin, r.at("zmp_margin"));
+      // The stability margin's window: single support, handover_time from both its ends (the
+      // phase column is not numeric: the step's timing tells single support apart).
+      const GaitParams& p = walk.params();
+      const double begin = walk.plan().breakpoints().step_begin(static_cast<int>(r.at("step")));
+      const double since = r.at("t") - begin - p.double_support_time;
+      const double until = begin + p.cycle_time - r.at("t");
+      if (r.at("step") < walk.plan().step_count() && since >= p.handover_time && until >= p.handover_time)
+        margin = std::min(margin, r.at("zmp_margin"));
     }
     SCOPED_TRACE(name);
     EXPECT_NEAR(o.knee_peak, peak, 1e-9 * peak);

@@ -3,9 +3,10 @@
 // re-evaluated independently from its YAML text by a fresh WalkEvaluator; the margin optimum's
 // margin against the knee optimum's; impossible constraints reported with the best margin.
 //
-// The bundled URDF's ankle range (±0.8 rad, an assumption of urdf/biped7.urdf) is exceeded by
-// the Table 1 walk itself (JointLimits test), so the optimizations below on that robot lift the
-// joint angle limits (OptimizeSettings::joint_limits = false), as `--no-joint-limits` does.
+// An ankle range of ±0.8 rad (the bundled URDF's former assumption, now ±1.2 rad) is exceeded
+// by the Table 1 walk itself (narrow_ankles below), so the optimizations below that keep to the
+// chapter's figures lift the joint angle limits (OptimizeSettings::joint_limits = false), as
+// `--no-joint-limits` does.
 // To keep each test to a few seconds the configurations are sampled every 5 ms (the confirming
 // evaluations use the same 5 ms: "the configured sampling").
 #include <algorithm>
@@ -25,6 +26,15 @@
 
 namespace biped7 {
 namespace {
+
+// The bundled robot with the ankles limited to ±0.8 rad, which Table 1's gait exceeds.
+Model narrow_ankles(Model model) {
+  for (Side side : {Side::left, Side::right}) {
+    model.leg(side).limits[2].lower = -0.8;
+    model.leg(side).limits[2].upper = 0.8;
+  }
+  return model;
+}
 
 using ::testing::HasSubstr;
 
@@ -58,15 +68,16 @@ TEST(EvaluateDesign, EqualsTheWalksObjectives) {
 // The constraint values against the walk's samples: the smallest hip-ankle slack over both
 // legs, and the joint angles against the URDF limits.
 TEST(EvaluateDesign, ReachAndJointLimitsFromTheSamples) {
+  const Model model = narrow_ankles(table1_model());
   const GaitParams p = scenario("level");
-  const DesignEvaluation d = evaluate_design(table1_model(), p);
-  const WalkEvaluator<double> walk = make_walk(table1_model(), p);
+  const DesignEvaluation d = evaluate_design(model, p);
+  const WalkEvaluator<double> walk = make_walk(model, p);
   double slack = 1e300, excess = -1e300;
   std::size_t worst = 0;
   run_walk(walk, [&](const WalkSample<double>& s) {
     for (const LegIk<double>& leg : s.joints.legs) slack = std::min(slack, leg.reach - leg.distance);
     for (std::size_t j = 0; j < joint_count; ++j) {
-      const JointLimits& lim = table1_model().legs[j / 3].limits[j % 3];
+      const JointLimits& lim = model.legs[j / 3].limits[j % 3];
       const double q = s.joints.q(static_cast<Eigen::Index>(j));
       if (std::max(q - lim.upper, lim.lower - q) > excess) {
         excess = std::max(q - lim.upper, lim.lower - q);
@@ -78,7 +89,7 @@ TEST(EvaluateDesign, ReachAndJointLimitsFromTheSamples) {
   EXPECT_NEAR(d.joint_excess, excess, 1e-15);
   EXPECT_EQ(d.joint_excess_joint, worst);
   // The finding the optimizer works around: Table 1 on level ground turns the right ankle
-  // beyond the bundled URDF's -0.8 rad (to -0.975 rad at the configured 1 ms sampling).
+  // beyond -0.8 rad (to -0.975 rad at the configured 1 ms sampling).
   EXPECT_STREQ(joint_names[d.joint_excess_joint], "right_ankle");
   EXPECT_GT(d.joint_excess, 0.15);
   EXPECT_FALSE(d.feasible(-1.0));
@@ -242,12 +253,12 @@ TEST(Optimize, ImpossibleMarginIsInfeasibleWithTheBestMarginFound) {
   EXPECT_NEAR(evaluate_design(table1_model(), r.params).objectives.min_margin, r.best_margin, 1e-12);
 }
 
-TEST(Optimize, WithTheBundledJointLimitsNothingIsFeasibleAndTheMessageSaysWhy) {
+TEST(Optimize, WithNarrowAnkleLimitsNothingIsFeasibleAndTheMessageSaysWhy) {
   const GaitParams start = scenario("level", 0.01);
   OptimizeSettings s;
   s.min_margin = -1;
   s.global_evaluations = 200;
-  const OptimizeResult r = optimize_gait(table1_model(), start, s);
+  const OptimizeResult r = optimize_gait(narrow_ankles(table1_model()), start, s);
   EXPECT_FALSE(r.feasible);
   EXPECT_THAT(r.message, HasSubstr("no feasible point within the bounds"));
   EXPECT_THAT(r.message, HasSubstr("ankle is"));
@@ -328,7 +339,9 @@ TEST(Optimize, GradientBasedAlgorithmsReachTheSameOptimum) {
     const OptimizeResult r = optimize_gait(table1_model(), start, s);
     ASSERT_TRUE(r.feasible) << r.message;
     EXPECT_GE(r.after.min_margin, -0.2967);
-    EXPECT_LT(r.after.knee_peak, 0.9 * r.before.knee_peak);
+    // Both lower the knee peak; SLSQP less (by 6 %, ending 9.5 % above the default's optimum,
+    // since the stability margin leaves the hand-overs out).
+    EXPECT_LT(r.after.knee_peak, (a == OptimizeAlgorithm::mma ? 0.9 : 0.95) * r.before.knee_peak);
     // The knee peak is a maximum over samples (not smooth), so local searches stop a few per cent
     // apart: no worse than the default's optimum by more than `tolerance` (wrong slopes would
     // end far worse), and not better by more than 3 % (the default would have missed the

@@ -115,11 +115,12 @@ TEST(Feasibility, ASwingFootIntoTheGroundBlamesTheAnklePeakHeightWithItsDepth) {
   const WalkEvaluator<double> walk = make_walk(table1_model(), p);
   const WalkFailure f = first_failure(walk);
   ASSERT_EQ(f.what, WalkStatus::foot_below_ground);
-  // The depth is the sole's own, measured from the kinematics at that instant.
+  // The depth is the sole's own: the pass measures it from the planned foot, which the links'
+  // motion at that instant reproduces to rounding.
   WalkSample<double> s;
   ASSERT_EQ(walk.evaluate(f.time, s, WalkStage::kinematics).what, WalkStatus::foot_below_ground);
   const auto k = static_cast<std::size_t>(f.side);
-  EXPECT_DOUBLE_EQ(f.amount, -walk.plan().terrain().clearance(s.kinematics.heel[k], s.kinematics.toe[k]));
+  EXPECT_NEAR(f.amount, -walk.plan().terrain().clearance(s.kinematics.heel[k], s.kinematics.toe[k]), 1e-12);
   EXPECT_GT(f.amount, ground_tolerance);
   try {
     throw_infeasible(walk, f);

@@ -31,7 +31,7 @@ using testing::table1_model;
 
 // The auto region of a sample, computed here from what walk.hpp reports (the polygon, the
 // plan's phase and time): in single support the central 80 % of the stance sole, widening to the
-// heel over the first and to the toe over the last zmp_handover_time; in double support the
+// heel over the first and to the toe over the last handover_time; in double support the
 // polygon. Returns the interval along the polygon from its rear end.
 // Single support of step k runs from t_start + k T_c + T_d to t_start + (k + 1) T_c, with
 // t_start = T_c − T_d (the designed first double support lasts T_c; breakpoints.hpp).
@@ -47,7 +47,7 @@ std::pair<double, double> auto_region(const GaitParams& p, const WalkSample<doub
   if (s.plan.phase == Phase::double_support) return {0.0, length};
   const double since = single_support_since(p, s);
   const double until = single_support_until(p, s);
-  const double handover = std::min(zmp_handover_time, 0.25 * (p.cycle_time - p.double_support_time));
+  const double handover = p.handover_time;
   return {0.1 * length * std::min(1.0, since / handover), length - 0.1 * length * std::min(1.0, until / handover)};
 }
 
@@ -122,7 +122,7 @@ TEST(FixedZmp, AGivenIntervalOnTheStanceSoleIsHeld) {
   GaitParams params = scenario("level-fixed-zmp");
   params.zmp_region = ZmpRegion{false, -0.075, 0.105};  // 25 mm inside the heel and toe
   const WalkEvaluator<double> walk = make_walk(table1_model(), params);
-  const double handover = zmp_handover_time;
+  const double handover = params.handover_time;
   std::size_t checked = 0;
   run_walk(walk, [&](const WalkSample<double>& s) {
     if (s.plan.phase != Phase::single_support) return;

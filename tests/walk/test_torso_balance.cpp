@@ -212,7 +212,11 @@ TEST(TorsoBalance, TheFitsAnalyticGradientMatchesCentralDifferences) {
   const double smooth = 1e-4, pin = 1e-3, pin_value = 0.05;
   Eigen::MatrixXd normal(np, np);
   Eigen::VectorXd gradient(np);
-  detail::balance_objective(torso_body(), terms, basis, weight, controls(p), to_param, smooth, pin, pin_value, &normal,
+  const TorsoBody body = torso_body();
+  const auto zmp = [&](std::size_t i, const double (&v)[3], double& along, Eigen::Vector3d* g) {
+    return torso_zmp(body, terms[i], v[0], v[1], v[2], along, g);
+  };
+  detail::balance_objective(terms, zmp, basis, weight, controls(p), to_param, smooth, pin, pin_value, {}, &normal,
                             &gradient);
   EXPECT_GT(gradient.norm(), 1e-3);
   const double h = 1e-7;
@@ -220,10 +224,10 @@ TEST(TorsoBalance, TheFitsAnalyticGradientMatchesCentralDifferences) {
     Eigen::VectorXd plus = p, minus = p;
     plus[j] += h;
     minus[j] -= h;
-    const double fp = detail::balance_objective(torso_body(), terms, basis, weight, controls(plus), to_param, smooth,
-                                                pin, pin_value, nullptr, nullptr);
-    const double fm = detail::balance_objective(torso_body(), terms, basis, weight, controls(minus), to_param, smooth,
-                                                pin, pin_value, nullptr, nullptr);
+    const double fp = detail::balance_objective(terms, zmp, basis, weight, controls(plus), to_param, smooth,
+                                                pin, pin_value, {}, nullptr, nullptr);
+    const double fm = detail::balance_objective(terms, zmp, basis, weight, controls(minus), to_param, smooth,
+                                                pin, pin_value, {}, nullptr, nullptr);
     const double central = 0.5 * (fp - fm) / (2 * h);
     EXPECT_NEAR(gradient[j], central, 1e-5 * (1 + std::abs(central))) << "parameter " << j;
   }

@@ -26,6 +26,7 @@ WalkSample<double> fabricated(double t, int step, Phase phase, double margin, co
   s.plan.step = step;
   s.plan.phase = phase;
   s.margin = margin;
+  s.in_margin_window = phase == Phase::single_support;  // as if away from the hand-overs
   s.tau = tau;
   s.friction_ratio = friction;
   s.eom_residual = Vector9<double>::Zero();
@@ -64,6 +65,9 @@ void expect_same(const WalkSummary& a, const WalkSummary& b) {
   EXPECT_EQ(a.min_margin_time, b.min_margin_time);
   EXPECT_EQ(a.min_margin_step, b.min_margin_step);
   EXPECT_EQ(a.min_margin_phase, b.min_margin_phase);
+  EXPECT_EQ(a.least_margin, b.least_margin);
+  EXPECT_EQ(a.least_margin_time, b.least_margin_time);
+  EXPECT_EQ(a.balanced, b.balanced);
   for (std::size_t j = 0; j < joint_count; ++j) {
     EXPECT_EQ(a.peak_tau[j], b.peak_tau[j]) << "joint " << j;
     EXPECT_EQ(a.peak_tau_time[j], b.peak_tau_time[j]) << "joint " << j;
@@ -94,8 +98,25 @@ TEST(WalkSummary, AccumulateGathersPeaksSumsOfSquaresAndTheLeastMarginWorkedOutB
   EXPECT_EQ(s.min_margin_time, 0.01);  // the tie at 0.03 s keeps the earlier
   EXPECT_EQ(s.min_margin_step, 0);
   EXPECT_EQ(s.min_margin_phase, Phase::single_support);
+  EXPECT_EQ(s.least_margin, -0.01);
+  EXPECT_EQ(s.least_margin_time, 0.01);
   EXPECT_EQ(s.peak_friction_ratio, 0.3);
   EXPECT_EQ(s.max_eom_residual, 4e-9);  // |−4e-9|
+}
+
+// The stability margin counts only the samples in its window (single support away from the
+// hand-overs); the least zmp_margin counts every sample.
+TEST(WalkSummary, TheStabilityMarginLeavesOutSamplesOutsideItsWindow) {
+  std::vector<WalkSample<double>> s = samples();
+  s[3].margin = -0.03;       // double support: below every other
+  s[2].in_margin_window = false;
+  s[2].margin = -0.02;       // single support, but in a hand-over
+  const WalkSummary summary = accumulated(s, 0, 4);
+  EXPECT_EQ(summary.min_margin, -0.01);
+  EXPECT_EQ(summary.min_margin_time, 0.01);
+  EXPECT_EQ(summary.least_margin, -0.03);
+  EXPECT_EQ(summary.least_margin_time, 0.03);
+  EXPECT_EQ(summary.least_margin_phase, Phase::double_support);
 }
 
 TEST(WalkSummary, MergingTwoStretchesEqualsAccumulatingAllInOne) {

@@ -15,6 +15,10 @@ enum class Interpolation { spline, vandermonde };
 /// automatically so that the ZMP stays in a target region.
 enum class ZmpMode { moving, fixed };
 
+/// The hip's horizontal motion: Huang's eqs. (9)-(10) through x_ed and x_sd, or those plus the
+/// offset that keeps the whole-body ZMP inside the target region (walk/hip_balance.hpp).
+enum class HipMotion { balanced, huang };
+
 /// Kinds of surface a terrain segment can be.
 enum class TerrainType { level, slope, stairs };
 
@@ -70,7 +74,14 @@ struct GaitParams {
   double torso_pitch = 0;
   Interpolation interpolation = Interpolation::spline;
   ZmpMode zmp_mode = ZmpMode::moving;
-  ZmpRegion zmp_region{};             ///< the target region of the fixed ZMP
+  ZmpRegion zmp_region{};             ///< the target region of the fixed ZMP and the balanced hip
+  HipMotion hip_motion = HipMotion::huang;
+  /// The first and last stretch of each single support left out of the stability margin, in
+  /// [s]; the target region widens to the stance heel and toe over them (walk/zmp_region.hpp).
+  double handover_time = 0.1;
+  /// How far outside the support polygon the ZMP may be, in [m], and the walk still count as
+  /// balanced (the ZMP's travel between samples).
+  double zmp_tolerance = 0.002;
   double sample_period = 0.001;       ///< output sampling period in [s]
   double gravity = 9.81;              ///< g in [m/s²]
   std::vector<TerrainSegment> terrain{TerrainSegment{}};  ///< one level segment of 4 steps
@@ -84,6 +95,7 @@ void validate(const GaitParams& params, const std::string& source = "");
 
 const char* to_string(Interpolation value) noexcept;
 const char* to_string(ZmpMode value) noexcept;
+const char* to_string(HipMotion value) noexcept;
 const char* to_string(TerrainType value) noexcept;
 
 }  // namespace biped7

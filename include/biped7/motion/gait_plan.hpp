@@ -96,9 +96,15 @@ class GaitPlan {
   /// empty: the design's constant torso_pitch.
   const PiecewisePolynomial<Scalar>& torso_pitch() const noexcept { return torso_; }
   /// Replaces the constant torso pitch by `profile` over the walk [rad] (the fixed ZMP's).
-  void set_torso_pitch(const PiecewisePolynomial<double>& profile);
+  void set_torso_pitch(const PiecewisePolynomial<double>& profile) { torso_ = converted(profile); }
 
-  /// The hip (base) curves over the whole walk.
+  /// The offset added to the hip's horizontal curve [m] (the balanced hip's, walk/hip_balance.hpp);
+  /// empty: none, the hip follows eqs. (9)-(10).
+  const PiecewisePolynomial<Scalar>& hip_offset() const noexcept { return hip_offset_; }
+  /// Adds `offset` over the walk to the hip's horizontal motion [m]; the hip height is unchanged.
+  void set_hip_offset(const PiecewisePolynomial<double>& offset) { hip_offset_ = converted(offset); }
+
+  /// The hip (base) curves over the whole walk (without hip_offset()).
   const PiecewisePolynomial<Scalar>& hip_x() const noexcept { return hip_x_; }
   const PiecewisePolynomial<Scalar>& hip_z() const noexcept { return hip_z_; }
   /// The curves of swing k: foot angle θ_a over [t_0, t_flat], ankle x and z over [t_lift, t_strike].
@@ -164,6 +170,9 @@ class GaitPlan {
     acc = aa - ra;
   }
 
+  // A profile given in double precision (a pass's result) in this plan's scalar type.
+  static PiecewisePolynomial<Scalar> converted(const PiecewisePolynomial<double>& profile);
+
   // First time in [t0, t1] at which an increasing curve reaches `target` (bisection), if any.
   static std::optional<Scalar> reach_time(const PiecewisePolynomial<Scalar>& c, const Scalar& target,
                                           Scalar t0, Scalar t1);
@@ -180,6 +189,7 @@ class GaitPlan {
   PiecewisePolynomial<Scalar> hip_x_, hip_z_;
   std::array<FootState<Scalar>, 2> standing_{};  // each foot where the walk starts, at rest
   PiecewisePolynomial<Scalar> torso_;  // set_torso_pitch's profile; empty: the constant torso_pitch
+  PiecewisePolynomial<Scalar> hip_offset_;  // set_hip_offset's; empty: none
 };
 
 template <class Scalar>
@@ -209,7 +219,13 @@ void GaitPlan<Scalar>::evaluate(const Scalar& t_in, GaitSample<Scalar>& out) con
     const int ks = k_now % 2 == parity ? k_now : k_now - 1;
     evaluate_foot(side, ks, t, out.foot(side));
   }
-  const CurvePoint<Scalar> x = hip_x_.evaluate(t);
+  CurvePoint<Scalar> x = hip_x_.evaluate(t);
+  if (!hip_offset_.empty()) {
+    const CurvePoint<Scalar> d = hip_offset_.evaluate(t);
+    x.value += d.value;
+    x.first += d.first;
+    x.second += d.second;
+  }
   const CurvePoint<Scalar> z = hip_z_.evaluate(t);
   out.base.position = Vector2<Scalar>(x.value, z.value);
   out.base.velocity = Vector2<Scalar>(x.first, z.first);
@@ -242,13 +258,14 @@ GaitPlan<Scalar>::GaitPlan(const Model& model, const GaitParams& params, const H
 }
 
 template <class Scalar>
-void GaitPlan<Scalar>::set_torso_pitch(const PiecewisePolynomial<double>& profile) {
-  torso_ = PiecewisePolynomial<Scalar>();
+PiecewisePolynomial<Scalar> GaitPlan<Scalar>::converted(const PiecewisePolynomial<double>& profile) {
+  PiecewisePolynomial<Scalar> out;
   for (std::size_t i = 0; i < profile.piece_count(); ++i) {
     typename PiecewisePolynomial<Scalar>::Coefficients c;
     for (Eigen::Index j = 0; j < c.size(); ++j) c[j] = Scalar(profile.coefficients(i)[j]);
-    torso_.append(Scalar(profile.breaks()[i]), Scalar(profile.breaks()[i + 1]), c);
+    out.append(Scalar(profile.breaks()[i]), Scalar(profile.breaks()[i + 1]), c);
   }
+  return out;
 }
 
 template <class Scalar>

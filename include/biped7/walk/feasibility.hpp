@@ -17,7 +17,7 @@ inline constexpr double feasibility_period = 0.005;
 /// The first instant, in time order, at which `walk` cannot be evaluated up to `last`: every
 /// min(sample_period, feasibility_period) and at every breakpoint of the plan. failed() is false
 /// when every instant can.
-WalkFailure first_failure(const WalkEvaluator<double>& walk, WalkStage last = WalkStage::kinematics);
+WalkFailure first_failure(const WalkEvaluator<double>& walk, WalkStage last = WalkStage::reach);
 
 /// Throws the biped7::InfeasibleError that `failure` (failed()) of `walk` comes to: a leg out of
 /// reach blames step_length (or the stair riser of its step; hip_height_min when the leg is

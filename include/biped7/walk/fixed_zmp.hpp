@@ -6,6 +6,7 @@
 /// that holds the ZMP in zmp_region.
 
 #include "biped7/walk/torso_balance.hpp"
+#include "biped7/walk/zmp_region.hpp"
 #include "biped7/walk/walk_evaluator.hpp"
 
 namespace biped7 {

@@ -5,26 +5,34 @@
 
 #include "biped7/walk/feasibility.hpp"
 #include "biped7/walk/fixed_zmp.hpp"
+#include "biped7/walk/hip_balance.hpp"
 #include "biped7/walk/walk_evaluator.hpp"
 #include "biped7/walk/walk_summary.hpp"
 
 namespace biped7 {
 
 /// The walk of `model` and `params`, with the hip variables of `design`: the plan and the
-/// dynamics (WalkEvaluator) and, with zmp_mode fixed, the torso that holds the ZMP, found on
-/// the double-precision walk of the same design values. Throws biped7::Error for invalid
-/// parameters and biped7::InfeasibleError where the fixed ZMP cannot be held.
+/// dynamics (WalkEvaluator); with hip_motion balanced, the hip offset that holds the ZMP
+/// (hip_balance.hpp); with zmp_mode fixed, then the torso that holds it (fixed_zmp.hpp). Both
+/// passes run on the double-precision walk of the same design values. Throws biped7::Error for
+/// invalid parameters and biped7::InfeasibleError where the region cannot be held.
 template <class Scalar>
 WalkEvaluator<Scalar> make_walk(const Model& model, const GaitParams& params, const HipDesign<Scalar>& design) {
   WalkEvaluator<Scalar> walk(model, params, design);
-  if (params.zmp_mode != ZmpMode::fixed) return walk;
+  if (params.hip_motion != HipMotion::balanced && params.zmp_mode != ZmpMode::fixed) return walk;
   if constexpr (std::is_same_v<Scalar, double>) {
-    walk.set_torso(fixed_zmp_torso(walk));
+    if (params.hip_motion == HipMotion::balanced) walk.set_hip(balanced_hip(walk));
+    if (params.zmp_mode == ZmpMode::fixed) walk.set_torso(fixed_zmp_torso(walk));
   } else {
+    // The passes run on the double-precision walk of the same design values; their profiles
+    // carry no derivatives with respect to the design.
     const HipDesign<double> values{scalar_value(design.x_ed), scalar_value(design.x_sd),
                                    scalar_value(design.hip_height_min), scalar_value(design.hip_height_max),
                                    scalar_value(design.torso_pitch)};
-    walk.set_torso(fixed_zmp_torso(WalkEvaluator<double>(model, params, values)));
+    const WalkEvaluator<double> walk_double = make_walk(model, params, values);
+    if (walk_double.hip_balance()) walk.set_hip(HipBalance{walk_double.plan().hip_offset(), *walk_double.hip_balance()});
+    if (walk_double.torso_balance())
+      walk.set_torso(TorsoBalance{walk_double.plan().torso_pitch(), *walk_double.torso_balance()});
   }
   return walk;
 }

@@ -45,9 +45,11 @@
 #include "biped7/dynamics/impact.hpp"
 #include "biped7/motion/kinematics.hpp"
 #include "biped7/model/model.hpp"
+#include "biped7/walk/stability.hpp"
 #include "biped7/walk/support_polygon.hpp"
 #include "biped7/motion/gait_plan.hpp"
 #include "biped7/walk/contacts.hpp"
+#include "biped7/walk/hip_balance.hpp"
 #include "biped7/walk/torso_balance.hpp"
 #include "biped7/walk/zmp.hpp"
 
@@ -65,10 +67,11 @@ enum class WalkStatus : int {
 /// How far WalkEvaluator::evaluate goes, in the order of its work; each stage includes those
 /// before it.
 enum class WalkStage : int {
-  kinematics = 0,  ///< the plan sample, the IK, the links' motion and the ground check
-  contacts = 1,    ///< and the floating-base coordinates, the contacts and the support polygon
-  zmp = 2,         ///< and the ZMP of eq. (30) and the stability margin
-  dynamics = 3,    ///< and the ground reactions, the joint torques and the ZMP from the reactions
+  reach = 0,       ///< the plan sample, the IK and the ground check of the planned feet
+  kinematics = 1,  ///< the plan sample, the IK, the links' motion and the ground check
+  contacts = 2,    ///< and the floating-base coordinates, the contacts and the support polygon
+  zmp = 3,         ///< and the ZMP of eq. (30) and the stability margin
+  dynamics = 4,    ///< and the ground reactions, the joint torques and the ZMP from the reactions
 };
 
 /// The record of a sample that could not be evaluated: when, where, what and by how much.
@@ -102,7 +105,8 @@ struct WalkSample {
   Vector2<Scalar> line_tangent{Vector2<Scalar>::Zero()};  ///< unit vector along the polygon line
   ZmpPoint<Scalar> zmp;              ///< eq. (30), from the links' motion
   ZmpPoint<Scalar> zmp_from_reaction;///< centre of pressure of the ground reaction forces
-  Scalar margin{0};                  ///< signed stability margin of `zmp` [m]
+  Scalar margin{0};                  ///< zmp_margin: signed distance of `zmp` to the polygon's nearer end [m]
+  bool in_margin_window = false;     ///< counts toward the walk's stability margin (stability.hpp)
   Scalar friction_ratio{0};          ///< |tangential| / normal of the total ground reaction
   Vector9<Scalar> eom_residual;      ///< H q̈ + C q̇ + G − Sᵀτ − Σ Jᵀλ: zero up to rounding
   Vector2<Scalar> total_reaction{Vector2<Scalar>::Zero()};  ///< Σ ground forces [N]
@@ -137,6 +141,13 @@ class WalkEvaluator {
     plan_.set_torso_pitch(balance.pitch);
     torso_balance_ = balance.report;
   }
+  /// Adds the balanced hip's offset to the hip's horizontal motion, and keeps its report.
+  void set_hip(const HipBalance& balance) {
+    plan_.set_hip_offset(balance.offset);
+    hip_balance_ = balance.report;
+  }
+  /// The balanced hip's report, once set_hip was called.
+  const std::optional<HipBalanceReport>& hip_balance() const noexcept { return hip_balance_; }
   /// The fixed ZMP's report, once set_torso was called.
   const std::optional<TorsoBalanceReport>& torso_balance() const noexcept { return torso_balance_; }
 
@@ -179,6 +190,7 @@ class WalkEvaluator {
   GaitPlan<Scalar> plan_;
   FloatingBaseParameters<Scalar> dynamics_;
   std::optional<TorsoBalanceReport> torso_balance_;
+  std::optional<HipBalanceReport> hip_balance_;
 };
 
 template <class Scalar>
@@ -203,6 +215,22 @@ WalkFailure WalkEvaluator<Scalar>::evaluate(const Scalar& t, WalkSample<Scalar>&
     f.distance = scalar_value(leg.distance);
     f.reach = scalar_value(leg.reach);
     return f;
+  }
+  if (last == WalkStage::reach) {
+    // The soles' corners from the planned foot poses (what the IK reached, to 1e-12 m): the
+    // feasibility pass's check without the links' motion.
+    for (Side side : {Side::left, Side::right}) {
+      const FootState<Scalar>& foot = out.plan.foot(side);
+      const Leg& leg = model_.leg(side);
+      const auto corner = [&](const Eigen::Vector2d& v) {  // ankle + R(pitch) v, with the plan's cos and sin
+        return Vector2<Scalar>(foot.ankle.x() + v.x() * foot.pitch_cos + v.y() * foot.pitch_sin,
+                               foot.ankle.y() - v.x() * foot.pitch_sin + v.y() * foot.pitch_cos);
+      };
+      const Vector2<Scalar> heel = corner(leg.heel), toe = corner(leg.toe);
+      const Scalar least = plan_.terrain().clearance(heel, toe);
+      if (least < -Scalar(ground_tolerance)) return failure(WalkStatus::foot_below_ground, side, Scalar(-least));
+    }
+    return {};
   }
   // The links' motion, reusing the IK's sines and cosines of the thigh and shank pitches.
   forward_kinematics(model_, out.plan, out.joints, out.kinematics);
@@ -238,6 +266,7 @@ WalkFailure WalkEvaluator<Scalar>::evaluate(const Scalar& t, WalkSample<Scalar>&
   if (!zmp_from_links(model_, links, Scalar(params_.gravity), out.polygon.rear, out.line_tangent, out.zmp))
     return failure(WalkStatus::no_ground_reaction, out.plan.support, out.zmp.normal_force);
   out.margin = stability_margin(out.polygon, out.zmp.point);
+  out.in_margin_window = counts_toward_stability_margin(params_, plan_.breakpoints(), out.plan);
   if (last == WalkStage::zmp) return {};
 
   // b = H q̈ + C q̇ + G, the generalized force the ground and the motors must supply, and both

@@ -1,0 +1,199 @@
+/// \file hip_balance.cpp
+/// The balanced hip: the per-sample ZMP as a function of the hip offset (through the IK, the
+/// link kinematics and eq. (30), on automatic-differentiation scalars for its gradient), the
+/// target regions, and profile_fit.hpp's fit.
+#include "biped7/walk/hip_balance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <unsupported/Eigen/AutoDiff>
+
+#include "biped7/core/error.hpp"
+#include "biped7/walk/feasibility.hpp"
+#include "biped7/walk/walk_evaluator.hpp"
+#include "biped7/walk/zmp_region.hpp"
+
+namespace biped7 {
+
+namespace {
+
+using Ad3 = Eigen::AutoDiffScalar<Eigen::Vector3d>;
+
+// One instant of the fit: the plan's sample with Huang's hip, the support line and the region.
+struct HipFitSample {
+  double time = 0;
+  double lo = 0, hi = 0;
+  GaitSample<double> plan;
+  Vector2d line_point{0, 0}, line_tangent{1, 0};
+};
+
+template <class To>
+Vector2<To> cast2(const Vector2d& v) {
+  return Vector2<To>(To(v.x()), To(v.y()));
+}
+
+template <class To>
+GaitSample<To> cast_sample(const GaitSample<double>& s) {
+  GaitSample<To> out;
+  out.time = To(s.time);
+  out.step = s.step;
+  out.phase = s.phase;
+  out.support = s.support;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const FootState<double>& f = s.feet[k];
+    FootState<To>& g = out.feet[k];
+    g.ankle = cast2<To>(f.ankle);
+    g.ankle_d = cast2<To>(f.ankle_d);
+    g.ankle_dd = cast2<To>(f.ankle_dd);
+    g.set_pitch(To(f.pitch), To(f.pitch_cos), To(f.pitch_sin));
+    g.pitch_d = To(f.pitch_d);
+    g.pitch_dd = To(f.pitch_dd);
+    g.on_ground = f.on_ground;
+  }
+  out.base.position = cast2<To>(s.base.position);
+  out.base.velocity = cast2<To>(s.base.velocity);
+  out.base.acceleration = cast2<To>(s.base.acceleration);
+  out.base.pitch = To(s.base.pitch);
+  out.base.pitch_d = To(s.base.pitch_d);
+  out.base.pitch_dd = To(s.base.pitch_dd);
+  return out;
+}
+
+// The ZMP of eq. (30) along the sample's support line with the hip moved by (δ, δ̇, δ̈) = u.
+template <class Scalar>
+bool offset_zmp(const Model& model, double gravity, const HipFitSample& h, const Scalar (&u)[3],
+                Scalar& along) noexcept {
+  GaitSample<Scalar> s = cast_sample<Scalar>(h.plan);
+  s.base.position.x() += u[0];
+  s.base.velocity.x() += u[1];
+  s.base.acceleration.x() += u[2];
+  JointMotion<Scalar> joints;
+  if (solve_ik(model, s, joints) != IkStatus::ok) return false;
+  RobotKinematics<Scalar> kin;
+  forward_kinematics(model, s, joints, kin);
+  LinkAccelerations<Scalar> links;
+  for (std::size_t i = 0; i < link_count; ++i) {
+    links.com[i] = kin.links[i].com;
+    links.com_acc[i] = kin.links[i].com_acceleration;
+    links.angular_acc[i] = kin.links[i].alpha;
+  }
+  ZmpPoint<Scalar> zmp;
+  if (!zmp_from_links(model, links, Scalar(gravity), cast2<Scalar>(h.line_point), cast2<Scalar>(h.line_tangent), zmp))
+    return false;
+  along = zmp.along;
+  return true;
+}
+
+// The phase boundaries of the walk: every step's start and end of double support.
+std::vector<double> phase_bounds(const WalkEvaluator<double>& walk) {
+  const GaitPlan<double>& plan = walk.plan();
+  const GaitBreakpoints<double>& bp = plan.breakpoints();
+  std::vector<double> bounds;
+  for (int k = 0; k < plan.step_count(); ++k) {
+    if (k > 0) bounds.push_back(bp.step_begin(k));
+    bounds.push_back(bp.step_begin(k) + walk.params().double_support_time);
+  }
+  bounds.push_back(bp.step_begin(plan.step_count()));
+  return bounds;
+}
+
+}  // namespace
+
+HipBalance balanced_hip(const WalkEvaluator<double>& walk) {
+  const Model& model = walk.model();
+  const GaitParams& p = walk.params();
+  const GaitPlan<double>& plan = walk.plan();
+  const double gravity = p.gravity;
+
+  // The fit's instants: every hip_fit_period.
+  std::vector<double> times;
+  for (const double t : SampleTimes(hip_fit_period, plan.duration())) times.push_back(t);
+  WalkSample<double> s;
+  std::vector<HipFitSample> samples;
+  samples.reserve(times.size());
+  ProfileFitSettings settings;
+  for (const double t : times) {
+    // The contacts and the support polygon follow from the feet alone, not from the hip.
+    const WalkFailure failure = walk.evaluate(t, s, WalkStage::contacts);
+    if (failure.failed()) throw_infeasible(walk, failure);
+    HipFitSample h;
+    h.time = s.plan.time;
+    h.plan = s.plan;
+    h.line_point = s.polygon.rear;
+    h.line_tangent = s.line_tangent;
+    const ZmpTarget target = zmp_target(walk, s);
+    h.lo = target.lo;
+    h.hi = target.hi;
+    samples.push_back(h);
+    // The offsets that keep both hip-to-ankle spans within hip_reach_fraction of the legs'
+    // length (the hip joints ride with the base at the torso's constant pitch).
+    double lo = -1e300, hi = 1e300;
+    for (Side side : {Side::left, Side::right}) {
+      const Leg& leg = model.leg(side);
+      const Vector2d hip = s.plan.base.position + rotate_pitch(s.plan.base.pitch, leg.hip_origin);
+      const Vector2d& ankle = s.plan.foot(side).ankle;
+      const double reach = hip_reach_fraction * (leg.thigh_length() + leg.shank_length());
+      const double dz = hip.y() - ankle.y();
+      if (!(reach > std::abs(dz))) continue;
+      const double dx = std::sqrt(reach * reach - dz * dz);
+      lo = std::max(lo, ankle.x() - dx - hip.x());
+      hi = std::min(hi, ankle.x() + dx - hip.x());
+    }
+    settings.value_bounds.emplace_back(lo, hi);
+  }
+  const auto zmp = [&](std::size_t i, const double (&u)[3], double& along, Eigen::Vector3d* gradient) {
+    if (!gradient) return offset_zmp<double>(model, gravity, samples[i], u, along);
+    const Ad3 v[3] = {Ad3(u[0], 3, 0), Ad3(u[1], 3, 1), Ad3(u[2], 3, 2)};
+    Ad3 a;
+    if (!offset_zmp<Ad3>(model, gravity, samples[i], v, a)) return false;
+    along = a.value();
+    *gradient = a.derivatives();
+    return true;
+  };
+  const CubicBSplineBasis spline(profile_breaks(phase_bounds(walk), plan.duration(), hip_knot_spacing));
+  // From firm to faint: the pull towards Huang's hip [per control point, m²/m²] and the
+  // smoothness [m² s³ / m²]; the fit stops at the first round that holds the region.
+  settings.rounds = {{1e-6, 1e-6}, {1e-8, 1e-8}, {1e-10, 1e-10}};
+  settings.quiet_decrease = 1e-3;
+  settings.stop_when_held = true;
+  const ProfileFit fit = fit_profile(spline, samples, zmp, settings);
+
+  HipBalance out;
+  out.offset = spline.curve(fit.control);
+  HipBalanceReport& r = out.report;
+  r.iterations = fit.iterations;
+  r.offset_min = r.offset_max = 0;
+  // The region checked at every output sample of the balanced walk.
+  WalkEvaluator<double> balanced = walk;
+  balanced.set_hip(out);
+  for (const double t : plan.sample_times()) {
+    const WalkFailure failure = balanced.evaluate(t, s, WalkStage::zmp);
+    if (failure.failed() && failure.what != WalkStatus::no_ground_reaction) throw_infeasible(balanced, failure);
+    const ZmpTarget target = zmp_target(balanced, s);
+    r.add(s.plan.time, s.plan.step, s.plan.phase, !failure.failed(), s.zmp.along, target.lo, target.hi);
+    const double d = out.offset.evaluate(t).value;
+    r.offset_min = std::min(r.offset_min, d);
+    r.offset_max = std::max(r.offset_max, d);
+  }
+  if (!r.held) {
+    const std::string region = zmp_region_text(p.zmp_region);
+    const char* where = r.worst_zmp < r.worst_lo ? "behind" : "ahead of";
+    throw InfeasibleError(
+        "zmp_region", region,
+        "hip_motion = balanced: no hip motion holds the ZMP in zmp_region = " + region + ": at t = " +
+            format_value(std::round(r.worst_time * 1e6) / 1e6) + " s (step " + std::to_string(r.worst_step) + ", " +
+            phase_name(r.worst_phase) + " support) it stays " +
+            format_value(std::round(-r.worst_distance * 10000) / 10000) + " m " + where + " the region (" +
+            format_value(std::round(r.worst_lo * 10000) / 10000) + " to " +
+            format_value(std::round(r.worst_hi * 10000) / 10000) +
+            " m from the polygon's rear end); widen the region, or change the step (step_length, cycle_time) "
+            "or the hip heights");
+  }
+  return out;
+}
+
+}  // namespace biped7
