@@ -69,15 +69,8 @@ TorsoBalance fixed_zmp_torso(const WalkEvaluator<double>& walk) {
                           "zmp_mode = fixed: the hip joint limits leave the torso no pitch that suits the whole "
                           "walk (it would need at least " + format_value(range_lo) + " rad and at most " +
                               format_value(range_hi) + " rad)");
-  const GaitBreakpoints<double>& bp = plan.breakpoints();
-  std::vector<double> bounds;
-  for (int k = 0; k < plan.step_count(); ++k) {
-    if (k > 0) bounds.push_back(bp.step_begin(k));  // step 0's double support starts at 0
-    bounds.push_back(bp.step_begin(k) + p.double_support_time);
-  }
-  bounds.push_back(bp.step_begin(plan.step_count()));
   TorsoBalance balance =
-      solve_torso_balance(body, terms, torso_profile_breaks(bounds, plan.duration()), range_lo, range_hi, p.torso_pitch);
+      solve_torso_balance(body, terms, torso_profile_breaks(plan.phase_bounds(), plan.duration()), range_lo, range_hi, p.torso_pitch);
   const TorsoBalanceReport& r = balance.report;
   if (!r.held) {
     const std::string region = zmp_region_text(p.zmp_region);

@@ -32,11 +32,6 @@ struct HipFitSample {
 };
 
 template <class To>
-Vector2<To> cast2(const Vector2d& v) {
-  return Vector2<To>(To(v.x()), To(v.y()));
-}
-
-template <class To>
 GaitSample<To> cast_sample(const GaitSample<double>& s) {
   GaitSample<To> out;
   out.time = To(s.time);
@@ -46,17 +41,17 @@ GaitSample<To> cast_sample(const GaitSample<double>& s) {
   for (std::size_t k = 0; k < 2; ++k) {
     const FootState<double>& f = s.feet[k];
     FootState<To>& g = out.feet[k];
-    g.ankle = cast2<To>(f.ankle);
-    g.ankle_d = cast2<To>(f.ankle_d);
-    g.ankle_dd = cast2<To>(f.ankle_dd);
+    g.ankle = f.ankle.cast<To>();
+    g.ankle_d = f.ankle_d.cast<To>();
+    g.ankle_dd = f.ankle_dd.cast<To>();
     g.set_pitch(To(f.pitch), To(f.pitch_cos), To(f.pitch_sin));
     g.pitch_d = To(f.pitch_d);
     g.pitch_dd = To(f.pitch_dd);
     g.on_ground = f.on_ground;
   }
-  out.base.position = cast2<To>(s.base.position);
-  out.base.velocity = cast2<To>(s.base.velocity);
-  out.base.acceleration = cast2<To>(s.base.acceleration);
+  out.base.position = s.base.position.cast<To>();
+  out.base.velocity = s.base.velocity.cast<To>();
+  out.base.acceleration = s.base.acceleration.cast<To>();
   out.base.pitch = To(s.base.pitch);
   out.base.pitch_d = To(s.base.pitch_d);
   out.base.pitch_dd = To(s.base.pitch_dd);
@@ -75,30 +70,12 @@ bool offset_zmp(const Model& model, double gravity, const HipFitSample& h, const
   if (solve_ik(model, s, joints) != IkStatus::ok) return false;
   RobotKinematics<Scalar> kin;
   forward_kinematics(model, s, joints, kin);
-  LinkAccelerations<Scalar> links;
-  for (std::size_t i = 0; i < link_count; ++i) {
-    links.com[i] = kin.links[i].com;
-    links.com_acc[i] = kin.links[i].com_acceleration;
-    links.angular_acc[i] = kin.links[i].alpha;
-  }
   ZmpPoint<Scalar> zmp;
-  if (!zmp_from_links(model, links, Scalar(gravity), cast2<Scalar>(h.line_point), cast2<Scalar>(h.line_tangent), zmp))
+  if (!zmp_from_links(model, link_accelerations(kin), Scalar(gravity), Vector2<Scalar>(h.line_point.cast<Scalar>()),
+                      Vector2<Scalar>(h.line_tangent.cast<Scalar>()), zmp))
     return false;
   along = zmp.along;
   return true;
-}
-
-// The phase boundaries of the walk: every step's start and end of double support.
-std::vector<double> phase_bounds(const WalkEvaluator<double>& walk) {
-  const GaitPlan<double>& plan = walk.plan();
-  const GaitBreakpoints<double>& bp = plan.breakpoints();
-  std::vector<double> bounds;
-  for (int k = 0; k < plan.step_count(); ++k) {
-    if (k > 0) bounds.push_back(bp.step_begin(k));
-    bounds.push_back(bp.step_begin(k) + walk.params().double_support_time);
-  }
-  bounds.push_back(bp.step_begin(plan.step_count()));
-  return bounds;
 }
 
 }  // namespace
@@ -110,8 +87,7 @@ HipBalance balanced_hip(const WalkEvaluator<double>& walk) {
   const double gravity = p.gravity;
 
   // The fit's instants: every hip_fit_period.
-  std::vector<double> times;
-  for (const double t : SampleTimes(hip_fit_period, plan.duration())) times.push_back(t);
+  const SampleTimes times(hip_fit_period, plan.duration());
   WalkSample<double> s;
   std::vector<HipFitSample> samples;
   samples.reserve(times.size());
@@ -134,7 +110,8 @@ HipBalance balanced_hip(const WalkEvaluator<double>& walk) {
     double lo = -1e300, hi = 1e300;
     for (Side side : {Side::left, Side::right}) {
       const Leg& leg = model.leg(side);
-      const Vector2d hip = s.plan.base.position + rotate_pitch(s.plan.base.pitch, leg.hip_origin);
+      Vector2d hip, hip_velocity, hip_acceleration;
+      hip_joint_motion(leg, s.plan.base, hip, hip_velocity, hip_acceleration);
       const Vector2d& ankle = s.plan.foot(side).ankle;
       const double reach = hip_reach_fraction * (leg.thigh_length() + leg.shank_length());
       const double dz = hip.y() - ankle.y();
@@ -154,9 +131,9 @@ HipBalance balanced_hip(const WalkEvaluator<double>& walk) {
     *gradient = a.derivatives();
     return true;
   };
-  const CubicBSplineBasis spline(profile_breaks(phase_bounds(walk), plan.duration(), hip_knot_spacing));
-  // From firm to faint: the pull towards Huang's hip [per control point, m²/m²] and the
-  // smoothness [m² s³ / m²]; the fit stops at the first round that holds the region.
+  const CubicBSplineBasis spline(profile_breaks(plan.phase_bounds(), plan.duration(), hip_knot_spacing));
+  // From firm to faint: the smoothness [s³] and the pull towards Huang's hip [per control
+  // point]; the fit stops at the first round that holds the region.
   settings.rounds = {{1e-6, 1e-6}, {1e-8, 1e-8}, {1e-10, 1e-10}};
   settings.quiet_decrease = 1e-3;
   settings.stop_when_held = true;
@@ -166,7 +143,6 @@ HipBalance balanced_hip(const WalkEvaluator<double>& walk) {
   out.offset = spline.curve(fit.control);
   HipBalanceReport& r = out.report;
   r.iterations = fit.iterations;
-  r.offset_min = r.offset_max = 0;
   // The region checked at every output sample of the balanced walk.
   WalkEvaluator<double> balanced = walk;
   balanced.set_hip(out);

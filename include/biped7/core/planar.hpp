@@ -44,14 +44,19 @@ void sin_cos(const Scalar& x, Scalar& s, Scalar& c) noexcept {
   c = cos(x);
 }
 
+/// R(θ) v from cos θ and sin θ, for callers that have them at hand (a foot's or a link's state).
+template <class Scalar, class Derived>
+Vector2<Scalar> rotate_pitch(const Scalar& cos_theta, const Scalar& sin_theta,
+                             const Eigen::MatrixBase<Derived>& v) noexcept {
+  return Vector2<Scalar>(v.x() * cos_theta + v.y() * sin_theta, -v.x() * sin_theta + v.y() * cos_theta);
+}
+
 /// R(θ) v: the vector `v` of a frame pitched by `theta` [rad], expressed in the parent frame.
 template <class Scalar, class Derived>
 Vector2<Scalar> rotate_pitch(const Scalar& theta, const Eigen::MatrixBase<Derived>& v) noexcept {
   using std::cos;
   using std::sin;
-  const Scalar c = cos(theta);
-  const Scalar s = sin(theta);
-  return Vector2<Scalar>(v.x() * c + v.y() * s, -v.x() * s + v.y() * c);
+  return rotate_pitch(Scalar(cos(theta)), Scalar(sin(theta)), v);
 }
 
 /// dR(θ)/dθ v. Its own derivative is −R(θ) v, which the acceleration terms use.

@@ -115,6 +115,19 @@ class GaitPlan {
   /// The time at which swing k hands over from the toe curves to the heel curves (t_peak).
   const Scalar& swing_split(int k) const noexcept { return swing(k).split; }
 
+  /// The times at which the support changes [s], in order: every step's end of double support
+  /// and, from step 1 on, its start, and the final double support's start (step 0's double
+  /// support starts at 0). Configuration time.
+  std::vector<double> phase_bounds() const {
+    std::vector<double> bounds;
+    for (int k = 0; k < step_count(); ++k) {
+      if (k > 0) bounds.push_back(scalar_value(bp_.step_begin(k)));
+      bounds.push_back(scalar_value(bp_.step_begin(k)) + params_.double_support_time);
+    }
+    bounds.push_back(scalar_value(bp_.step_begin(step_count())));
+    return bounds;
+  }
+
   /// The output sample times: 0, sample_period, 2 sample_period, … and the end of the walk.
   SampleTimes sample_times() const { return SampleTimes(params_.sample_period, scalar_value(duration())); }
 
@@ -151,8 +164,8 @@ class GaitPlan {
                          Vector2<Scalar>& acc) noexcept {
     const Scalar pd = -theta.first;
     const Scalar pdd = -theta.second;
-    // R(p) o and dR/dp o = ((R o)_z, −(R o)_x), as rotate_pitch and rotate_pitch_derivative.
-    const Vector2<Scalar> r(offset.x() * cos_p + offset.y() * sin_p, -offset.x() * sin_p + offset.y() * cos_p);
+    // R(p) o and dR/dp o = ((R o)_z, −(R o)_x), as rotate_pitch_derivative.
+    const Vector2<Scalar> r = rotate_pitch(cos_p, sin_p, offset);
     const Vector2<Scalar> rd(r.y(), -r.x());
     pos = c + r;
     vel = cv + rd * pd;

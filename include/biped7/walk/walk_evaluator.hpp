@@ -222,11 +222,8 @@ WalkFailure WalkEvaluator<Scalar>::evaluate(const Scalar& t, WalkSample<Scalar>&
     for (Side side : {Side::left, Side::right}) {
       const FootState<Scalar>& foot = out.plan.foot(side);
       const Leg& leg = model_.leg(side);
-      const auto corner = [&](const Eigen::Vector2d& v) {  // ankle + R(pitch) v, with the plan's cos and sin
-        return Vector2<Scalar>(foot.ankle.x() + v.x() * foot.pitch_cos + v.y() * foot.pitch_sin,
-                               foot.ankle.y() - v.x() * foot.pitch_sin + v.y() * foot.pitch_cos);
-      };
-      const Vector2<Scalar> heel = corner(leg.heel), toe = corner(leg.toe);
+      const Vector2<Scalar> heel = foot.ankle + rotate_pitch(foot.pitch_cos, foot.pitch_sin, leg.heel);
+      const Vector2<Scalar> toe = foot.ankle + rotate_pitch(foot.pitch_cos, foot.pitch_sin, leg.toe);
       const Scalar least = plan_.terrain().clearance(heel, toe);
       if (least < -Scalar(ground_tolerance)) return failure(WalkStatus::foot_below_ground, side, Scalar(-least));
     }
@@ -257,13 +254,7 @@ WalkFailure WalkEvaluator<Scalar>::evaluate(const Scalar& t, WalkSample<Scalar>&
   if (last == WalkStage::contacts) return {};
 
   // The ZMP of eq. (30) on the polygon line, from the links' motion alone.
-  LinkAccelerations<Scalar> links;
-  for (std::size_t i = 0; i < link_count; ++i) {
-    links.com[i] = out.kinematics.links[i].com;
-    links.com_acc[i] = out.kinematics.links[i].com_acceleration;
-    links.angular_acc[i] = out.kinematics.links[i].alpha;
-  }
-  if (!zmp_from_links(model_, links, Scalar(params_.gravity), out.polygon.rear, out.line_tangent, out.zmp))
+  if (!zmp_from_links(model_, link_accelerations(out.kinematics), Scalar(params_.gravity), out.polygon.rear, out.line_tangent, out.zmp))
     return failure(WalkStatus::no_ground_reaction, out.plan.support, out.zmp.normal_force);
   out.margin = stability_margin(out.polygon, out.zmp.point);
   out.in_margin_window = counts_toward_stability_margin(params_, plan_.breakpoints(), out.plan);

@@ -17,6 +17,7 @@
 
 #include "biped7/model/model.hpp"
 #include "biped7/core/planar.hpp"
+#include "biped7/motion/kinematics.hpp"
 
 namespace biped7 {
 
@@ -35,6 +36,18 @@ struct LinkAccelerations {
   std::array<Vector2<Scalar>, link_count> com_acc;  ///< centre of mass acceleration [m/s²]
   std::array<Scalar, link_count> angular_acc;       ///< pitch acceleration about +y [rad/s²]
 };
+
+/// The links' part of `kinematics` that eq. (30) takes.
+template <class Scalar>
+LinkAccelerations<Scalar> link_accelerations(const RobotKinematics<Scalar>& kinematics) noexcept {
+  LinkAccelerations<Scalar> links;
+  for (std::size_t i = 0; i < link_count; ++i) {
+    links.com[i] = kinematics.links[i].com;
+    links.com_acc[i] = kinematics.links[i].com_acceleration;
+    links.angular_acc[i] = kinematics.links[i].alpha;
+  }
+  return links;
+}
 
 /// The point on a line where a planar force system (total force `force`, moment `moment_origin`
 /// about the world origin, about +y) has zero moment. Returns false when the force has no
