@@ -15,6 +15,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "support/scenario_test_name.hpp"
 #include "support/bad_inputs.hpp"
 #include "support/cli_run.hpp"
 
@@ -197,11 +198,7 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, CliWalkScenario,
                                            "slope-down-8", "slope-down-8-low-hip", "stairs-up", "stairs-down",
                                            "combined", "level-fixed-zmp", "slope-up-10-fixed-zmp",
                                            "slope-down-8-fixed-zmp"),
-                         [](const auto& test_case) {
-                           std::string name = test_case.param;
-                           for (char& c : name) if (c == '-') c = '_';
-                           return name;
-                         });
+                         testing::ScenarioTestName());
 
 TEST(CliWalk, FixedZmpSaysTheRegionWasHeldAndTheTorsoMoves) {
   const fs::path out = cli.dir() / "fixed.csv";

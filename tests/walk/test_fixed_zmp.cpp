@@ -21,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include "biped7/walk/walk.hpp"
+#include "support/scenario_test_name.hpp"
 #include "support/motion_fixtures.hpp"
 
 namespace biped7 {
@@ -112,11 +113,7 @@ TEST_P(FixedZmpScenario, TheTorsoProfileIsSmoothAtRestAtBothEndsAndItsDerivative
 
 INSTANTIATE_TEST_SUITE_P(Surfaces, FixedZmpScenario,
                          ::testing::Values("level-fixed-zmp", "slope-up-10-fixed-zmp", "slope-down-8-fixed-zmp"),
-                         [](const auto& test_case) {
-                           std::string name = test_case.param;
-                           for (char& c : name) if (c == '-') c = '_';
-                           return name;
-                         });
+                         testing::ScenarioTestName());
 
 TEST(FixedZmp, AGivenIntervalOnTheStanceSoleIsHeld) {
   GaitParams params = scenario("level-fixed-zmp");

@@ -13,6 +13,7 @@
 
 #include "biped7/core/error.hpp"
 #include "biped7/walk/walk.hpp"
+#include "support/scenario_test_name.hpp"
 #include "support/motion_fixtures.hpp"
 
 namespace biped7 {
@@ -44,12 +45,7 @@ TEST_P(BalancedScenario, KeepsTheZmpOnTheFeetWithAStabilityMarginOf2cm) {
 INSTANTIATE_TEST_SUITE_P(Scenarios, BalancedScenario,
                          ::testing::Values("level", "slope-up-10", "slope-down-8", "stairs-up", "stairs-down",
                                            "combined"),
-                         [](const ::testing::TestParamInfo<const char*>& param) {
-                           std::string name = param.param;
-                           for (char& c : name)
-                             if (c == '-') c = '_';
-                           return name;
-                         });
+                         testing::ScenarioTestName());
 
 TEST(HipBalance, MovesOnlyTheHipsHorizontalMotionByTheOffsetAtRestAtBothEnds) {
   GaitParams params = scenario("balanced-level");

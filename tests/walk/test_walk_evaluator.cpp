@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "biped7/walk/walk.hpp"
+#include "support/scenario_test_name.hpp"
 #include "support/motion_fixtures.hpp"
 
 namespace biped7 {
@@ -143,11 +144,7 @@ TEST_P(WalkScenario, SingleSupportTorquesEqualTheStancePivotChain) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ChapterScenarios, WalkScenario, ::testing::ValuesIn(all_scenarios),
-                         [](const auto& test_case) {
-                           std::string name = test_case.param;
-                           for (char& c : name) if (c == '-') c = '_';
-                           return name;
-                         });
+                         testing::ScenarioTestName());
 
 // Knee torque statistics of a walk: the peak over all samples, the peak over the samples where
 // the ZMP is inside the support polygon (the motion a held foot can actually bear), and the RMS.
