@@ -47,6 +47,22 @@ void BM_OptimizeLevelFeasible(benchmark::State& state) {
 }
 BENCHMARK(BM_OptimizeLevelFeasible)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// `biped7-cli optimize --output opt.yaml` with no configuration: Table 1's level walk on the
+// balanced hip, knee-peak, min margin 0.02 m, the default algorithm (auto: COBYLA from the start
+// for a balanced hip). Target: under 5 s.
+void BM_OptimizeBalancedDefault(benchmark::State& state) {
+  const biped7::Model model = biped7::load_model(BIPED7_BENCH_URDF);
+  const biped7::GaitParams start;
+  int evaluations = 0;
+  for (auto _ : state) {
+    const biped7::OptimizeResult r = biped7::optimize_gait(model, start);
+    evaluations = r.evaluations;
+    benchmark::DoNotOptimize(r.after.knee_peak);
+  }
+  state.counters["walks"] = evaluations;
+}
+BENCHMARK(BM_OptimizeBalancedDefault)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 // One evaluation as the optimizer pays it (plan, every sample, objectives and constraints), on
 // the 6-step level scenario, sampled every Arg microseconds (10000: the search; 1000: configured).
 void BM_DesignEvaluation(benchmark::State& state) {

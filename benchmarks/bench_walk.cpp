@@ -106,4 +106,21 @@ BENCHMARK(BM_FixedZmpPlan_up10)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FixedZmpPlan_down8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MovingZmpPlan_level)->Unit(benchmark::kMillisecond);
 
+// The balanced hip (walk/hip_balance.hpp): planning the default walk as `biped7-cli walk` with no
+// configuration does (Table 1, four level steps, 4501 samples: make_walk fits the hip offset and
+// checks it at every output sample; then the feasibility pass). Target: under 100 ms.
+void BM_BalancedHipPlan_default(benchmark::State& state) {
+  const biped7::Model model = biped7::load_model(BIPED7_BENCH_URDF);
+  const biped7::GaitParams params;
+  int iterations = 0;
+  for (auto _ : state) {
+    const biped7::WalkEvaluator<double> walk = biped7::make_walk(model, params);
+    biped7::require_feasible(walk);
+    iterations = walk.hip_balance() ? walk.hip_balance()->iterations : 0;
+    benchmark::DoNotOptimize(walk.plan().duration());
+  }
+  state.counters["solver_iterations"] = iterations;
+}
+BENCHMARK(BM_BalancedHipPlan_default)->Unit(benchmark::kMillisecond);
+
 }  // namespace

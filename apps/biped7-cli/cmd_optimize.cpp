@@ -21,7 +21,7 @@ namespace {
 struct OptimizeOptions : CommonOptions {
   std::string objective = "knee-peak";
   double min_margin = 0.02;
-  std::string algorithm = "direct-cobyla";
+  std::string algorithm = "auto";
   std::vector<std::string> bounds;
   bool torso_pitch = false;
   bool no_joint_limits = false;
@@ -116,6 +116,7 @@ void register_optimize_command(CLI::App& app) {
   command->add_option("--min-margin", o->min_margin, "Constraint: minimum stability margin over the whole walk [m]")
       ->capture_default_str();
   command->add_option("--algorithm", o->algorithm,
+                      "auto: cobyla for hip_motion balanced, direct-cobyla for huang. "
                       "Derivative-free: direct-cobyla (global DIRECT-L then local COBYLA), multistart (COBYLA "
                       "from 9 points), cobyla (local, from the configuration), isres (global ISRES then COBYLA); "
                       "with gradients by automatic differentiation: direct-slsqp (DIRECT-L then SLSQP), slsqp, "

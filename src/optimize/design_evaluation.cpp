@@ -86,7 +86,8 @@ DesignEvaluation evaluate_design(const Model& model, const GaitParams& params) {
   std::optional<WalkEvaluator<double>> built;
   try {
     validate(params);
-    built.emplace(make_walk(model, params));
+    // A balanced hip that does not hold its region is measured (its margin), not refused.
+    built.emplace(make_walk(model, params, HipDesign<double>::of(params), HipHold::measure));
   } catch (const Error& e) {
     d.failure = e.what();
     return d;
@@ -134,7 +135,7 @@ WalkEvaluator<Ad> seeded_walk(const Model& model, const GaitParams& params) {
   for (std::size_t i = 0; i < design_variable_count; ++i)
     *seeded[i] = Ad(get(params, static_cast<DesignVariable>(i)), static_cast<int>(design_variable_count),
                     static_cast<int>(i));
-  return make_walk(model, params, design);
+  return make_walk(model, params, design, HipHold::measure);
 }
 
 // Evaluates the sample at t into s; false if it fails.

@@ -28,7 +28,8 @@ int evaluation_budget(const OptimizeSettings& settings) {
     case OptimizeAlgorithm::multistart: budget += (settings.starts + 1) * settings.local_evaluations; break;
     case OptimizeAlgorithm::cobyla:
     case OptimizeAlgorithm::slsqp:
-    case OptimizeAlgorithm::mma: budget += settings.local_evaluations; break;
+    case OptimizeAlgorithm::mma:
+    case OptimizeAlgorithm::automatic: budget += settings.local_evaluations; break;
   }
   return budget;
 }

@@ -25,7 +25,7 @@ namespace {
 constexpr const char* variable_keys[design_variable_count] = {"x_ed", "x_sd", "hip_height_min", "hip_height_max",
                                                               "torso_pitch"};
 constexpr const char* algorithm_names[] = {"direct-cobyla", "multistart", "cobyla", "isres",
-                                           "direct-slsqp", "slsqp", "mma"};
+                                           "direct-slsqp", "slsqp", "mma", "auto"};
 constexpr const char* objective_names[] = {"knee-peak", "knee-rms", "energy", "margin"};
 
 }  // namespace
@@ -64,11 +64,16 @@ void set(GaitParams& p, DesignVariable v, double value) noexcept {
 const char* to_string(OptimizeAlgorithm algorithm) noexcept { return algorithm_names[static_cast<int>(algorithm)]; }
 
 OptimizeAlgorithm parse_algorithm(const std::string& name) {
-  for (int i = 0; i < 7; ++i)
+  for (int i = 0; i < 8; ++i)
     if (name == algorithm_names[i]) return static_cast<OptimizeAlgorithm>(i);
   throw Error("algorithm", name,
               "algorithm = " + name +
-                  " is not one of direct-cobyla (default), multistart, cobyla, isres, direct-slsqp, slsqp, mma");
+                  " is not one of auto (default), direct-cobyla, multistart, cobyla, isres, direct-slsqp, slsqp, mma");
+}
+
+OptimizeAlgorithm resolve(OptimizeAlgorithm algorithm, const GaitParams& start) noexcept {
+  if (algorithm != OptimizeAlgorithm::automatic) return algorithm;
+  return start.hip_motion == HipMotion::balanced ? OptimizeAlgorithm::cobyla : OptimizeAlgorithm::direct_cobyla;
 }
 
 GaitObjective parse_objective(const std::string& name) {
@@ -214,7 +219,8 @@ struct Pipeline {
       case OptimizeAlgorithm::multistart: return multistart_points(problem, settings.starts, u, coarse);
       case OptimizeAlgorithm::cobyla:
       case OptimizeAlgorithm::slsqp:
-      case OptimizeAlgorithm::mma: return {u};
+      case OptimizeAlgorithm::mma:
+      case OptimizeAlgorithm::automatic: return {u};
     }
     return {};
   }
@@ -296,7 +302,8 @@ void take_result(OptimizeResult& result, const Model& model, const Problem& prob
   }
   result.params.sample_period = fine;
   result.after_design = evaluate_design(model, result.params);
-  if (result.after_design.valid) result.after = evaluate_objectives(make_walk(model, result.params));
+  if (result.after_design.valid)
+    result.after = evaluate_objectives(make_walk(model, result.params, HipDesign<double>::of(result.params), HipHold::measure));
   result.evaluations = problem.evaluations();
 }
 
@@ -354,15 +361,18 @@ std::string report(const OptimizeResult& result, const Problem& problem, const O
 
 }  // namespace
 
-OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const OptimizeSettings& settings) {
-  validate(settings);
+OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const OptimizeSettings& requested) {
+  validate(requested);
+  OptimizeSettings settings = requested;
+  settings.algorithm = resolve(requested.algorithm, start);
   validate(start);
   OptimizeResult result;
   result.start = start;
   // The start may itself be infeasible (out of reach, say): the search still runs from it.
   const DesignEvaluation start_design = evaluate_design(model, start);
   result.before_valid = start_design.valid;
-  if (result.before_valid) result.before = evaluate_objectives(make_walk(model, start));
+  if (result.before_valid)
+    result.before = evaluate_objectives(make_walk(model, start, HipDesign<double>::of(start), HipHold::measure));
   // NLopt's random numbers (ISRES; COBYLA and DIRECT may draw too) come from one process-wide
   // generator, seeded from the clock unless set: seed it here, so that every run is
   // reproducible whatever ran before it. (Two optimizations in parallel threads share it.)

@@ -80,20 +80,19 @@ bool offset_zmp(const Model& model, double gravity, const HipFitSample& h, const
 
 }  // namespace
 
-HipBalance balanced_hip(const WalkEvaluator<double>& walk) {
+HipBalance fit_balanced_hip(const WalkEvaluator<double>& walk) {
   const Model& model = walk.model();
   const GaitParams& p = walk.params();
   const GaitPlan<double>& plan = walk.plan();
   const double gravity = p.gravity;
 
-  // The fit's instants: every hip_fit_period.
-  const SampleTimes times(hip_fit_period, plan.duration());
   WalkSample<double> s;
   std::vector<HipFitSample> samples;
-  samples.reserve(times.size());
   ProfileFitSettings settings;
-  for (const double t : times) {
-    // The contacts and the support polygon follow from the feet alone, not from the hip.
+  // One instant of the fit: the contacts and the support polygon follow from the feet alone, not
+  // from the hip; the value bounds keep both hip-to-ankle spans within hip_reach_fraction of the
+  // legs' length (the hip joints ride with the base at the torso's constant pitch).
+  const auto fit_instant = [&](double t) {
     const WalkFailure failure = walk.evaluate(t, s, WalkStage::contacts);
     if (failure.failed()) throw_infeasible(walk, failure);
     HipFitSample h;
@@ -104,9 +103,6 @@ HipBalance balanced_hip(const WalkEvaluator<double>& walk) {
     const ZmpTarget target = zmp_target(walk, s);
     h.lo = target.lo;
     h.hi = target.hi;
-    samples.push_back(h);
-    // The offsets that keep both hip-to-ankle spans within hip_reach_fraction of the legs'
-    // length (the hip joints ride with the base at the torso's constant pitch).
     double lo = -1e300, hi = 1e300;
     for (Side side : {Side::left, Side::right}) {
       const Leg& leg = model.leg(side);
@@ -120,7 +116,12 @@ HipBalance balanced_hip(const WalkEvaluator<double>& walk) {
       lo = std::max(lo, ankle.x() - dx - hip.x());
       hi = std::min(hi, ankle.x() + dx - hip.x());
     }
-    settings.value_bounds.emplace_back(lo, hi);
+    return std::make_pair(h, std::make_pair(lo, hi));
+  };
+  for (const double t : SampleTimes(hip_fit_period(p.sample_period), plan.duration())) {
+    auto [h, bounds] = fit_instant(t);
+    samples.push_back(h);
+    settings.value_bounds.push_back(bounds);
   }
   const auto zmp = [&](std::size_t i, const double (&u)[3], double& along, Eigen::Vector3d* gradient) {
     if (!gradient) return offset_zmp<double>(model, gravity, samples[i], u, along);
@@ -137,39 +138,83 @@ HipBalance balanced_hip(const WalkEvaluator<double>& walk) {
   settings.rounds = {{1e-6, 1e-6}, {1e-8, 1e-8}, {1e-10, 1e-10}};
   settings.quiet_decrease = 1e-3;
   settings.stop_when_held = true;
-  const ProfileFit fit = fit_profile(spline, samples, zmp, settings);
 
   HipBalance out;
-  out.offset = spline.curve(fit.control);
-  HipBalanceReport& r = out.report;
-  r.iterations = fit.iterations;
-  // The region checked at every output sample of the balanced walk.
-  WalkEvaluator<double> balanced = walk;
-  balanced.set_hip(out);
-  for (const double t : plan.sample_times()) {
-    const WalkFailure failure = balanced.evaluate(t, s, WalkStage::zmp);
-    if (failure.failed() && failure.what != WalkStatus::no_ground_reaction) throw_infeasible(balanced, failure);
-    const ZmpTarget target = zmp_target(balanced, s);
-    r.add(s.plan.time, s.plan.step, s.plan.phase, !failure.failed(), s.zmp.along, target.lo, target.hi);
-    const double d = out.offset.evaluate(t).value;
-    r.offset_min = std::min(r.offset_min, d);
-    r.offset_max = std::max(r.offset_max, d);
-  }
-  if (!r.held) {
-    const std::string region = zmp_region_text(p.zmp_region);
-    const char* where = r.worst_zmp < r.worst_lo ? "behind" : "ahead of";
-    throw InfeasibleError(
-        "zmp_region", region,
-        "hip_motion = balanced: no hip motion holds the ZMP in zmp_region = " + region + ": at t = " +
-            format_value(std::round(r.worst_time * 1e6) / 1e6) + " s (step " + std::to_string(r.worst_step) + ", " +
-            phase_name(r.worst_phase) + " support) it stays " +
-            format_value(std::round(-r.worst_distance * 10000) / 10000) + " m " + where + " the region (" +
-            format_value(std::round(r.worst_lo * 10000) / 10000) + " to " +
-            format_value(std::round(r.worst_hi * 10000) / 10000) +
-            " m from the polygon's rear end); widen the region, or change the step (step_length, cycle_time) "
-            "or the hip heights");
+  for (int pass = 0;; ++pass) {
+    const ProfileFit fit = fit_profile(spline, samples, zmp, settings);
+    out.offset = spline.curve(fit.control);
+    HipBalanceReport r;
+    r.iterations = out.report.iterations + fit.iterations;
+    // The region checked at every output sample of the balanced walk.
+    WalkEvaluator<double> balanced = walk;
+    balanced.set_hip(out);
+    std::vector<double> missed;
+    for (const double t : plan.sample_times()) {
+      const WalkFailure failure = balanced.evaluate(t, s, WalkStage::zmp);
+      const double d = out.offset.evaluate(t).value;
+      r.offset_min = std::min(r.offset_min, d);
+      r.offset_max = std::max(r.offset_max, d);
+      if (failure.what == WalkStatus::ik_failed) {
+        ReachShortfall& o = r.out_of_reach;
+        if (!o.found || failure.distance - failure.reach > o.distance - o.reach)
+          o = {true, failure.time, failure.step, failure.phase, failure.side, failure.distance, failure.reach};
+        missed.push_back(t);
+        continue;
+      }
+      if (failure.failed() && failure.what != WalkStatus::no_ground_reaction) throw_infeasible(balanced, failure);
+      const ZmpTarget target = zmp_target(balanced, s);
+      const bool inside = !failure.failed() && s.zmp.along >= target.lo && s.zmp.along <= target.hi;
+      r.add(s.plan.time, s.plan.step, s.plan.phase, !failure.failed(), s.zmp.along, target.lo, target.hi);
+      if (!inside) missed.push_back(t);
+    }
+    if (r.out_of_reach.found) r.held = false;
+    out.report = r;
+    // Where the output samples, finer than the fit's, found the ZMP outside: those instants
+    // join the fit, which starts again from where it ended (twice at most).
+    if (r.held || pass == 2 || missed.empty()) break;
+    settings.initial = fit.control;
+    for (const double t : missed) {
+      auto [h, bounds] = fit_instant(t);
+      const auto at = std::lower_bound(samples.begin(), samples.end(), h.time,
+                                       [](const HipFitSample& a, double time) { return a.time < time; });
+      if (at != samples.end() && std::abs(at->time - h.time) < 1e-9) continue;
+      settings.value_bounds.insert(settings.value_bounds.begin() + (at - samples.begin()), bounds);
+      samples.insert(at, h);
+    }
   }
   return out;
+}
+
+void require_held(const WalkEvaluator<double>& walk, const HipBalance& balance) {
+  const HipBalanceReport& r = balance.report;
+  if (r.held) return;
+  const std::string region = zmp_region_text(walk.params().zmp_region);
+  const auto mm = [](double x) { return format_value(std::round(x * 10000) / 10000); };
+  if (r.out_of_reach.found) {
+    const ReachShortfall& f = r.out_of_reach;
+    throw InfeasibleError(
+        "zmp_region", region,
+        "hip_motion = balanced: holding the ZMP in zmp_region = " + region + " asks for more reach than the legs " +
+            "have: at t = " + format_value(std::round(f.time * 1e6) / 1e6) + " s (step " + std::to_string(f.step) +
+            ", " + phase_name(f.phase) + " support) the " + side_name(f.side) + " leg would span " + mm(f.distance) +
+            " m against a reach of " + mm(f.reach) + " m; lower the hip (hip_height_min, hip_height_max), " +
+            "shorten the step (step_length) or widen the region");
+  }
+  const char* where = r.worst_zmp < r.worst_lo ? "behind" : "ahead of";
+  throw InfeasibleError(
+      "zmp_region", region,
+      "hip_motion = balanced: no hip motion holds the ZMP in zmp_region = " + region + ": at t = " +
+          format_value(std::round(r.worst_time * 1e6) / 1e6) + " s (step " + std::to_string(r.worst_step) + ", " +
+          phase_name(r.worst_phase) + " support) it stays " + mm(-r.worst_distance) + " m " + where +
+          " the region (" + mm(r.worst_lo) + " to " + mm(r.worst_hi) +
+          " m from the polygon's rear end); widen the region, or change the step (step_length, cycle_time) "
+          "or the hip heights");
+}
+
+HipBalance balanced_hip(const WalkEvaluator<double>& walk) {
+  HipBalance balance = fit_balanced_hip(walk);
+  require_held(walk, balance);
+  return balance;
 }
 
 }  // namespace biped7

@@ -263,7 +263,7 @@ INSTANTIATE_TEST_SUITE_P(
                       InfeasibleWalk{"terrain: [{type: stairs, riser: 0.5, steps: 2}]\n",
                                      "terrain[0].riser = 0.5 m is out of reach: at t = "},
                       // the fixed ZMP: Table 1's hip, a region narrower than the torso can hold
-                      InfeasibleWalk{"zmp_mode: fixed\n", "zmp_mode = fixed: no torso motion within"},
+                      InfeasibleWalk{"zmp_mode: fixed\nhip_motion: huang\n", "zmp_mode = fixed: no torso motion within"},
                       InfeasibleWalk{"zmp_mode: fixed\nx_ed: 0.2\nx_sd: 0.2\nzmp_region: {min: 0, max: 0.005}\n",
                                      "holds the ZMP in zmp_region = {min: 0, max: 0.005} m: at t = "}));
 

@@ -78,6 +78,44 @@ TEST(CliOptimize, WritesAYamlThatWalkConfirms) {
   EXPECT_NEAR(std::max(number_after(table1.err, "left_knee"), number_after(table1.err, "right_knee")), before, 0.01);
 }
 
+// `optimize` with no configuration: Table 1's level walk on the default balanced hip, the
+// default algorithm, the bundled URDF's limits. It ends feasible (status 0) with a stability
+// margin of at least 0.02 m and a lower knee peak than the balanced Table 1 walk; `walk` on the
+// written YAML confirms both, and the walk with no configuration is the "before".
+TEST(CliOptimize, TheDefaultRunIsFeasibleAndWalkConfirmsIt) {
+  const fs::path yaml = cli.dir() / "default-opt.yaml";
+  const CliRun run = cli("optimize --output '" + yaml.string() + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(run.out, m, std::regex(R"(knee-peak \[N m\]\s+([0-9.]+)\s+([0-9.]+))")));
+  const double before = std::stod(m[1].str()), after = std::stod(m[2].str());
+  EXPECT_LT(after, before);
+  ASSERT_TRUE(std::regex_search(run.out, m, std::regex(R"(min margin \[m\]\s+(-?[0-9.]+)\s+(-?[0-9.]+))")));
+  const double margin_after = std::stod(m[2].str());
+  EXPECT_GE(margin_after, 0.02);
+  EXPECT_THAT(read_file(yaml), HasSubstr("\nhip_motion: balanced\n"));
+
+  const CliRun walk = cli("walk --config '" + yaml.string() + "' --output '" + (cli.dir() / "dopt.csv").string() + "'");
+  ASSERT_EQ(walk.status, 0) << walk.err;
+  EXPECT_THAT(walk.err, HasSubstr(": balanced\n"));
+  EXPECT_NEAR(number_after(walk.err, "stability margin"), margin_after, 1e-4);
+  EXPECT_NEAR(std::max(number_after(walk.err, "left_knee"), number_after(walk.err, "right_knee")), after, 0.01);
+  const CliRun table1 = cli("walk --output '" + (cli.dir() / "dt1.csv").string() + "'");
+  ASSERT_EQ(table1.status, 0) << table1.err;
+  EXPECT_THAT(table1.err, HasSubstr(": balanced\n"));
+  EXPECT_NEAR(std::max(number_after(table1.err, "left_knee"), number_after(table1.err, "right_knee")), before, 0.01);
+}
+
+TEST(CliOptimize, TheDefaultRunWithAnImpossibleMarginExitsWith4InOneLine) {
+  const fs::path fresh = cli.dir() / "never-default.yaml";
+  fs::remove(fresh);
+  const CliRun run = cli("optimize --min-margin 0.2 --output '" + fresh.string() + "'");
+  EXPECT_EQ(run.status, 4);
+  expect_one_error_line(run, "optimize: min_margin = 0.2 m is infeasible: the largest minimum stability margin found "
+                             "within the bounds is 0.0");
+  EXPECT_FALSE(fs::exists(fresh));
+}
+
 TEST(CliOptimize, ImpossibleMarginExitsWith4NamingTheBestMarginAndWritesNothing) {
   const fs::path fresh = cli.dir() / "never.yaml", existing = cli.dir() / "existing.yaml";
   fs::remove(fresh);

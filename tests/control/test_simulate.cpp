@@ -33,8 +33,11 @@ namespace {
 using namespace biped7;
 using biped7::testing::table1_model;
 
+// Table 1's level walk on the chapter's hip (eqs. 9-10), the plan the thresholds below were
+// measured on.
 GaitParams level_walk(int steps) {
   GaitParams g;
+  g.hip_motion = HipMotion::huang;
   g.terrain[0].steps = steps;
   return g;
 }

@@ -284,8 +284,11 @@ TEST(GaitParamsValidate, AcceptsTheBoundsThatAreValid) {
       {"sample_period = T_d", [](GaitParams& p) { p.sample_period = p.double_support_time; }},
       {"T_m just after T_d", [](GaitParams& p) { p.ankle_peak_time = std::nextafter(0.18, 1.0); }},
       {"L_ao just below 2 D_s", [](GaitParams& p) { p.ankle_peak_distance = std::nextafter(1.0, 0.0); }},
-      {"moving ZMP ignores its region",
-       [](GaitParams& p) { p.zmp_region = ZmpRegion{false, 0.1, nan}; }},
+      {"moving ZMP on Huang's hip ignores its region",
+       [](GaitParams& p) {
+         p.hip_motion = HipMotion::huang;
+         p.zmp_region = ZmpRegion{false, 0.1, nan};
+       }},
       {"automatic region ignores min and max",
        [](GaitParams& p) {
          p.zmp_mode = ZmpMode::fixed;

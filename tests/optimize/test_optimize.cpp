@@ -374,15 +374,21 @@ TEST(OptimizeSettings, BadSettingsNameTheSettingAndTheRange) {
   EXPECT_THAT([] { parse_objective("speed"); },
               ::testing::ThrowsMessage<Error>(HasSubstr("objective = speed is not one of knee-peak (default), knee-rms, energy, margin")));
   EXPECT_THAT([] { parse_algorithm("newton"); },
-              ::testing::ThrowsMessage<Error>(HasSubstr("algorithm = newton is not one of direct-cobyla")));
+              ::testing::ThrowsMessage<Error>(HasSubstr("algorithm = newton is not one of auto (default), direct-cobyla")));
   EXPECT_THAT([] { parse_design_variable("step_length"); },
               ::testing::ThrowsMessage<Error>(HasSubstr("unknown variable 'step_length'")));
   for (GaitObjective o : {GaitObjective::knee_peak, GaitObjective::knee_rms, GaitObjective::energy, GaitObjective::margin})
     EXPECT_EQ(parse_objective(to_string(o)), o);
   for (OptimizeAlgorithm a : {OptimizeAlgorithm::direct_cobyla, OptimizeAlgorithm::multistart, OptimizeAlgorithm::cobyla,
                               OptimizeAlgorithm::isres, OptimizeAlgorithm::direct_slsqp, OptimizeAlgorithm::slsqp,
-                              OptimizeAlgorithm::mma})
+                              OptimizeAlgorithm::mma, OptimizeAlgorithm::automatic})
     EXPECT_EQ(parse_algorithm(to_string(a)), a);
+  GaitParams huang, balanced;
+  huang.hip_motion = HipMotion::huang;
+  balanced.hip_motion = HipMotion::balanced;
+  EXPECT_EQ(resolve(OptimizeAlgorithm::automatic, huang), OptimizeAlgorithm::direct_cobyla);
+  EXPECT_EQ(resolve(OptimizeAlgorithm::automatic, balanced), OptimizeAlgorithm::cobyla);
+  EXPECT_EQ(resolve(OptimizeAlgorithm::mma, balanced), OptimizeAlgorithm::mma);
 }
 
 }  // namespace

@@ -187,7 +187,7 @@ inline void PrintTo(const BadOptimizeArgs& bad, std::ostream* os) { *os << bad.a
 inline const std::vector<BadOptimizeArgs>& bad_optimize_args() {
   static const std::vector<BadOptimizeArgs> cases = {
       {"--objective speed", "objective = speed is not one of knee-peak (default), knee-rms, energy, margin"},
-      {"--algorithm newton", "algorithm = newton is not one of direct-cobyla (default), multistart, cobyla, isres"},
+      {"--algorithm newton", "algorithm = newton is not one of auto (default), direct-cobyla, multistart, cobyla, isres"},
       {"--bounds x_ed=0.3:0.1", "bounds of x_ed = 0.3..0.1 must be finite with lower < upper"},
       {"--bounds x_ed=0.1", "--bounds = 'x_ed=0.1' must be VARIABLE=LOWER:UPPER"},
       {"--bounds step_length=0.4:0.6", "bounds: unknown variable 'step_length', must be one of x_ed, x_sd"},

@@ -50,9 +50,12 @@ inline TerrainSegment stairs(double riser, int steps, double clearance = default
   return s;
 }
 
+/// Table 1's gait on `terrain`, with the chapter's hip motion (eqs. 9-10: the plan these
+/// fixtures test; the balanced hip has its own tests).
 inline GaitParams walk_on(std::vector<TerrainSegment> terrain,
                           Interpolation interpolation = Interpolation::spline) {
   GaitParams p;
+  p.hip_motion = HipMotion::huang;
   p.terrain = std::move(terrain);
   p.interpolation = interpolation;
   return p;

@@ -34,6 +34,7 @@ TEST(Feasibility, EveryTerrainWalkIsFeasible) {
 
 TEST(Feasibility, AnUnreachableStepIsFoundAtItsFirstInstantWithTheLegAndByHowMuch) {
   GaitParams p;
+  p.hip_motion = HipMotion::huang;  // the plan's own reach, found by the walk
   p.step_length = 1.2;
   const WalkEvaluator<double> walk = make_walk(table1_model(), p);
   const WalkFailure f = first_failure(walk);
@@ -55,6 +56,7 @@ TEST(Feasibility, AnUnreachableStepIsFoundAtItsFirstInstantWithTheLegAndByHowMuc
 
 TEST(Feasibility, AnUnreachableStepIsRefusedNamingTheParameterTheTimeTheLegAndBy) {
   GaitParams p;
+  p.hip_motion = HipMotion::huang;  // the plan's own reach, found by the walk
   p.step_length = 1.2;
   const WalkEvaluator<double> walk = make_walk(table1_model(), p);
   const WalkFailure f = first_failure(walk);
@@ -111,6 +113,7 @@ TEST(Feasibility, AStairRiserBeyondReachBlamesThatFlight) {
 
 TEST(Feasibility, ASwingFootIntoTheGroundBlamesTheAnklePeakHeightWithItsDepth) {
   GaitParams p;
+  p.hip_motion = HipMotion::huang;  // the plan's own reach, found by the walk
   p.ankle_peak_height = 0.01;
   const WalkEvaluator<double> walk = make_walk(table1_model(), p);
   const WalkFailure f = first_failure(walk);

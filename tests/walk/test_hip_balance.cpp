@@ -47,6 +47,26 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, BalancedScenario,
                                            "combined"),
                          testing::ScenarioTestName());
 
+// The default hip motion on the chapter's own configurations: Table 1's hips (0.60/0.62 m) on
+// every terrain the chapter walks, with hip_motion switched to balanced.
+class BalancedAtTable1Hips : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BalancedAtTable1Hips, KeepsTheZmpOnTheFeetWithAStabilityMarginOf2cm) {
+  GaitParams params = scenario(GetParam());
+  ASSERT_EQ(params.hip_motion, HipMotion::huang);
+  params.hip_motion = HipMotion::balanced;
+  const WalkEvaluator<double> walk = make_walk(table1_model(), params);
+  const WalkSummary summary = run_walk(walk, [](const WalkSample<double>&) {});
+  EXPECT_TRUE(summary.balanced) << "least zmp_margin " << summary.least_margin << " m at t = "
+                                << summary.least_margin_time << " s";
+  EXPECT_GE(summary.min_margin, 0.02);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, BalancedAtTable1Hips,
+                         ::testing::Values("level", "slope-up-10", "slope-down-8", "stairs-up", "stairs-down",
+                                           "combined"),
+                         testing::ScenarioTestName());
+
 TEST(HipBalance, MovesOnlyTheHipsHorizontalMotionByTheOffsetAtRestAtBothEnds) {
   GaitParams params = scenario("balanced-level");
   const WalkEvaluator<double> balanced = make_walk(table1_model(), params);
@@ -87,6 +107,35 @@ TEST(HipBalance, ARegionNarrowerThanAnyHipCanHoldIsInfeasibleNamingWhereAndByHow
     EXPECT_THAT(e.what(), HasSubstr(" s (step "));
     EXPECT_THAT(e.what(), HasSubstr(" m from the polygon's rear end"));
   }
+}
+
+TEST(HipBalance, AnUnheldRegionIsMeasuredNotThrownWhenTheOptimizerAsks) {
+  GaitParams params = scenario("balanced-level");
+  params.zmp_region = ZmpRegion{false, 0.0, 0.004};
+  const WalkEvaluator<double> walk =
+      make_walk(table1_model(), params, HipDesign<double>::of(params), HipHold::measure);
+  ASSERT_TRUE(walk.hip_balance().has_value());
+  EXPECT_FALSE(walk.hip_balance()->held);
+  EXPECT_LT(walk.hip_balance()->worst_distance, 0.0);
+  // The walk itself still evaluates at every sample (the region is well inside the polygon, so
+  // its margin stays positive: what is measured is the walk, not the region).
+  const WalkSummary summary = run_walk(walk, [](const WalkSample<double>&) {});
+  EXPECT_EQ(summary.samples, walk.plan().sample_times().size());
+  // require_held names the shortfall the measure mode kept.
+  EXPECT_THAT([&] { require_held(walk, HipBalance{walk.plan().hip_offset(), *walk.hip_balance()}); },
+              ::testing::ThrowsMessage<InfeasibleError>(HasSubstr("no hip motion holds the ZMP in zmp_region")));
+}
+
+TEST(HipBalance, AShortfallOfReachIsNamedWithTheLegTheSpanAndTheReach) {
+  const GaitParams params = scenario("balanced-level");
+  const WalkEvaluator<double> walk = make_walk(table1_model(), params);
+  HipBalance balance{walk.plan().hip_offset(), *walk.hip_balance()};
+  balance.report.held = false;
+  balance.report.out_of_reach = {true, 2.5, 2, Phase::single_support, Side::right, 0.6012, 0.6};
+  EXPECT_THAT([&] { require_held(walk, balance); },
+              ::testing::ThrowsMessage<InfeasibleError>(HasSubstr(
+                  "asks for more reach than the legs have: at t = 2.5 s (step 2, single support) the right leg "
+                  "would span 0.6012 m against a reach of 0.6 m")));
 }
 
 }  // namespace

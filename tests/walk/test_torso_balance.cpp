@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
 #include "biped7/motion/gait_plan.hpp"
@@ -92,7 +93,11 @@ TEST(TorsoBalance, TheBandedSolveAgreesWithADenseFactorization) {
   const Eigen::MatrixXd a = j.transpose() * j + 1e-6 * Eigen::MatrixXd::Identity(n, n);
   Eigen::VectorXd b(n);
   for (Eigen::Index i = 0; i < n; ++i) b[i] = u(rng);
-  const Eigen::VectorXd banded = detail::solve_banded_spd(a, b, width);
+  detail::BandMatrix band(n, width);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index k = std::max<Eigen::Index>(0, i - width); k <= i; ++k) band.add(i, k, a(i, k));
+  ASSERT_EQ(band.dense(), a);
+  const Eigen::VectorXd banded = detail::solve_banded_spd(band, b);
   const Eigen::VectorXd dense = a.ldlt().solve(b);
   EXPECT_LT((banded - dense).norm(), 1e-9 * dense.norm());
   EXPECT_LT((a * banded - b).norm(), 1e-10 * b.norm());
@@ -210,14 +215,15 @@ TEST(TorsoBalance, TheFitsAnalyticGradientMatchesCentralDifferences) {
     return c;
   };
   const double smooth = 1e-4, pin = 1e-3, pin_value = 0.05;
-  Eigen::MatrixXd normal(np, np);
+  detail::BandMatrix band(np, 3);
   Eigen::VectorXd gradient(np);
   const TorsoBody body = torso_body();
   const auto zmp = [&](std::size_t i, const double (&v)[3], double& along, Eigen::Vector3d* g) {
     return torso_zmp(body, terms[i], v[0], v[1], v[2], along, g);
   };
-  detail::balance_objective(terms, zmp, basis, weight, controls(p), to_param, smooth, pin, pin_value, {}, &normal,
+  detail::balance_objective(terms, zmp, basis, weight, controls(p), to_param, smooth, pin, pin_value, {}, &band,
                             &gradient);
+  const Eigen::MatrixXd normal = band.dense();
   EXPECT_GT(gradient.norm(), 1e-3);
   const double h = 1e-7;
   for (Eigen::Index j = 0; j < np; ++j) {
@@ -231,13 +237,10 @@ TEST(TorsoBalance, TheFitsAnalyticGradientMatchesCentralDifferences) {
     const double central = 0.5 * (fp - fm) / (2 * h);
     EXPECT_NEAR(gradient[j], central, 1e-5 * (1 + std::abs(central))) << "parameter " << j;
   }
-  // The normal matrix is the Gauss–Newton JᵀJ: symmetric, positive semi-definite, banded.
-  EXPECT_LT((normal - normal.transpose()).cwiseAbs().maxCoeff(), 1e-12);
-  for (Eigen::Index i = 0; i < np; ++i)
-    for (Eigen::Index j = 0; j < np; ++j)
-      if (std::abs(i - j) > 3) {
-        ASSERT_EQ(normal(i, j), 0.0);
-      }
+  // The normal matrix is the Gauss–Newton JᵀJ (plus the pin's diagonal): positive semi-definite.
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(normal);
+  EXPECT_GT(eigen.eigenvalues().minCoeff(), -1e-9 * eigen.eigenvalues().maxCoeff());
+  EXPECT_GT(normal.trace(), 0.0);
 }
 
 }  // namespace

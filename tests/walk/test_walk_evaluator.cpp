@@ -12,6 +12,7 @@
 #include <tuple>
 #include <vector>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "biped7/walk/walk.hpp"
@@ -194,11 +195,13 @@ TEST(Walk, DesignedStartKeepsTheZmpBetweenTheFlatFeet) {
   // The first double support lasts T_c (breakpoints.hpp): the hip accelerates from rest with
   // both feet flat, so the ZMP stays inside the polygon (rear heel to front toe) throughout it,
   // for Table 1's hip and for a shorter hip stride whose steady steps leave the polygon.
-  GaitParams shorter;
+  GaitParams table1;
+  table1.hip_motion = HipMotion::huang;
+  GaitParams shorter = table1;
   shorter.x_ed = shorter.x_sd = 0.17;
   shorter.hip_height_min = 0.55;
   shorter.hip_height_max = 0.57;
-  for (const GaitParams& params : {GaitParams{}, shorter}) {
+  for (const GaitParams& params : {table1, shorter}) {
     const WalkEvaluator<double> walk = make_walk(table1_model(), params);
     const double lift_off = walk.plan().breakpoints().step_begin(0) + params.double_support_time;
     double lowest = 1e300;
@@ -247,13 +250,20 @@ namespace {
 
 TEST(Walk, AnInfeasibleWalkNamesTheParameterToBlame) {
   GaitParams far;
+  far.hip_motion = HipMotion::huang;
   far.step_length = 1.2;
   far.ankle_peak_distance = 1.0;
   GaitParams riser;
+  riser.hip_motion = HipMotion::huang;
   riser.terrain = {TerrainSegment{TerrainType::stairs, 2, 0, 0.5, 0.15}};
   for (const auto& [params, message] : {std::pair{far, "step_length = 1.2 m is out of reach"},
                                         std::pair{riser, "terrain[0].riser = 0.5 m is out of reach"}}) {
-    // the plan is built; the walk finds the failure
+    // With the balanced hip the fit meets the failure first and names it alike.
+    GaitParams balanced = params;
+    balanced.hip_motion = HipMotion::balanced;
+    EXPECT_THAT([&] { make_walk(table1_model(), balanced); },
+                ::testing::ThrowsMessage<InfeasibleError>(::testing::HasSubstr(message)));
+    // Huang's plan is built; the walk finds the failure
     const WalkEvaluator<double> walk = make_walk(table1_model(), params);
     try {
       run_walk(walk, [](const WalkSample<double>&) {});

@@ -75,7 +75,7 @@ struct GaitParams {
   Interpolation interpolation = Interpolation::spline;
   ZmpMode zmp_mode = ZmpMode::moving;
   ZmpRegion zmp_region{};             ///< the target region of the fixed ZMP and the balanced hip
-  HipMotion hip_motion = HipMotion::huang;
+  HipMotion hip_motion = HipMotion::balanced;
   /// The first and last stretch of each single support left out of the stability margin, in
   /// [s]; the target region widens to the stance heel and toe over them (walk/zmp_region.hpp).
   double handover_time = 0.1;

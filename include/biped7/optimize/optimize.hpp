@@ -58,17 +58,23 @@ struct VariableBounds {
 
 /// The NLopt algorithms offered.
 enum class OptimizeAlgorithm {
-  direct_cobyla,  ///< default: global DIRECT-L (penalized), then local COBYLA; derivative-free
+  direct_cobyla,  ///< global DIRECT-L (penalized), then local COBYLA; derivative-free
   multistart,     ///< local COBYLA from `starts` low-discrepancy points and the start; derivative-free
   cobyla,         ///< local COBYLA from the start configuration only; derivative-free
   isres,          ///< global ISRES (stochastic, fixed seed), then local COBYLA; derivative-free
   direct_slsqp,   ///< global DIRECT-L, then local SLSQP with automatic-differentiation gradients
   slsqp,          ///< local SLSQP from the start configuration, gradients as above
   mma,            ///< local MMA (Svanberg) from the start configuration, gradients as above
+  /// default: cobyla for a balanced hip (each walk fits its hip, about a hundred times the cost of
+  /// a walk on Huang's hip: a global stage's thousand walks would take minutes), else direct_cobyla
+  automatic,
 };
 
-/// "direct-cobyla", "multistart", "cobyla", "isres", "direct-slsqp", "slsqp", "mma", as on the
-/// command line.
+/// The algorithm `automatic` stands for with the start configuration `start`; any other as given.
+OptimizeAlgorithm resolve(OptimizeAlgorithm algorithm, const GaitParams& start) noexcept;
+
+/// "direct-cobyla", "multistart", "cobyla", "isres", "direct-slsqp", "slsqp", "mma", "auto", as on
+/// the command line.
 const char* to_string(OptimizeAlgorithm algorithm) noexcept;
 /// The algorithm of a command-line name; throws biped7::Error naming the valid names.
 OptimizeAlgorithm parse_algorithm(const std::string& name);
@@ -97,7 +103,7 @@ struct OptimizeSettings {
   /// x_ed, x_sd in [0, 0.3] m, H_min, H_max in [0.45, 0.64] m, torso pitch in [-0.3, 0.3] rad.
   std::array<VariableBounds, design_variable_count> bounds{
       {{0.0, 0.3}, {0.0, 0.3}, {0.45, 0.64}, {0.45, 0.64}, {-0.3, 0.3}}};
-  OptimizeAlgorithm algorithm = OptimizeAlgorithm::direct_cobyla;
+  OptimizeAlgorithm algorithm = OptimizeAlgorithm::automatic;
   /// Sampling of the walk during the search [s] (the configured sample_period if larger or 0).
   double search_sample_period = 0.01;
   /// During the search the margin constraint asks for this much more [m], since the coarse

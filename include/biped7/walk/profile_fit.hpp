@@ -7,10 +7,10 @@
 /// where e_i is how far the ZMP of sample i lies outside its region (shrunk by balance_inset, so
 /// that a converged fit lies strictly inside; zero inside), w_i the sample's share of the walk's
 /// time (a quadrature of ∫ ü² dt), within bounds on the control points (a B-spline lies in the
-/// hull of its control points, so the whole profile respects them). The solver is a projected
-/// Levenberg–Marquardt on the analytic Jacobian (the ZMP's gradient with respect to u, u̇, ü
-/// times the B-spline basis and its derivatives; no finite differences), run for a falling
-/// sequence of weights until the region is held.
+/// hull of its control points, so the whole profile respects them). The solver (fit_profile) is
+/// prox-linear on the analytic Jacobian (the ZMP's gradient with respect to u, u̇, ü times the
+/// B-spline basis and its derivatives; no finite differences), run for a falling sequence of
+/// weights until the region is held.
 ///
 /// Two passes fit such a profile: the fixed ZMP's torso pitch (torso_balance.hpp) and the
 /// balanced hip's horizontal offset (hip_balance.hpp). Configuration time only (allocates).
@@ -32,6 +32,11 @@ namespace biped7 {
 /// How far inside the region a profile fit aims, in [m] (at most a quarter of the region's
 /// width), so that the small regularization cannot leave a converged profile just outside it.
 inline constexpr double balance_inset = 1e-3;
+
+/// The weight of a profile's excursion outside its value bounds, as a factor on the metres of
+/// excursion in the residual: 1 cm out costs as much as a sample without a ZMP, so that the
+/// fit's steps stop short of the bounds (for the hip: where the IK would find no leg).
+inline constexpr double value_bound_scale = 100;
 
 /// A clamped cubic B-spline basis over a knot vector (end knots repeated four times).
 class CubicBSplineBasis {
@@ -190,6 +195,8 @@ struct ProfileFitSettings {
   /// (empty: none).
   std::vector<std::pair<double, double>> value_bounds;
   double pin_value = 0;                  ///< the value the pin pulls towards (and the start)
+  /// Control points to start from instead (as ProfileFit::control; ignored unless sized so).
+  Eigen::VectorXd initial;
   std::vector<ProfileFitWeights> rounds; ///< from firm to faint; the fit stops at the first that holds
   /// A round ends after three steps in a row that lower the objective by at most this fraction
   /// of it (or at 200 iterations).
@@ -202,10 +209,39 @@ struct ProfileFitSettings {
 /// The control points found and the work it took.
 struct ProfileFit {
   Eigen::VectorXd control;
-  int iterations = 0;  ///< Levenberg–Marquardt iterations over all rounds
+  int iterations = 0;  ///< outer (linearization) iterations over all rounds
 };
 
 namespace detail {
+/// A symmetric matrix whose non-zeros lie within `width` of the diagonal, stored by its lower
+/// band: band(i, d) = A(i, i − d), d = 0 … width.
+struct BandMatrix {
+  Eigen::MatrixXd band;
+
+  BandMatrix(Eigen::Index n, Eigen::Index width) : band(Eigen::MatrixXd::Zero(n, width + 1)) {}
+  Eigen::Index size() const noexcept { return band.rows(); }
+  Eigen::Index width() const noexcept { return band.cols() - 1; }
+  void set_zero() noexcept { band.setZero(); }
+  /// A(i, j) += v and A(j, i) += v for i > j; A(i, i) += v for i == j; nothing for i < j (its
+  /// mirror is added as (j, i)).
+  void add(Eigen::Index i, Eigen::Index j, double v) noexcept {
+    if (i >= j) band(i, i - j) += v;
+  }
+  /// Replaces row and column j by those of the identity (a variable held fixed).
+  void fix(Eigen::Index j) noexcept {
+    band.row(j).setZero();
+    band(j, 0) = 1;
+    for (Eigen::Index d = 1; d <= width() && j + d < size(); ++d) band(j + d, d) = 0;
+  }
+  Eigen::MatrixXd dense() const {
+    const Eigen::Index n = size();
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index d = 0; d <= width() && d <= i; ++d) a(i, i - d) = a(i - d, i) = band(i, d);
+    return a;
+  }
+};
+
 struct BalanceSampleBasis {
   std::size_t span = 0;
   double d[3][4] = {};  // value, first and second derivative of the four basis functions
@@ -221,15 +257,16 @@ struct BalanceSampleBasis {
 // The fit's objective (see the file comment) for samples with .lo and .hi (the region, along the
 // support line) and `zmp(i, u, s, gradient)`, which sets the ZMP s of sample i for the profile's
 // u[3] = (u, u̇, ü) and, when `gradient` is not null, ds/du; it returns false where no ZMP exists.
-// Fills, when `normal` is given, the Gauss–Newton normal matrix and gradient.
+// Fills, when `normal` is given, the Gauss–Newton normal matrix (band width 3: each sample
+// touches four neighbouring control points) and gradient.
 template <class Sample, class Zmp>
 double balance_objective(const std::vector<Sample>& samples, Zmp&& zmp, const std::vector<BalanceSampleBasis>& basis,
                          const std::vector<double>& weight, const Eigen::VectorXd& control,
                          const std::vector<Eigen::Index>& to_param, double smooth, double pin, double pin_value,
-                         const std::vector<std::pair<double, double>>& value_bounds, Eigen::MatrixXd* normal,
+                         const std::vector<std::pair<double, double>>& value_bounds, BandMatrix* normal,
                          Eigen::VectorXd* gradient) {
   if (normal) {
-    normal->setZero();
+    normal->set_zero();
     gradient->setZero();
   }
   double phi = 0;
@@ -261,20 +298,21 @@ double balance_objective(const std::vector<Sample>& samples, Zmp&& zmp, const st
       if (u[0] < value_bounds[i].first) ev = u[0] - value_bounds[i].first;
       if (u[0] > value_bounds[i].second) ev = u[0] - value_bounds[i].second;
     }
+    ev *= value_bound_scale;
     phi += e * e + rs * rs * u[2] * u[2] + ev * ev;
     if (!normal) continue;
     double je[4], js[4], jv[4];
     for (int j = 0; j < 4; ++j) {
       je[j] = outside ? g[0] * b.d[0][j] + g[1] * b.d[1][j] + g[2] * b.d[2][j] : 0.0;
       js[j] = rs * b.d[2][j];
-      jv[j] = ev != 0 ? b.d[0][j] : 0.0;
+      jv[j] = ev != 0 ? value_bound_scale * b.d[0][j] : 0.0;
     }
     for (int j = 0; j < 4; ++j) {
       const Eigen::Index pj = to_param[b.span - 3 + static_cast<std::size_t>(j)];
       (*gradient)[pj] += je[j] * e + js[j] * rs * u[2] + jv[j] * ev;
       for (int l = 0; l < 4; ++l) {
         const Eigen::Index pl = to_param[b.span - 3 + static_cast<std::size_t>(l)];
-        (*normal)(pj, pl) += je[j] * je[l] + js[j] * js[l] + jv[j] * jv[l];
+        normal->add(pj, pl, je[j] * je[l] + js[j] * js[l] + jv[j] * jv[l]);
       }
     }
   }
@@ -284,21 +322,20 @@ double balance_objective(const std::vector<Sample>& samples, Zmp&& zmp, const st
     phi += pin * d * d;
     if (normal) {
       (*gradient)[to_param[static_cast<std::size_t>(j)]] += pin * d;
-      (*normal)(to_param[static_cast<std::size_t>(j)], to_param[static_cast<std::size_t>(j)]) += pin;
+      normal->add(to_param[static_cast<std::size_t>(j)], to_param[static_cast<std::size_t>(j)], pin);
     }
   }
   return phi;
 }
 
-// Solves A x = b for a symmetric positive definite A whose non-zeros lie within `width` of the
-// diagonal (the normal matrix of the fit: each sample touches four neighbouring control points),
-// by a banded Cholesky factorization: O(n width²) instead of the dense O(n³).
-inline Eigen::VectorXd solve_banded_spd(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, Eigen::Index width) {
-  const Eigen::Index n = a.rows();
+// Solves A x = b for a symmetric positive definite band matrix A by a banded Cholesky
+// factorization: O(n width²) instead of the dense O(n³).
+inline Eigen::VectorXd solve_banded_spd(const BandMatrix& a, const Eigen::VectorXd& b) {
+  const Eigen::Index n = a.size(), width = a.width();
   Eigen::MatrixXd l = Eigen::MatrixXd::Zero(n, width + 1);  // l(i, d) = L(i, i − d)
   for (Eigen::Index j = 0; j < n; ++j) {
     for (Eigen::Index i = j; i <= std::min(n - 1, j + width); ++i) {
-      double sum = a(i, j);
+      double sum = a.band(i, i - j);
       for (Eigen::Index k = std::max<Eigen::Index>(0, i - width); k < j; ++k) sum -= l(i, i - k) * l(j, j - k);
       if (i == j) {
         l(j, 0) = std::sqrt(std::max(sum, 1e-300));
@@ -323,6 +360,15 @@ inline Eigen::VectorXd solve_banded_spd(const Eigen::MatrixXd& a, const Eigen::V
 /// The profile fit of the file comment over `spline`, for `samples` (each with .time, .lo and
 /// .hi) and `zmp(i, u, s, gradient)` as balance_objective takes it. Never throws for a region
 /// that cannot be held: the caller checks the result.
+///
+/// The solver is prox-linear (a Levenberg–Marquardt whose model keeps the region's kinks): at
+/// each outer step the ZMP of every sample is linearized in (u, u̇, ü), and the convex
+/// piecewise-quadratic model that results (the exact region penalty of the linear ZMP, the
+/// exact smoothness, bound and pin terms, and a proximal damping) is minimized by a semismooth
+/// Newton iteration on the banded normal equations. The model's minimizer is taken when the
+/// true objective falls; otherwise the damping rises. A change of which samples lie outside the
+/// region costs no outer step; and the gradient, four times the cost of the ZMP's value for the
+/// hip, is taken again only when the model stops predicting well (a chord step otherwise).
 template <class Sample, class Zmp>
 ProfileFit fit_profile(const CubicBSplineBasis& spline, const std::vector<Sample>& samples, Zmp&& zmp,
                        const ProfileFitSettings& settings) {
@@ -352,66 +398,159 @@ ProfileFit fit_profile(const CubicBSplineBasis& spline, const std::vector<Sample
   const double lo = settings.lower, hi = settings.upper;
   const double start = std::clamp(settings.pin_value, lo, hi);
   Eigen::VectorXd p = Eigen::VectorXd::Constant(np, start);
+  if (settings.initial.size() == static_cast<Eigen::Index>(n))
+    for (std::size_t j = 0; j < n; ++j) p[to_param[j]] = std::clamp(settings.initial[static_cast<Eigen::Index>(j)], lo, hi);
   int iterations = 0;
-  Eigen::MatrixXd normal(np, np);
-  Eigen::VectorXd gradient(np);
-  const auto held = [&](const Eigen::VectorXd& q) {
-    const Eigen::VectorXd c = controls(q);
+
+  // The ZMP of each sample linearized at the outer iterate: s ≈ offset + slope · (u, u̇, ü).
+  struct Linear {
+    bool exists = false;
+    double offset = 0;
+    Eigen::Vector3d slope = Eigen::Vector3d::Zero();
+  };
+  std::vector<Linear> linear(samples.size());
+  // The true ZMP of the last pass, at (u, u̇, ü) = at.
+  struct Value {
+    bool exists = false;
+    double s = 0, at[3] = {0, 0, 0};
+  };
+  std::vector<Value> last(samples.size());
+  // The true ZMP, recording its linearization (with `record`), its value and whether it lies
+  // in its region.
+  bool record = false, held = true;
+  const auto true_zmp = [&](std::size_t i, const double (&u)[3], double& s, Eigen::Vector3d*) {
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    const bool exists = zmp(i, u, s, record ? &g : nullptr);
+    if (!exists || s < samples[i].lo || s > samples[i].hi) held = false;
+    if (record) linear[i] = {exists, exists ? s - (g[0] * u[0] + g[1] * u[1] + g[2] * u[2]) : 0.0, g};
+    last[i] = {exists, s, {u[0], u[1], u[2]}};
+    return exists;
+  };
+  // The linearization moved to the last pass's values, with the slopes of the last gradient
+  // pass (a chord step: the gradient, four times the cost of a value, is not taken again while
+  // the model keeps predicting well).
+  const auto move_linearization = [&]() {
     for (std::size_t i = 0; i < samples.size(); ++i) {
-      double u[3];
-      basis[i].evaluate(c, u);
-      double s = 0;
-      if (!zmp(i, u, s, nullptr) || s < samples[i].lo || s > samples[i].hi) return false;
+      const Value& v = last[i];
+      Linear& l = linear[i];
+      l.exists = v.exists;
+      l.offset = v.exists ? v.s - (l.slope[0] * v.at[0] + l.slope[1] * v.at[1] + l.slope[2] * v.at[2]) : 0.0;
     }
+  };
+  const auto linear_zmp = [&](std::size_t i, const double (&u)[3], double& s, Eigen::Vector3d* gradient) {
+    const Linear& l = linear[i];
+    if (!l.exists) return false;
+    s = l.offset + l.slope[0] * u[0] + l.slope[1] * u[1] + l.slope[2] * u[2];
+    if (gradient) *gradient = l.slope;
     return true;
   };
+
   for (const ProfileFitWeights& round : settings.rounds) {
-    const auto objective = [&](const Eigen::VectorXd& q, Eigen::MatrixXd* nm, Eigen::VectorXd* gr) {
-      return detail::balance_objective(samples, zmp, basis, weight, controls(q), to_param, round.smooth, round.pin,
-                                       start, settings.value_bounds, nm, gr);
+    const auto true_objective = [&](const Eigen::VectorXd& q, bool linearize) {
+      record = linearize;
+      held = true;
+      return detail::balance_objective(samples, true_zmp, basis, weight, controls(q), to_param, round.smooth,
+                                       round.pin, start, settings.value_bounds, nullptr, nullptr);
     };
-    double phi = objective(p, &normal, &gradient);
+    // The model at the outer iterate `centre`, with its proximal damping lambda · diag · (q − centre)².
+    Eigen::VectorXd centre = p, damping = Eigen::VectorXd::Zero(np);
+    const auto model = [&](const Eigen::VectorXd& q, detail::BandMatrix* nm, Eigen::VectorXd* gr) {
+      double m = detail::balance_objective(samples, linear_zmp, basis, weight, controls(q), to_param, round.smooth,
+                                           round.pin, start, settings.value_bounds, nm, gr);
+      const Eigen::VectorXd dq = q - centre;
+      m += dq.dot(damping.cwiseProduct(dq));
+      if (nm) {
+        nm->band.col(0) += damping;
+        *gr += damping.cwiseProduct(dq);
+      }
+      return m;
+    };
+    // Semismooth Newton on the model from `centre`: each step solves the model's quadratic for
+    // the samples outside their regions now, projected onto the bounds (variables on a bound
+    // that the gradient pushes outward stay there), halved until the model falls.
+    detail::BandMatrix normal(np, 3);
+    Eigen::VectorXd gradient(np);
+    const auto minimize_model = [&]() {
+      Eigen::VectorXd q = centre;
+      double m = model(q, &normal, &gradient);
+      for (int step = 0; step < 6; ++step) {
+        detail::BandMatrix a = normal;
+        Eigen::VectorXd rhs = -gradient;
+        for (Eigen::Index j = 0; j < np; ++j)
+          if ((q[j] <= lo && gradient[j] > 0) || (q[j] >= hi && gradient[j] < 0)) {
+            a.fix(j);
+            rhs[j] = 0;
+          }
+        a.band.col(0).array() += 1e-14 * (1 + a.band.col(0).array().abs());
+        const Eigen::VectorXd dq = detail::solve_banded_spd(a, rhs);
+        // The decrease the quadratic of this piece predicts for the full step: none left, done.
+        if (!(0.5 * rhs.dot(dq) > 1e-12 * m)) break;
+        double t = 1, m_trial = m;
+        Eigen::VectorXd trial;
+        for (int half = 0; half < 8; ++half, t *= 0.5) {
+          trial = (q + t * dq).cwiseMax(lo).cwiseMin(hi);
+          m_trial = model(trial, nullptr, nullptr);
+          if (m_trial < m) break;
+        }
+        if (!(m_trial < m)) break;
+        const double decrease = m - m_trial;
+        q = trial;
+        m = model(q, &normal, &gradient);
+        if (decrease <= 1e-12 * m) break;
+      }
+      return q;
+    };
+
+    double phi = true_objective(p, true);
+    bool p_held = held;
     double lambda = 1e-3;
-    int quiet = 0;
+    int quiet = 0, since_gradient = 0;
     for (int it = 0; it < 200; ++it, ++iterations) {
-      // Projected Levenberg–Marquardt: variables on a bound that the gradient pushes outward
-      // stay there, the rest take the damped Gauss–Newton step, projected onto the bounds; the
-      // damping falls after a step that lowers the objective and rises after one that does not.
-      std::vector<bool> fixed(static_cast<std::size_t>(np));
-      for (Eigen::Index j = 0; j < np; ++j)
-        fixed[static_cast<std::size_t>(j)] = (p[j] <= lo && gradient[j] > 0) || (p[j] >= hi && gradient[j] < 0);
+      centre = p;
+      damping.setZero();
+      model(p, &normal, &gradient);
+      const Eigen::VectorXd scale = normal.band.col(0).cwiseAbs();
       bool improved = false;
       double phi_trial = phi;
       Eigen::VectorXd trial;
-      for (int attempt = 0; attempt < 12 && !improved; ++attempt) {
-        Eigen::MatrixXd a = normal;
-        Eigen::VectorXd rhs = -gradient;
-        for (Eigen::Index j = 0; j < np; ++j)
-          if (fixed[static_cast<std::size_t>(j)]) {
-            a.row(j).setZero();
-            a.col(j).setZero();
-            a(j, j) = 1;
-            rhs[j] = 0;
-          }
-        a.diagonal().array() += 1e-14 + lambda * a.diagonal().array().abs();
-        trial = (p + detail::solve_banded_spd(a, rhs, 3)).cwiseMax(lo).cwiseMin(hi);
-        phi_trial = objective(trial, nullptr, nullptr);
+      // On a chord linearization two rejections are enough to ask for a fresh gradient.
+      int attempt = 0;
+      for (; attempt < (since_gradient == 0 ? 12 : 2) && !improved; ++attempt) {
+        damping = lambda * scale;
+        trial = minimize_model();
+        phi_trial = true_objective(trial, false);
         if (phi_trial < phi) {
           improved = true;
-          lambda = std::max(lambda / 3, 1e-9);
+          if (attempt == 0) lambda = std::max(lambda / 3, 1e-9);  // keep what a rejection taught
         } else {
           lambda *= 4;
         }
       }
+      if (!improved && since_gradient > 0) {
+        phi = true_objective(p, true);
+        since_gradient = 0;
+        continue;
+      }
       if (!improved) break;
+      const bool trial_held = held;
       const double decrease = phi - phi_trial;
       p = trial;
-      phi = objective(p, &normal, &gradient);
-      quiet = decrease <= settings.quiet_decrease * phi ? quiet + 1 : 0;
-      if (settings.stop_when_held && quiet > 0 && held(p)) break;
-      if (quiet >= 3 || phi <= 0) break;
+      p_held = trial_held;
+      quiet = decrease <= settings.quiet_decrease * phi_trial ? quiet + 1 : 0;
+      if (settings.stop_when_held && quiet > 0 && p_held) break;
+      if (quiet >= 3 || phi_trial <= 0) break;
+      // A fresh gradient when the model needed more damping than last time, or every fourth
+      // step; otherwise the chord step from the trial's values.
+      ++since_gradient;
+      if (attempt > 1 || since_gradient >= 4) {
+        phi = true_objective(p, true);
+        since_gradient = 0;
+      } else {
+        phi = phi_trial;
+        move_linearization();
+      }
     }
-    if (held(p)) break;
+    if (p_held) break;
   }
   return {controls(p), iterations};
 }

@@ -116,7 +116,7 @@ struct TorsoBalanceReport : RegionExcursion {
   double pitch_min = 0, pitch_max = 0;  ///< the profile's extreme pitches [rad]
   double peak_pitch_acceleration = 0;   ///< largest |θ̈| at the samples [rad/s²]
   double range_lo = 0, range_hi = 0;    ///< the torso range used [rad]
-  int iterations = 0;          ///< Levenberg–Marquardt iterations
+  int iterations = 0;          ///< the fit's outer iterations
 };
 
 /// The torso profile and its report.

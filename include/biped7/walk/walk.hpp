@@ -11,17 +11,26 @@
 
 namespace biped7 {
 
+/// What make_walk does when the balanced hip does not hold its region (or lacks reach).
+enum class HipHold {
+  require,  ///< throw its biped7::InfeasibleError (what biped7-cli walk reports)
+  measure,  ///< keep the offset the fit came to, so that the walk's margin measures the shortfall
+};
+
 /// The walk of `model` and `params`, with the hip variables of `design`: the plan and the
 /// dynamics (WalkEvaluator); with hip_motion balanced, the hip offset that holds the ZMP
 /// (hip_balance.hpp); with zmp_mode fixed, then the torso that holds it (fixed_zmp.hpp). Both
 /// passes run on the double-precision walk of the same design values. Throws biped7::Error for
-/// invalid parameters and biped7::InfeasibleError where the region cannot be held.
+/// invalid parameters and biped7::InfeasibleError where the region cannot be held (for the
+/// hip, unless `hold` is measure).
 template <class Scalar>
-WalkEvaluator<Scalar> make_walk(const Model& model, const GaitParams& params, const HipDesign<Scalar>& design) {
+WalkEvaluator<Scalar> make_walk(const Model& model, const GaitParams& params, const HipDesign<Scalar>& design,
+                                HipHold hold = HipHold::require) {
   WalkEvaluator<Scalar> walk(model, params, design);
   if (params.hip_motion != HipMotion::balanced && params.zmp_mode != ZmpMode::fixed) return walk;
   if constexpr (std::is_same_v<Scalar, double>) {
-    if (params.hip_motion == HipMotion::balanced) walk.set_hip(balanced_hip(walk));
+    if (params.hip_motion == HipMotion::balanced)
+      walk.set_hip(hold == HipHold::require ? balanced_hip(walk) : fit_balanced_hip(walk));
     if (params.zmp_mode == ZmpMode::fixed) walk.set_torso(fixed_zmp_torso(walk));
   } else {
     // The passes run on the double-precision walk of the same design values; their profiles
@@ -29,7 +38,7 @@ WalkEvaluator<Scalar> make_walk(const Model& model, const GaitParams& params, co
     const HipDesign<double> values{scalar_value(design.x_ed), scalar_value(design.x_sd),
                                    scalar_value(design.hip_height_min), scalar_value(design.hip_height_max),
                                    scalar_value(design.torso_pitch)};
-    const WalkEvaluator<double> walk_double = make_walk(model, params, values);
+    const WalkEvaluator<double> walk_double = make_walk(model, params, values, hold);
     if (walk_double.hip_balance()) walk.set_hip(HipBalance{walk_double.plan().hip_offset(), *walk_double.hip_balance()});
     if (walk_double.torso_balance())
       walk.set_torso(TorsoBalance{walk_double.plan().torso_pitch(), *walk_double.torso_balance()});
