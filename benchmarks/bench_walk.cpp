@@ -81,21 +81,27 @@ void BM_AppendNumber(benchmark::State& state) {
 }
 BENCHMARK(BM_AppendNumber);
 
-// The fixed ZMP (walk/fixed_zmp.hpp): planning a fixed-ZMP scenario as the CLI's trajectory
-// does (make_walk: the plan, then the torso's auto detector over the evaluator; and the
-// feasibility pass; 6 steps, 6301 samples); the moving-ZMP plan of the same gait beside it.
-void fixed_zmp_plan(benchmark::State& state, const char* name, bool fixed) {
+// Planning a walk as the CLI's trajectory does: make_walk (the plan, then its passes over the
+// evaluator) and the feasibility pass; the counter is the profile fits' outer iterations.
+void plan_walk(benchmark::State& state, const biped7::GaitParams& params) {
   const biped7::Model model = biped7::load_model(BIPED7_BENCH_URDF);
-  biped7::GaitParams params = biped7::load_gait_config(std::string(BIPED7_BENCH_SCENARIOS) + "/" + name + ".yaml");
-  if (!fixed) params.zmp_mode = biped7::ZmpMode::moving;
   int iterations = 0;
   for (auto _ : state) {
     const biped7::WalkEvaluator<double> walk = biped7::make_walk(model, params);
     biped7::require_feasible(walk);
-    iterations = walk.torso_balance() ? walk.torso_balance()->iterations : 0;
+    iterations = (walk.torso_balance() ? walk.torso_balance()->iterations : 0) +
+                 (walk.hip_balance() ? walk.hip_balance()->iterations : 0);
     benchmark::DoNotOptimize(walk.plan().duration());
   }
   state.counters["solver_iterations"] = iterations;
+}
+
+// The fixed ZMP (walk/fixed_zmp.hpp): a fixed-ZMP scenario (the torso's auto detector; 6 steps,
+// 6301 samples), and the moving-ZMP plan of the same gait beside it.
+void fixed_zmp_plan(benchmark::State& state, const char* name, bool fixed) {
+  biped7::GaitParams params = biped7::load_gait_config(std::string(BIPED7_BENCH_SCENARIOS) + "/" + name + ".yaml");
+  if (!fixed) params.zmp_mode = biped7::ZmpMode::moving;
+  plan_walk(state, params);
 }
 void BM_FixedZmpPlan_level(benchmark::State& s) { fixed_zmp_plan(s, "level-fixed-zmp", true); }
 void BM_FixedZmpPlan_up10(benchmark::State& s) { fixed_zmp_plan(s, "slope-up-10-fixed-zmp", true); }
@@ -106,21 +112,10 @@ BENCHMARK(BM_FixedZmpPlan_up10)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FixedZmpPlan_down8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MovingZmpPlan_level)->Unit(benchmark::kMillisecond);
 
-// The balanced hip (walk/hip_balance.hpp): planning the default walk as `biped7-cli walk` with no
-// configuration does (Table 1, four level steps, 4501 samples: make_walk fits the hip offset and
-// checks it at every output sample; then the feasibility pass). Target: under 100 ms.
-void BM_BalancedHipPlan_default(benchmark::State& state) {
-  const biped7::Model model = biped7::load_model(BIPED7_BENCH_URDF);
-  const biped7::GaitParams params;
-  int iterations = 0;
-  for (auto _ : state) {
-    const biped7::WalkEvaluator<double> walk = biped7::make_walk(model, params);
-    biped7::require_feasible(walk);
-    iterations = walk.hip_balance() ? walk.hip_balance()->iterations : 0;
-    benchmark::DoNotOptimize(walk.plan().duration());
-  }
-  state.counters["solver_iterations"] = iterations;
-}
+// The balanced hip (walk/hip_balance.hpp): the default walk, as `biped7-cli walk` with no
+// configuration plans it (Table 1, four level steps, 4501 samples: make_walk fits the hip offset
+// and checks it at every output sample). Target: under 100 ms.
+void BM_BalancedHipPlan_default(benchmark::State& s) { plan_walk(s, biped7::GaitParams{}); }
 BENCHMARK(BM_BalancedHipPlan_default)->Unit(benchmark::kMillisecond);
 
 }  // namespace

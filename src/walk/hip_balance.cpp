@@ -138,6 +138,10 @@ HipBalance fit_balanced_hip(const WalkEvaluator<double>& walk) {
   settings.rounds = {{1e-6, 1e-6}, {1e-8, 1e-8}, {1e-10, 1e-10}};
   settings.quiet_decrease = 1e-3;
   settings.stop_when_held = true;
+  // The ZMP's value costs an IK per sample, its gradient four times that: several Newton steps
+  // on each model, and chord steps between gradients.
+  settings.model_steps = 6;
+  settings.gradient_every = 4;
 
   HipBalance out;
   for (int pass = 0;; ++pass) {

@@ -6,6 +6,7 @@
 #include "biped7/walk/hip_balance.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -65,6 +66,32 @@ TEST_P(BalancedAtTable1Hips, KeepsTheZmpOnTheFeetWithAStabilityMarginOf2cm) {
 INSTANTIATE_TEST_SUITE_P(Scenarios, BalancedAtTable1Hips,
                          ::testing::Values("level", "slope-up-10", "slope-down-8", "stairs-up", "stairs-down",
                                            "combined"),
+                         testing::ScenarioTestName());
+
+// The chapter's finding (Figs. 1.8-1.13) with balanced hips: on level ground, up +10° and down
+// -8°, the lowered hip (0.50/0.52 m) needs more knee torque than the nominal one (Table 1's
+// 0.60/0.62 m), in its peak and in its RMS over the walk. (On Huang's hip the peak does not hold
+// uphill; docs/reproduction.md.) Measured: level 155.0 -> 197.2 N·m peak, 61.9 -> 88.9 RMS;
+// +10° 188.9 -> 211.8, 62.3 -> 88.4; -8° 160.7 -> 197.2, 64.9 -> 91.1.
+class KneeTorqueWithBalancedHips : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(KneeTorqueWithBalancedHips, IsHigherWithTheLoweredHipInPeakAndRms) {
+  WalkSummary summary[2];
+  const std::string names[2] = {GetParam(), std::string(GetParam()) + "-low-hip"};
+  for (int k = 0; k < 2; ++k) {
+    GaitParams params = scenario(names[k]);
+    params.hip_motion = HipMotion::balanced;
+    summary[k] = run_walk(make_walk(table1_model(), params), [](const WalkSample<double>&) {});
+    ASSERT_TRUE(summary[k].balanced) << names[k];
+  }
+  const WalkSummary &nominal = summary[0], &lowered = summary[1];
+  EXPECT_GT(lowered.peak_knee_torque(), 1.1 * nominal.peak_knee_torque());
+  EXPECT_GT(lowered.knee_rms(), 1.3 * nominal.knee_rms());
+  std::printf("%s: knee peak %.2f -> %.2f N m, knee rms %.2f -> %.2f N m\n", GetParam(), nominal.peak_knee_torque(),
+              lowered.peak_knee_torque(), nominal.knee_rms(), lowered.knee_rms());
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, KneeTorqueWithBalancedHips, ::testing::Values("level", "slope-up-10", "slope-down-8"),
                          testing::ScenarioTestName());
 
 TEST(HipBalance, MovesOnlyTheHipsHorizontalMotionByTheOffsetAtRestAtBothEnds) {

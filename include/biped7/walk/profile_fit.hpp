@@ -204,6 +204,12 @@ struct ProfileFitSettings {
   /// Whether a round also ends at the first step that holds the region and lowers the objective
   /// by at most quiet_decrease.
   bool stop_when_held = false;
+  /// Semismooth Newton steps on each linearized model (1: one Gauss–Newton step, as cheap as the
+  /// ZMP's own pass; more where the ZMP costs many model passes, as the hip's IK does).
+  int model_steps = 1;
+  /// Outer steps between fresh gradients (1: every step; more: chord steps between, where the
+  /// gradient costs several times the ZMP's value).
+  int gradient_every = 1;
 };
 
 /// The control points found and the work it took.
@@ -470,10 +476,18 @@ ProfileFit fit_profile(const CubicBSplineBasis& spline, const std::vector<Sample
     // that the gradient pushes outward stay there), halved until the model falls.
     detail::BandMatrix normal(np, 3);
     Eigen::VectorXd gradient(np);
+    // The model's normal matrix and gradient at the centre without damping (the damping adds
+    // only its diagonal there), kept for every attempt of an outer step.
+    detail::BandMatrix centre_normal(np, 3);
+    Eigen::VectorXd centre_gradient(np);
+    double centre_model = 0;
     const auto minimize_model = [&]() {
       Eigen::VectorXd q = centre;
-      double m = model(q, &normal, &gradient);
-      for (int step = 0; step < 6; ++step) {
+      double m = centre_model;
+      normal = centre_normal;
+      normal.band.col(0) += damping;
+      gradient = centre_gradient;
+      for (int step = 0; step < settings.model_steps; ++step) {
         detail::BandMatrix a = normal;
         Eigen::VectorXd rhs = -gradient;
         for (Eigen::Index j = 0; j < np; ++j)
@@ -483,6 +497,8 @@ ProfileFit fit_profile(const CubicBSplineBasis& spline, const std::vector<Sample
           }
         a.band.col(0).array() += 1e-14 * (1 + a.band.col(0).array().abs());
         const Eigen::VectorXd dq = detail::solve_banded_spd(a, rhs);
+        // One step: the projected Gauss–Newton step itself (the true objective judges it).
+        if (settings.model_steps == 1) return Eigen::VectorXd((q + dq).cwiseMax(lo).cwiseMin(hi));
         // The decrease the quadratic of this piece predicts for the full step: none left, done.
         if (!(0.5 * rhs.dot(dq) > 1e-12 * m)) break;
         double t = 1, m_trial = m;
@@ -495,6 +511,7 @@ ProfileFit fit_profile(const CubicBSplineBasis& spline, const std::vector<Sample
         if (!(m_trial < m)) break;
         const double decrease = m - m_trial;
         q = trial;
+        if (step + 1 == settings.model_steps) break;
         m = model(q, &normal, &gradient);
         if (decrease <= 1e-12 * m) break;
       }
@@ -508,8 +525,8 @@ ProfileFit fit_profile(const CubicBSplineBasis& spline, const std::vector<Sample
     for (int it = 0; it < 200; ++it, ++iterations) {
       centre = p;
       damping.setZero();
-      model(p, &normal, &gradient);
-      const Eigen::VectorXd scale = normal.band.col(0).cwiseAbs();
+      centre_model = model(p, &centre_normal, &centre_gradient);
+      const Eigen::VectorXd scale = centre_normal.band.col(0).cwiseAbs();
       bool improved = false;
       double phi_trial = phi;
       Eigen::VectorXd trial;
@@ -539,10 +556,10 @@ ProfileFit fit_profile(const CubicBSplineBasis& spline, const std::vector<Sample
       quiet = decrease <= settings.quiet_decrease * phi_trial ? quiet + 1 : 0;
       if (settings.stop_when_held && quiet > 0 && p_held) break;
       if (quiet >= 3 || phi_trial <= 0) break;
-      // A fresh gradient when the model needed more damping than last time, or every fourth
-      // step; otherwise the chord step from the trial's values.
+      // A fresh gradient when the model needed more damping than last time, or every
+      // gradient_every steps; otherwise the chord step from the trial's values.
       ++since_gradient;
-      if (attempt > 1 || since_gradient >= 4) {
+      if (attempt > 1 || since_gradient >= settings.gradient_every) {
         phi = true_objective(p, true);
         since_gradient = 0;
       } else {
