@@ -302,8 +302,10 @@ void take_result(OptimizeResult& result, const Model& model, const Problem& prob
   }
   result.params.sample_period = fine;
   result.after_design = evaluate_design(model, result.params);
-  if (result.after_design.valid)
-    result.after = evaluate_objectives(make_walk(model, result.params, HipDesign<double>::of(result.params), HipHold::measure));
+  if (result.after_design.valid) {
+    const HipDesign<double> design = HipDesign<double>::of(result.params);
+    result.after = evaluate_objectives(make_walk(model, result.params, design, HipHold::measure));
+  }
   result.evaluations = problem.evaluations();
 }
 

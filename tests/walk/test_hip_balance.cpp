@@ -91,8 +91,8 @@ TEST_P(KneeTorqueWithBalancedHips, IsHigherWithTheLoweredHipInPeakAndRms) {
               lowered.peak_knee_torque(), nominal.knee_rms(), lowered.knee_rms());
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, KneeTorqueWithBalancedHips, ::testing::Values("level", "slope-up-10", "slope-down-8"),
-                         testing::ScenarioTestName());
+INSTANTIATE_TEST_SUITE_P(Scenarios, KneeTorqueWithBalancedHips,
+                         ::testing::Values("level", "slope-up-10", "slope-down-8"), testing::ScenarioTestName());
 
 TEST(HipBalance, MovesOnlyTheHipsHorizontalMotionByTheOffsetAtRestAtBothEnds) {
   GaitParams params = scenario("balanced-level");

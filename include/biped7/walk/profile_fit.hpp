@@ -405,7 +405,8 @@ ProfileFit fit_profile(const CubicBSplineBasis& spline, const std::vector<Sample
   const double start = std::clamp(settings.pin_value, lo, hi);
   Eigen::VectorXd p = Eigen::VectorXd::Constant(np, start);
   if (settings.initial.size() == static_cast<Eigen::Index>(n))
-    for (std::size_t j = 0; j < n; ++j) p[to_param[j]] = std::clamp(settings.initial[static_cast<Eigen::Index>(j)], lo, hi);
+    for (std::size_t j = 0; j < n; ++j)
+      p[to_param[j]] = std::clamp(settings.initial[static_cast<Eigen::Index>(j)], lo, hi);
   int iterations = 0;
 
   // The ZMP of each sample linearized at the outer iterate: s ≈ offset + slope · (u, u̇, ü).
