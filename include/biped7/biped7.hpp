@@ -22,7 +22,7 @@
 #include "biped7/motion/ik.hpp"
 #include "biped7/motion/kinematics.hpp"
 // dynamics: the generated closed forms, contacts, impacts
-#include "biped7/dynamics/contact_state.hpp"
+#include "biped7/model/contact_state.hpp"
 #include "biped7/dynamics/dynamics_parameters.hpp"
 #include "biped7/dynamics/dynamics.hpp"
 #include "biped7/dynamics/impact.hpp"

@@ -35,6 +35,13 @@ std::vector<std::string> gait_csv_required_columns() {
   return c;
 }
 
+std::vector<std::string> gait_csv_columns() {
+  std::vector<std::string> c = gait_csv_required_columns();
+  c.emplace_back("cop_left_z");
+  c.emplace_back("cop_right_z");
+  return c;
+}
+
 namespace {
 
 __extension__ typedef unsigned __int128 u128;  // GCC and Clang; -Wpedantic otherwise objects
@@ -238,7 +245,7 @@ char* append_number(char* at, double value) noexcept {
 GaitCsvWriter::GaitCsvWriter(std::FILE* stream, std::vector<std::string> extra_columns)
     : stream_(stream), extra_columns_(std::move(extra_columns)), buffer_(max_row_length()) {
   std::string header;
-  for (const std::string& name : gait_csv_required_columns()) header += (header.empty() ? "" : ",") + name;
+  for (const std::string& name : gait_csv_columns()) header += (header.empty() ? "" : ",") + name;
   for (const std::string& name : extra_columns_) header += "," + name;
   header += "\n";
   std::fwrite(header.data(), 1, header.size(), stream_);
@@ -281,6 +288,10 @@ std::size_t GaitCsvWriter::format(char* buffer, const GaitCsvRow& row, const dou
     number(row.in_contact[f] ? row.grf_x[f] : 0.0);
     number(row.in_contact[f] ? row.grf_z[f] : 0.0);
     if (row.in_contact[f]) p = append_number(p, row.cop_x[f]);  // empty when in the air
+    *p++ = ',';
+  }
+  for (std::size_t f = 0; f < 2; ++f) {
+    if (row.in_contact[f]) p = append_number(p, row.cop_z[f]);
     *p++ = ',';
   }
   for (std::size_t k = 0; k < extra_columns_.size(); ++k) number(extra[k]);

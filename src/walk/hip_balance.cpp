@@ -47,7 +47,7 @@ GaitSample<To> cast_sample(const GaitSample<double>& s) {
     g.set_pitch(To(f.pitch), To(f.pitch_cos), To(f.pitch_sin));
     g.pitch_d = To(f.pitch_d);
     g.pitch_dd = To(f.pitch_dd);
-    g.on_ground = f.on_ground;
+    g.contact = f.contact;
   }
   out.base.position = s.base.position.cast<To>();
   out.base.velocity = s.base.velocity.cast<To>();

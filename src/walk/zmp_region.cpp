@@ -55,8 +55,14 @@ ZmpTarget zmp_target(const WalkEvaluator<double>& walk, const WalkSample<double>
     const bool both = contact[0] && contact[1];
     const std::size_t rear = both ? (foot_rear[0] <= foot_rear[1] ? 0 : 1) : (contact[0] ? 0 : 1);
     const std::size_t front = both ? 1 - rear : rear;
-    target.lo = std::max(0.0, along_polygon(s.polygon, kin.sole[rear]) + want.min);
-    target.hi = std::min(length, along_polygon(s.polygon, kin.sole[front]) + want.max);
+    // The rear foot's region is at the end of its hand-over (it reaches that foot's toe), the
+    // front foot's at the start of its own (from its heel). An instant of double support on one
+    // foot alone (the other's heel not yet down) is the one foot's hand-over: the region reaches
+    // its toe if it is the rear foot, its heel if it is the front one.
+    const bool alone_rear = !both && static_cast<Side>(rear) != s.plan.support;
+    const bool alone_front = !both && !alone_rear;
+    target.lo = alone_front ? 0.0 : std::max(0.0, along_polygon(s.polygon, kin.sole[rear]) + want.min);
+    target.hi = alone_rear ? length : std::min(length, along_polygon(s.polygon, kin.sole[front]) + want.max);
     if (!(target.lo <= target.hi))
       throw InfeasibleError("zmp_region", zmp_region_text(want),
                             "zmp_region = " + zmp_region_text(want) + " lies outside the support polygon at t = " +

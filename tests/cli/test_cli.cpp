@@ -163,13 +163,14 @@ TEST_P(CliWalkScenario, WritesEveryRequiredColumnInOrder) {
   const CliRun run = cli(std::string("walk --config '") + BIPED7_SOURCE_DIR + "/scenarios/" + GetParam() +
                          ".yaml' --output '" + out.string() + "'");
   ASSERT_EQ(run.status, 0) << run.err;
-  // docs/conventions.md, "Gait CSV", typed out independently of the library's list.
+  // docs/conventions.md, "Gait CSV", typed out independently of the library's list: the required
+  // columns, then the centres of pressure's heights that every biped7 file carries.
   std::vector<std::string> expected = {"t", "step", "phase", "support", "base_x", "base_z", "base_pitch",
                                        "base_xd", "base_zd", "base_pitchd", "base_xdd", "base_zdd", "base_pitchdd"};
   for (const char* j : {"left_hip", "left_knee", "left_ankle", "right_hip", "right_knee", "right_ankle"})
     for (const char* p : {"q_", "qd_", "qdd_", "tau_"}) expected.push_back(std::string(p) + j);
   for (const char* c : {"zmp_x", "zmp_z", "zmp_margin", "grf_left_x", "grf_left_z", "cop_left_x", "grf_right_x",
-                        "grf_right_z", "cop_right_x"})
+                        "grf_right_z", "cop_right_x", "cop_left_z", "cop_right_z"})
     expected.emplace_back(c);
   const std::string text = read_file(out);
   EXPECT_EQ(csv_header(text), expected);
@@ -183,7 +184,7 @@ TEST_P(CliWalkScenario, WritesEveryRequiredColumnInOrder) {
     const double t = std::strtod(line.c_str(), nullptr);
     ASSERT_GT(t, last);
     last = t;
-    ASSERT_EQ(std::count(line.begin(), line.end(), ','), 45) << line;
+    ASSERT_EQ(std::count(line.begin(), line.end(), ','), 47) << line;
     ++rows;
   }
   EXPECT_GT(rows, 1000u);
@@ -226,8 +227,8 @@ TEST(CliWalk, DetailAddsTheLinkQuantities) {
   const CliRun run = cli("walk --detail --quiet");
   ASSERT_EQ(run.status, 0) << run.err;
   const std::vector<std::string> header = csv_header(run.out);
-  ASSERT_EQ(header.size(), 46u + 7u * 8u);
-  EXPECT_EQ(header[46], "torso_com_vx");
+  ASSERT_EQ(header.size(), 48u + 7u * 8u);
+  EXPECT_EQ(header[48], "torso_com_vx");
   EXPECT_EQ(header.back(), "right_foot_inertial_fz");
   EXPECT_TRUE(run.err.empty());
 }

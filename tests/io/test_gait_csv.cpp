@@ -47,11 +47,13 @@ TEST(GaitCsv, HeaderIsTheConventionsList) {
       "tau_right_hip,q_right_knee,qd_right_knee,qdd_right_knee,tau_right_knee,q_right_ankle,qd_right_ankle,"
       "qdd_right_ankle,tau_right_ankle,"
       "zmp_x,zmp_z,zmp_margin,grf_left_x,grf_left_z,cop_left_x,grf_right_x,grf_right_z,cop_right_x";
+  // biped7 writes both feet's centre-of-pressure heights next, in every file.
   const std::string text = written({});
-  EXPECT_EQ(text, expected + "\n");
+  EXPECT_EQ(text, expected + ",cop_left_z,cop_right_z\n");
   std::string joined;
   for (const std::string& c : gait_csv_required_columns()) joined += (joined.empty() ? "" : ",") + c;
   EXPECT_EQ(joined, expected);
+  EXPECT_EQ(gait_csv_columns().size(), 48u);
 }
 
 TEST(GaitCsv, NumbersReadBackExactly) {
@@ -68,11 +70,16 @@ TEST(GaitCsv, NumbersReadBackExactly) {
   for (auto* a : {&row.q, &row.qd, &row.qdd, &row.tau}) for (double& v : *a) fill(v);
   fill(row.zmp_x); fill(row.zmp_z); fill(row.zmp_margin);
   row.in_contact = {true, true};
-  for (std::size_t f = 0; f < 2; ++f) { fill(row.grf_x[f]); fill(row.grf_z[f]); fill(row.cop_x[f]); }
+  for (std::size_t f = 0; f < 2; ++f) {
+    fill(row.grf_x[f]);
+    fill(row.grf_z[f]);
+    fill(row.cop_x[f]);
+    fill(row.cop_z[f]);
+  }
   const std::string text = written({row});
   const std::string line = text.substr(text.find('\n') + 1, text.size() - text.find('\n') - 2);
   const std::vector<std::string> f = split_csv_line(line);
-  ASSERT_EQ(f.size(), gait_csv_required_columns().size());
+  ASSERT_EQ(f.size(), gait_csv_columns().size());
   EXPECT_EQ(f[0], "0.30000000000000004");
   EXPECT_EQ(f[1], "3");
   EXPECT_EQ(f[2], "single");
@@ -84,6 +91,7 @@ TEST(GaitCsv, NumbersReadBackExactly) {
   for (double v : {row.zmp_x, row.zmp_z, row.zmp_margin}) expect.push_back(v);
   for (std::size_t s = 0; s < 2; ++s)
     for (double v : {row.grf_x[s], row.grf_z[s], row.cop_x[s]}) expect.push_back(v);
+  for (double v : row.cop_z) expect.push_back(v);
   for (std::size_t k = 0; k < expect.size(); ++k)
     EXPECT_EQ(std::strtod(f[4 + k].c_str(), nullptr), expect[k]) << "column " << 4 + k;
 }
@@ -233,11 +241,12 @@ TEST(GaitCsv, FootInTheAirHasNoForceAndAnEmptyCentreOfPressure) {
   row.grf_x = {1.5, 99};
   row.grf_z = {800, 99};
   row.cop_x = {0.1, 99};
+  row.cop_z = {0.25, 99};
   row.base[0] = -0.0;
   const std::string text = written({row});
   const std::vector<std::string> f =
       split_csv_line(text.substr(text.find('\n') + 1, text.size() - text.find('\n') - 2));
-  ASSERT_EQ(f.size(), 46u);
+  ASSERT_EQ(f.size(), 48u);
   EXPECT_EQ(f[4], "0");  // no "-0"
   EXPECT_EQ(f[40], "1.5");
   EXPECT_EQ(f[41], "800");
@@ -245,6 +254,8 @@ TEST(GaitCsv, FootInTheAirHasNoForceAndAnEmptyCentreOfPressure) {
   EXPECT_EQ(f[43], "0");
   EXPECT_EQ(f[44], "0");
   EXPECT_EQ(f[45], "");
+  EXPECT_EQ(f[46], "0.25");
+  EXPECT_EQ(f[47], "");
 }
 
 TEST(GaitCsv, ExtraColumnsFollowTheRequiredOnes) {
@@ -257,16 +268,16 @@ TEST(GaitCsv, ExtraColumnsFollowTheRequiredOnes) {
   GaitCsvRow row;
   const std::string text = written({row, row}, names, values);
   const std::string header = text.substr(0, text.find('\n'));
-  EXPECT_EQ(split_csv_line(header).size(), 46u + 300u);
-  EXPECT_EQ(split_csv_line(header)[46], "extra_0");
+  EXPECT_EQ(split_csv_line(header).size(), 48u + 300u);
+  EXPECT_EQ(split_csv_line(header)[48], "extra_0");
   std::stringstream in(text);
   std::string line;
   std::getline(in, line);
   int rows = 0;
   while (std::getline(in, line)) {
     const std::vector<std::string> f = split_csv_line(line);
-    ASSERT_EQ(f.size(), 346u);
-    EXPECT_EQ(f[46 + 299], "74.75");
+    ASSERT_EQ(f.size(), 348u);
+    EXPECT_EQ(f[48 + 299], "74.75");
     ++rows;
   }
   EXPECT_EQ(rows, 2);

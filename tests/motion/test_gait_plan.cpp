@@ -75,7 +75,7 @@ TEST(GaitPlan, Eq8FootVelocitiesVanishAndTheWalkStartsAndEndsAtRest) {
       EXPECT_NEAR(s.base.velocity.norm(), 0, 1e-12);
       EXPECT_NEAR(s.base.acceleration.norm(), 0, 1e-10);
       for (const FootState<double>& f : s.feet) {
-        EXPECT_TRUE(f.on_ground);
+        EXPECT_EQ(f.contact, FootContact::flat);
         EXPECT_NEAR(f.ankle_d.norm(), 0, 1e-12);
       }
     }

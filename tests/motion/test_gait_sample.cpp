@@ -79,7 +79,8 @@ TYPED_TEST(GaitSampleTyped, DefaultsAreAFootStandingLevelAtRest) {
   set.set_pitch(S(0));
   EXPECT_EQ(foot.pitch_cos, set.pitch_cos);
   EXPECT_EQ(foot.pitch_sin, set.pitch_sin);
-  EXPECT_TRUE(foot.on_ground);
+  EXPECT_EQ(foot.contact, biped7::FootContact::flat);
+  EXPECT_TRUE(foot.on_ground());
   const biped7::BaseState<S> base;
   EXPECT_TRUE(base.position.isZero(0));
   EXPECT_TRUE(base.velocity.isZero(0));
@@ -111,12 +112,12 @@ TEST(GaitSample, FootIsIndexedBySide) {
   GaitSample<double> s;
   s.foot(Side::left).ankle = biped7::Vector2<double>(-0.5, 0.1);
   s.foot(Side::right).ankle = biped7::Vector2<double>(0.25, 0.2);
-  s.foot(Side::left).on_ground = false;
+  s.foot(Side::left).contact = biped7::FootContact::free;
   // left is feet[0], right feet[1] (Side's values, the order of Model::legs and of the joints).
   EXPECT_EQ(s.feet[0].ankle, biped7::Vector2<double>(-0.5, 0.1));
   EXPECT_EQ(s.feet[1].ankle, biped7::Vector2<double>(0.25, 0.2));
-  EXPECT_FALSE(s.feet[0].on_ground);
-  EXPECT_TRUE(s.feet[1].on_ground);
+  EXPECT_FALSE(s.feet[0].on_ground());
+  EXPECT_TRUE(s.feet[1].on_ground());
   // The const accessor is the same foot, not a copy.
   const GaitSample<double>& view = s;
   EXPECT_EQ(&view.foot(Side::left), &s.feet[0]);

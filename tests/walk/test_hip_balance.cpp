@@ -1,11 +1,13 @@
 // The balanced hip (hip_balance.hpp) on the balanced scenarios, as make_walk applies it. Witnesses:
 // the support polygon's margin at every output sample from the evaluator (not the pass's own
 // check), the whole-body equation of motion, the hip against the chapter's hip of the same
-// configuration (only its horizontal motion changes, by the offset), and the offset's rest at
-// both ends from its own curve.
+// configuration (only its horizontal motion changes, by the offset), the offset's rest at both
+// ends from its own curve, and each foot's centre of pressure against its own contact points.
 #include "biped7/walk/hip_balance.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <string>
 
@@ -24,6 +26,22 @@ using testing::scenario;
 using testing::table1_model;
 using ::testing::HasSubstr;
 
+/// How far a loaded foot's centre of pressure lies from its own contacts (the segment of its
+/// contact points, heel to toe or one point, each on the ground), the worst foot [m].
+double centre_of_pressure_off_contacts(const WalkSample<double>& s) {
+  double worst = 0;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const FootReaction<double>& f = s.feet[k];
+    if (!f.in_contact) continue;
+    const Vector2d a = f.heel_down ? s.kinematics.heel[k] : s.kinematics.toe[k];
+    const Vector2d b = f.toe_down ? s.kinematics.toe[k] : s.kinematics.heel[k];
+    const Vector2d ab = b - a;
+    const double along = ab.squaredNorm() > 0 ? std::clamp((f.cop - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    worst = std::max(worst, (f.cop - (a + along * ab)).norm());
+  }
+  return worst;
+}
+
 class BalancedScenario : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(BalancedScenario, KeepsTheZmpOnTheFeetWithAStabilityMarginOf2cm) {
@@ -31,15 +49,19 @@ TEST_P(BalancedScenario, KeepsTheZmpOnTheFeetWithAStabilityMarginOf2cm) {
   ASSERT_EQ(params.hip_motion, HipMotion::balanced);
   const WalkEvaluator<double> walk = make_walk(table1_model(), params);
   ASSERT_TRUE(walk.hip_balance().has_value());
-  double least = 1e300, residual = 0;
+  double least = 1e300, residual = 0, cop_off = 0;
   const WalkSummary summary = run_walk(walk, [&](const WalkSample<double>& s) {
     least = std::min(least, stability_margin(s.polygon, s.zmp.point));
     residual = std::max(residual, s.eom_residual.cwiseAbs().maxCoeff());
+    cop_off = std::max(cop_off, centre_of_pressure_off_contacts(s));
   });
   EXPECT_GE(least, -params.zmp_tolerance);
   EXPECT_TRUE(summary.balanced);
   EXPECT_GE(summary.min_margin, 0.02);
   EXPECT_LT(residual, 1e-6);
+  // Each foot's centre of pressure on the ground at its own contacts, across risers too; the
+  // ZMP's tolerance is the most it may stray.
+  EXPECT_LE(cop_off, params.zmp_tolerance);
   EXPECT_TRUE(walk.hip_balance()->held);
 }
 

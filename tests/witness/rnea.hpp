@@ -19,7 +19,7 @@
 
 #include <Eigen/Core>
 
-#include "biped7/dynamics/contact_state.hpp"
+#include "biped7/model/contact_state.hpp"
 #include "biped7/model/model.hpp"
 
 namespace biped7 {

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "biped7/core/planar.hpp"
-#include "biped7/dynamics/contact_state.hpp"
+#include "biped7/model/contact_state.hpp"
 #include "biped7/model/gait_params.hpp"
 #include "biped7/model/model.hpp"
 #include "biped7/motion/gait_plan.hpp"

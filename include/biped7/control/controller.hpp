@@ -46,7 +46,7 @@
 #include <Eigen/Householder>
 #include <Eigen/QR>
 
-#include "biped7/dynamics/contact_state.hpp"
+#include "biped7/model/contact_state.hpp"
 #include "biped7/control/control_config.hpp"
 #include "biped7/dynamics/dynamics.hpp"
 #include "biped7/model/model.hpp"

@@ -16,7 +16,7 @@
 #include "biped7/control/control_config.hpp"
 #include "biped7/control/controller.hpp"
 #include "biped7/control/plant.hpp"
-#include "biped7/dynamics/contact_state.hpp"
+#include "biped7/model/contact_state.hpp"
 #include "biped7/dynamics/dynamics.hpp"
 #include "biped7/model/model.hpp"
 

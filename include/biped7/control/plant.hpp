@@ -29,7 +29,7 @@
 #include "biped7/control/contact_schedule.hpp"
 #include "biped7/control/simulation_result.hpp"
 #include "biped7/core/planar.hpp"
-#include "biped7/dynamics/contact_state.hpp"
+#include "biped7/model/contact_state.hpp"
 #include "biped7/dynamics/dynamics.hpp"
 #include "biped7/dynamics/impact.hpp"
 #include "biped7/model/model.hpp"

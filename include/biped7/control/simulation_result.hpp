@@ -14,7 +14,7 @@
 
 #include "biped7/control/control_config.hpp"
 #include "biped7/control/controller.hpp"
-#include "biped7/dynamics/contact_state.hpp"
+#include "biped7/model/contact_state.hpp"
 #include "biped7/dynamics/dynamics.hpp"
 #include "biped7/model/model.hpp"
 #include "biped7/motion/gait_sample.hpp"

@@ -21,7 +21,7 @@
 
 #include <Eigen/Core>
 
-#include "biped7/dynamics/contact_state.hpp"
+#include "biped7/model/contact_state.hpp"
 #include "biped7/dynamics/generated/floating_base_dynamics.hpp"
 #include "biped7/dynamics/generated/floating_base_fast.hpp"
 #include "biped7/dynamics/generated/floating_base_regressor.hpp"

@@ -12,7 +12,7 @@
 
 #include "biped7/core/planar.hpp"
 #include "biped7/core/vectors.hpp"
-#include "biped7/dynamics/contact_state.hpp"
+#include "biped7/model/contact_state.hpp"
 #include "biped7/dynamics/dynamics_parameters.hpp"
 #include "biped7/dynamics/dynamics_status.hpp"
 #include "biped7/dynamics/ldlt.hpp"

@@ -27,17 +27,21 @@ struct GaitCsvRow {
   double zmp_x = 0, zmp_z = 0;      ///< ZMP, world [m]
   double zmp_margin = 0;            ///< signed distance to the support polygon's nearest edge [m]
   std::array<double, 2> grf_x{}, grf_z{};   ///< ground reaction on each foot (Side order) [N]
-  std::array<double, 2> cop_x{};            ///< centre of pressure of each foot, world x [m]
+  std::array<double, 2> cop_x{}, cop_z{};   ///< centre of pressure of each foot, world [m]
   std::array<bool, 2> in_contact{};         ///< false: grf is zero and cop is written empty
 };
 
 /// The required column names, in order (docs/conventions.md, "Gait CSV").
 std::vector<std::string> gait_csv_required_columns();
 
+/// The columns every gait CSV of biped7 starts with: the required ones, then each foot's centre
+/// of pressure height `cop_left_z`, `cop_right_z` (the feet may stand at different heights).
+std::vector<std::string> gait_csv_columns();
+
 /// Streams a gait CSV to `stream`: the header on construction, then one row per call.
 class GaitCsvWriter {
  public:
-  /// \param extra_columns names of the columns after the required ones (e.g. `--detail`)
+  /// \param extra_columns names of the columns after gait_csv_columns() (e.g. `--detail`)
   explicit GaitCsvWriter(std::FILE* stream, std::vector<std::string> extra_columns = {});
 
   /// Writes one row; `extra` holds extra_columns().size() values (or is null when there are none).

@@ -40,6 +40,7 @@ inline GaitCsvRow to_csv_row(const WalkSample<double>& s) {
     row.grf_x[f] = s.feet[f].force.x();
     row.grf_z[f] = s.feet[f].force.y();
     row.cop_x[f] = s.feet[f].cop.x();
+    row.cop_z[f] = s.feet[f].cop.y();
   }
   return row;
 }

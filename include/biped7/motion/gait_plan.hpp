@@ -403,21 +403,23 @@ void GaitPlan<Scalar>::evaluate_foot(Side side, int k, const Scalar& t, FootStat
     return;
   }
   // Turning on the toe, swinging or turning on the heel: ankle_from sets the ankle's motion.
-  f.on_ground = true;
   const CurvePoint<Scalar> th = c.theta.evaluate(t);
   f.set_pitch(-th.value);  // one sincos, which ankle_from's rotations below share
   f.pitch_d = -th.first;
   f.pitch_dd = -th.second;
   const Vector2<Scalar> zero = Vector2<Scalar>::Zero();
   if (t <= w.time[1]) {  // on the toe: rigid rotation about it
+    // At t_0 itself θ_a is still the ground's angle (the curve's first breakpoint): flat.
+    f.contact = t > w.time[0] ? FootContact::toe : FootContact::flat;
     ankle_from(th, f.pitch_cos, f.pitch_sin, w.ankle_from_toe, w.toe_pivot, zero, zero, f.ankle, f.ankle_d, f.ankle_dd);
     return;
   }
   if (t >= w.time[3]) {  // on the heel
+    f.contact = FootContact::heel;
     ankle_from(th, f.pitch_cos, f.pitch_sin, w.ankle_from_heel, w.heel_pivot, zero, zero, f.ankle, f.ankle_d, f.ankle_dd);
     return;
   }
-  f.on_ground = false;
+  f.contact = FootContact::free;
   const bool toe = t <= c.split;
   const CurvePoint<Scalar> x = (toe ? c.toe_x : c.heel_x).evaluate(t);
   const CurvePoint<Scalar> z = (toe ? c.toe_z : c.heel_z).evaluate(t);

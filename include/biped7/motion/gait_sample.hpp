@@ -7,8 +7,9 @@
 #include <array>
 #include <cstddef>
 
-#include "biped7/model/model.hpp"
 #include "biped7/core/planar.hpp"
+#include "biped7/model/contact_state.hpp"
+#include "biped7/model/model.hpp"
 
 namespace biped7 {
 
@@ -35,7 +36,17 @@ struct FootState {
   /// kinematics of a sample reuses them instead of a second sine and cosine).
   Scalar pitch_cos{1};
   Scalar pitch_sin{0};
-  bool on_ground = true;  ///< false while the foot is in the air (between lift-off and strike)
+  /// How the plan holds the foot: flat (heel and toe down), turning about its toe (the heel has
+  /// begun to lift) or its heel (the toe not yet down), or free in the air. The plan knows it
+  /// exactly from its breakpoints: a heel that has begun to lift is not down however small its
+  /// height still is.
+  FootContact contact = FootContact::flat;
+
+  /// false while the foot is in the air (between lift-off and strike)
+  bool on_ground() const noexcept { return contact != FootContact::free; }
+  /// Whether the plan has the heel (toe) on the ground: flat, or turning about it.
+  bool heel_down() const noexcept { return contact == FootContact::flat || contact == FootContact::heel; }
+  bool toe_down() const noexcept { return contact == FootContact::flat || contact == FootContact::toe; }
 
   void set_pitch(const Scalar& value, const Scalar& cos_value, const Scalar& sin_value) noexcept {
     pitch = value;

@@ -3,12 +3,15 @@
 /// Which points of the feet touch the ground at one sample, and the support polygon they span:
 /// the one contact finding of the walk (walk_evaluator.hpp) and of its passes.
 ///
-/// A foot touches the ground at those of its heel and toe that lie on the terrain (within
-/// contact_tolerance), so a flat foot contacts along heel–toe and a foot turning about its toe
-/// or heel at that one point. In single support only the stance foot bears load, also at the
-/// lift-off instant itself, where the rear toe still touches the ground with zero force. The
-/// support polygon is the hull of all contact points; the ZMP lies on its line (the ground
-/// surface, or on stairs the line through the two feet's contacts).
+/// A foot touches the ground at those of its heel and toe that the plan holds down (flat, or
+/// the point it turns about: a heel that has begun to lift is no contact however small its
+/// height, motion/gait_sample.hpp's FootContact) and that lie on the terrain (within
+/// contact_tolerance: a flat foot whose toe overhangs a crest touches at its heel alone). So a
+/// flat foot contacts along heel–toe and a foot turning about its toe or heel at that one
+/// point. In single support only the stance foot bears load, also at the lift-off instant
+/// itself, where the rear toe still touches the ground with zero force. The support polygon is
+/// the hull of all contact points; the ZMP lies on its line (the ground surface, or on stairs
+/// the line through the two feet's contacts).
 
 #include <array>
 #include <cmath>
@@ -28,8 +31,9 @@ namespace biped7 {
 /// sub-micrometre third-order lift of a polynomial toe (Vandermonde) at lift-off.
 inline constexpr double ground_tolerance = 1e-6;
 
-/// How close to the ground a heel or toe counts as touching it, in [m]: far above the IK's
-/// 1e-12 m, far below any lift.
+/// How close to the ground a heel or toe that the plan holds down must lie to touch it, in [m]:
+/// far above the IK's 1e-12 m, far below any overhang. (Whether a point has lifted is the
+/// plan's to say, not this tolerance's.)
 inline constexpr double contact_tolerance = 1e-7;
 
 /// How the ground holds one foot at one sample: its contacts (find_contacts) and the force on it
@@ -62,10 +66,11 @@ bool find_contacts(const GaitSample<Scalar>& plan, const RobotKinematics<Scalar>
     const auto s = static_cast<std::size_t>(side);
     FootReaction<Scalar>& f = feet[s];
     f = FootReaction<Scalar>{};
-    if (!plan.foot(side).on_ground) continue;
+    const FootState<Scalar>& planned = plan.foot(side);
+    if (!planned.on_ground()) continue;
     if (plan.phase == Phase::single_support && side != plan.support) continue;
-    f.heel_down = abs(gaps[s].heel) < Scalar(contact_tolerance);
-    f.toe_down = abs(gaps[s].toe) < Scalar(contact_tolerance);
+    f.heel_down = planned.heel_down() && abs(gaps[s].heel) < Scalar(contact_tolerance);
+    f.toe_down = planned.toe_down() && abs(gaps[s].toe) < Scalar(contact_tolerance);
     f.in_contact = f.heel_down || f.toe_down;
     if (f.heel_down) points[n++] = kinematics.heel[s];
     if (f.toe_down) points[n++] = kinematics.toe[s];

@@ -16,15 +16,16 @@
 /// - double support (more unknowns than equations), the **distribution rule**: the total ground
 ///   reaction R and its ZMP follow from the whole robot's motion (Newton–Euler, eq. (30)); each
 ///   foot carries a force parallel to R, so that it needs no more friction than the robot as a
-///   whole (the ratio |R_t|/R_n, reported); the foot whose contact interval holds the ZMP carries
-///   all of R at the ZMP; with the ZMP between the feet, R is shared by the lever rule between
-///   the rear foot's front contact and the front foot's rear contact (w_rear = (s_front − s) /
-///   (s_front − s_rear)), which keeps both forces pushing (unilateral) exactly while the ZMP is
-///   inside the polygon. With the ZMP outside it, the foot nearer the ZMP carries all of R at the
-///   ZMP, as a foot held by the ground would: its centre of pressure then lies off its contact,
-///   which is what the negative margin reports. The six torques then follow from the joint rows;
-///   the base rows hold by construction, and their residual is returned so that tests can check
-///   it.
+///   whole (the ratio |R_t|/R_n, reported); with R's line of action (through the ZMP) between
+///   the rear foot's front contact and the front foot's rear contact, R is shared between those
+///   two points with no moment about the ZMP (on one line, the lever rule w_rear = (s_front − s)
+///   / (s_front − s_rear)), which keeps both forces pushing (unilateral) exactly while the ZMP is
+///   inside the polygon; otherwise the foot on that side carries all of R where its line of
+///   action meets that foot's own ground (so on stairs each centre of pressure lies on its own
+///   tread). With the ZMP outside the polygon that point lies off the foot's contacts, as for a
+///   foot held by the ground: what the negative margin reports. The six torques then follow
+///   from the joint rows; the base rows hold by construction, and their residual is returned so
+///   that tests can check it.
 ///
 /// Per-sample work is noexcept, allocates nothing and reports failure through WalkStatus.
 
@@ -335,9 +336,14 @@ void WalkEvaluator<Scalar>::single_support(Side stance, const FootKinematics<Sca
 template <class Scalar>
 void WalkEvaluator<Scalar>::distribute(const FootKinematics<Scalar> (&feet)[2], const Vector9<Scalar>& demand, WalkSample<Scalar>& out,
                 Vector9<Scalar>& ground) const noexcept {
-  // The total ground reaction R = Σ m (a − g⃗): the base x, z rows of H q̈ + C q̇ + G.
+  // The total ground reaction R = Σ m (a − g⃗): the base x, z rows of H q̈ + C q̇ + G. It acts
+  // along the line through the ZMP Z; c(P) = ((P − Z) × R)_y, R's moment about Z when placed at
+  // P, is positive behind that line and negative ahead of it (R pointing up).
   const Vector2<Scalar> total(demand(0), demand(1));
-  const Scalar s = along_polygon(out.polygon, out.zmp.point);
+  const Vector2<Scalar>& zmp = out.zmp.point;
+  const auto moment_about_zmp = [&](const Vector2<Scalar>& p) {
+    return (p.y() - zmp.y()) * total.x() - (p.x() - zmp.x()) * total.y();
+  };
   // Rear and front foot by their contact intervals.
   const bool left_rear = !out.feet[1].in_contact ||
                          (out.feet[0].in_contact && out.feet[0].rear <= out.feet[1].rear);
@@ -345,29 +351,59 @@ void WalkEvaluator<Scalar>::distribute(const FootKinematics<Scalar> (&feet)[2], 
   const Side front = other(rear);
   FootReaction<Scalar>& r = out.foot(rear);
   FootReaction<Scalar>& f = out.foot(front);
-  Scalar w_rear(1), rear_at = s, front_at = s;
+  const auto contact_point = [&](Side side, bool front_most) {
+    const FootReaction<Scalar>& foot = out.foot(side);
+    const auto k = static_cast<std::size_t>(side);
+    return (front_most ? foot.toe_down : !foot.heel_down) ? out.kinematics.toe[k] : out.kinematics.heel[k];
+  };
+  // Where a foot that carries all of R has its centre of pressure: on its own ground, where R's
+  // line of action meets it (a flat foot's heel–toe line; the feet can stand on different
+  // planes, so this is not the polygon line). A foot on one point has it there when the ZMP is
+  // at that point, and off it, at the ZMP, when the ZMP has left the polygon.
+  const auto on_own_ground = [&](Side side) -> Vector2<Scalar> {
+    const FootReaction<Scalar>& foot = out.foot(side);
+    if (!(foot.heel_down && foot.toe_down)) return zmp;
+    const auto k = static_cast<std::size_t>(side);
+    const Vector2<Scalar> d = out.kinematics.toe[k] - out.kinematics.heel[k];
+    ZmpPoint<Scalar> cop;
+    const Scalar moment_origin = zmp.y() * total.x() - zmp.x() * total.y();
+    return zero_moment_point_on_line(total, moment_origin, out.kinematics.heel[k], Vector2<Scalar>(d / d.norm()), cop)
+               ? cop.point
+               : zmp;
+  };
+  Scalar w_rear(1);
   if (!f.in_contact) {
-    w_rear = Scalar(1);
+    r.cop = on_own_ground(rear);
   } else if (!r.in_contact) {
     w_rear = Scalar(0);
-  } else if (s <= r.front) {
-    w_rear = Scalar(1);
-  } else if (s >= f.rear) {
-    w_rear = Scalar(0);
+    f.cop = on_own_ground(front);
   } else {
-    w_rear = (f.rear - s) / (f.rear - r.front);
-    rear_at = r.front;
-    front_at = f.rear;
+    // The unloaded foot's centre of pressure is where the shared case leaves it as its share
+    // goes to zero: its contact nearest the other foot.
+    const Vector2<Scalar> rear_point = contact_point(rear, true), front_point = contact_point(front, false);
+    const Scalar c_rear = moment_about_zmp(rear_point), c_front = moment_about_zmp(front_point);
+    if (!(c_rear > Scalar(0))) {  // R's line meets the ground at or behind the rear foot's front contact
+      r.cop = on_own_ground(rear);
+      f.cop = front_point;
+    } else if (!(c_front < Scalar(0))) {  // at or ahead of the front foot's rear contact
+      w_rear = Scalar(0);
+      r.cop = rear_point;
+      f.cop = on_own_ground(front);
+    } else {
+      // Between the feet: parallel forces w R at the rear contact and (1 − w) R at the front one
+      // with no moment about Z, w c_rear + (1 − w) c_front = 0. On one line this is the lever
+      // rule along it; across a riser it keeps each centre of pressure at its own contact.
+      w_rear = c_front / (c_front - c_rear);
+      r.cop = rear_point;
+      f.cop = front_point;
+    }
   }
-  const Vector2<Scalar> origin = out.polygon.rear;
   r.force = w_rear * total;
   f.force = (Scalar(1) - w_rear) * total;
-  r.cop = origin + rear_at * out.line_tangent;
-  f.cop = origin + front_at * out.line_tangent;
   // Each foot is held by the ground (docs/conventions.md): its force at its centre of pressure is
   // the force at its sole point plus the moment n_y that puts it there. For a foot turning on
   // its heel or toe with the ZMP inside the polygon that centre is the pivot itself; with the
-  // ZMP outside, the foot carrying R has its centre of pressure off its contact (at the ZMP):
+  // ZMP outside, the foot carrying R has its centre of pressure off its contact:
   // the moment that a held foot must then supply is exactly what the negative margin reports.
   for (Side side : {rear, front}) {
     FootReaction<Scalar>& foot = out.foot(side);

@@ -1,7 +1,7 @@
 #pragma once
 /// \file contact_state.hpp
-/// Which points of the feet touch the ground: the contact state that forward dynamics and the
-/// stance-pivot chain take.
+/// Which points of the feet touch the ground: what the gait plan holds each foot by, and the
+/// contact state that forward dynamics and the stance-pivot chain take.
 
 namespace biped7 {
 

@@ -9,7 +9,7 @@
 
 #include <Eigen/SVD>
 
-#include "biped7/dynamics/contact_state.hpp"
+#include "biped7/model/contact_state.hpp"
 #include "support/motion_fixtures.hpp"
 #include "witness/rnea.hpp"
 
