@@ -60,6 +60,7 @@ add_library(biped7
   src/optimize/nlopt_problem.cpp
   src/optimize/optimize.cpp
   src/io/atomic_file.cpp
+  src/io/input_file.cpp
   src/io/urdf_loader.cpp
   src/io/gait_config.cpp
   src/io/gait_csv.cpp

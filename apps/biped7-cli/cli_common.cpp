@@ -1,16 +1,43 @@
 #include "cli_common.hpp"
 
+#include "biped7/core/error.hpp"
+#include "biped7/io/atomic_file.hpp"
 #include "biped7/io/gait_config.hpp"
 #include "biped7/io/urdf_loader.hpp"
 
 namespace biped7::cli {
 
+namespace {
+
+// An option naming an input file: given, it must name one (left out, the default applies).
+void require_a_file_name(CLI::Option* option, const std::string& name, const std::string& default_text) {
+  option->each([name, default_text](const std::string& value) {
+    if (value.empty())
+      throw Error(name, "''", name + " = '' must name a file (leave " + name + " out for " + default_text + ")");
+  });
+}
+
+}  // namespace
+
+void add_urdf_option(CLI::App& command, std::string& urdf) {
+  require_a_file_name(command.add_option("--urdf", urdf, "Robot description (default: the bundled urdf/biped7.urdf)"),
+                      "--urdf", "the bundled robot");
+}
+
 void add_common_options(CLI::App& command, CommonOptions& options, bool with_output) {
-  command.add_option("--urdf", options.urdf, "Robot description (default: the bundled urdf/biped7.urdf)");
-  command.add_option("--config", options.config, "Gait configuration YAML (default: Table 1)");
+  add_urdf_option(command, options.urdf);
+  require_a_file_name(command.add_option("--config", options.config, "Gait configuration YAML (default: Table 1)"),
+                      "--config", "Table 1's gait");
   if (with_output)
     command.add_option("--output,-o", options.output, "Output file, '-' for standard output")
         ->capture_default_str();
+}
+
+void refuse_output_onto_inputs(const CommonOptions& options,
+                               const std::vector<std::pair<std::string, std::string>>& more) {
+  std::vector<std::pair<std::string, std::string>> inputs = {{"--urdf", options.urdf}, {"--config", options.config}};
+  inputs.insert(inputs.end(), more.begin(), more.end());
+  biped7::refuse_output_onto_inputs(options.output, inputs);
 }
 
 Model load_robot(const CommonOptions& options) {

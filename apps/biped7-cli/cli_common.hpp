@@ -2,6 +2,8 @@
 // What every subcommand shares: the common options (--urdf, --config, --output), the exit
 // statuses of docs/conventions.md, and the one-line error format.
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -21,8 +23,17 @@ struct CommonOptions {
   std::string output = "-";     ///< --output, "-" for standard output
 };
 
+/// Adds --urdf (the robot description) to `command`; an empty path is invalid input (3), not the
+/// bundled robot.
+void add_urdf_option(CLI::App& command, std::string& urdf);
+
 /// Adds --urdf and --config (and --output when `with_output`) to `command`.
 void add_common_options(CLI::App& command, CommonOptions& options, bool with_output);
+
+/// Refuses (status 3) an --output that is the --urdf or --config file, or one of `more` (an
+/// option name and a path each): writing it would destroy the input.
+void refuse_output_onto_inputs(const CommonOptions& options,
+                               const std::vector<std::pair<std::string, std::string>>& more = {});
 
 /// The robot named by --urdf, or the bundled one.
 Model load_robot(const CommonOptions& options);

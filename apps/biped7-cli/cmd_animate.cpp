@@ -182,6 +182,7 @@ std::string html_escape(const std::string& s) {
 }
 
 void animate(const AnimateOptions& o) {
+  refuse_output_onto_inputs(o.common, {{"GAIT.csv", o.gait}});
   const Model model = load_robot(o.common);
   const std::string data = "{\"source\":\"" + html_escape(o.gait) + "\",\"rate\":" + number(o.rate) +
                            ",\n\"model\":" + model_json(model) + ",\n" + gait_json(o.gait, o.rate) + "}";
@@ -207,7 +208,7 @@ void register_animate_command(CLI::App& app) {
       "over the terrain with the ZMP and support polygon and a 3D view (three.js, inlined), with "
       "play, pause, a time slider and speed; open it in any browser");
   command->add_option("gait", o->gait, "GAIT.csv: the CSV of `biped7-cli walk`")->required();
-  command->add_option("--urdf", o->common.urdf, "Robot description (default: the bundled urdf/biped7.urdf)");
+  add_urdf_option(*command, o->common.urdf);
   command->add_option("--output,-o", o->common.output, "The HTML file, '-' for standard output")
       ->required();
   command->add_option("--rate", o->rate, "Frames kept per second of gait time [Hz]")

@@ -18,6 +18,7 @@ void register_config_command(CLI::App& app) {
       ->capture_default_str();
   // The control: section too (control_config.hpp), with its defaults where the file has none.
   command->callback([options] {
+    refuse_output_onto_inputs(*options);
     const std::string gait = to_yaml(load_gait(*options));
     write_file_atomically(options->output, gait + to_yaml(load_control(*options)));
   });

@@ -1,6 +1,7 @@
 // biped7-cli dynamics: H(q), C(q, q̇) q̇ and G(q) of the floating-base model at one state and,
 // given q̈, the generalized forces H q̈ + C q̇ + G and (with --stance) the single-support joint
 // torques and ground wrench; handy for checking against other tools (Pinocchio, MuJoCo).
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -33,9 +34,17 @@ std::string row(const Eigen::MatrixBase<Derived>& v) {
   return out;
 }
 
-Vector9<double> to_vector9(const std::vector<double>& v) {
+// The nine values of --q, --qd or --qdd (`name`), each finite.
+Vector9<double> to_vector9(const std::vector<double>& v, const std::string& name) {
   Vector9<double> r;
-  for (Eigen::Index i = 0; i < 9; ++i) r(i) = v[static_cast<std::size_t>(i)];
+  for (Eigen::Index i = 0; i < 9; ++i) {
+    const double x = v[static_cast<std::size_t>(i)];
+    if (!std::isfinite(x))
+      throw Error(name, format_value(x),
+                  name + " = " + format_value(x) + " (value " + std::to_string(i + 1) +
+                      " of 9) must be a finite number");
+    r(i) = x;
+  }
   return r;
 }
 
@@ -43,7 +52,7 @@ std::string dynamics_report(const DynamicsOptions& o) {
   const Model model = load_robot(o.common);
   const GaitParams gait = load_gait(o.common);
   const auto par = FloatingBaseParameters<double>::from_model(model, gait.gravity);
-  const Vector9<double> q = to_vector9(o.q), qd = to_vector9(o.qd);
+  const Vector9<double> q = to_vector9(o.q, "--q"), qd = to_vector9(o.qd, "--qd");
   DynamicsTerms<double> t;
   dynamics_terms(par, q, qd, t);
   std::string out =
@@ -54,7 +63,7 @@ std::string dynamics_report(const DynamicsOptions& o) {
   out += "Cqd\n" + row(t.cqd) + "\n";
   out += "G\n" + row(t.G) + "\n";
   if (!o.qdd.empty()) {
-    const Vector9<double> qdd = to_vector9(o.qdd);
+    const Vector9<double> qdd = to_vector9(o.qdd, "--qdd");
     const Vector9<double> tau = t.H * qdd + t.cqd + t.G;
     out += "# generalized forces H qdd + C qd + G (no contact)\ntau\n" + row(tau) + "\n";
     if (!o.stance.empty()) {
@@ -89,7 +98,10 @@ void register_dynamics_command(CLI::App& app) {
   command->add_option("--stance", o->stance, "Stance foot held flat, for the single-support torques")
       ->check(CLI::IsMember({"left", "right"}))
       ->needs(command->get_option("--qdd"));
-  command->callback([o] { write_file_atomically(o->common.output, dynamics_report(*o)); });
+  command->callback([o] {
+    refuse_output_onto_inputs(o->common);
+    write_file_atomically(o->common.output, dynamics_report(*o));
+  });
 }
 
 }  // namespace biped7::cli

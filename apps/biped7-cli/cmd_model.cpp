@@ -43,10 +43,11 @@ void register_model_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "model", "Print the robot as loaded from the URDF: per link length, mass, centre of mass "
                "(along and across the link), pitch inertia; the foot profiles; the total mass");
-  command->add_option("--urdf", options->urdf, "Robot description (default: the bundled urdf/biped7.urdf)");
+  add_urdf_option(*command, options->urdf);
   command->add_option("--output,-o", options->output, "Output file, '-' for standard output")
       ->capture_default_str();
   command->callback([options] {
+    refuse_output_onto_inputs(*options);
     write_file_atomically(options->output, model_report(load_robot(*options)));
   });
 }

@@ -134,6 +134,7 @@ void register_optimize_command(CLI::App& app) {
       ->capture_default_str();
   command->add_flag("--quiet,-q", o->quiet, "No table");
   command->callback([o] {
+    refuse_output_onto_inputs(*o);
     const Model model = load_robot(*o);
     const GaitParams start = load_gait(*o);
     OptimizeSettings settings;

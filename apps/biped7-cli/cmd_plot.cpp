@@ -48,7 +48,7 @@ void register_plot_command(CLI::App& app) {
   command->add_option("gaits", o->gaits, "GAIT.csv [GAIT2.csv]: the CSV of `biped7-cli walk --detail`")
       ->required()
       ->expected(1, 2);
-  command->add_option("--urdf", o->common.urdf, "Robot description (default: the bundled urdf/biped7.urdf)");
+  add_urdf_option(*command, o->common.urdf);
   command->add_option("--output,-o", o->common.output, "Directory for the panel files (created if missing)")
       ->required();
   command->add_option("--label", o->labels, "Legend name of each CSV, in order (default: the file names)");

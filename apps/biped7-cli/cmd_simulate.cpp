@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "biped7/io/atomic_file.hpp"
@@ -21,7 +22,7 @@ namespace {
 
 struct SimulateOptions : CommonOptions {
   std::string controller;  // empty: the YAML's (default adaptive)
-  double mass_error = std::numeric_limits<double>::quiet_NaN();  // NaN: the YAML's
+  std::optional<double> mass_error;  // not given: the YAML's
   bool quiet = false;
 };
 
@@ -73,17 +74,20 @@ void register_simulate_command(CLI::App& app) {
                       "(overrides control.mass_error)");
   command->add_flag("--quiet,-q", options->quiet, "No summary on standard error");
   command->callback([options] {
+    refuse_output_onto_inputs(*options);
     const Model model = load_robot(*options);
     const GaitParams gait = load_gait(*options);
     SimulationOptions sim = load_control(*options);
     if (!options->controller.empty())
       sim.controller = options->controller == "adaptive" ? ControllerKind::adaptive : ControllerKind::computed_torque;
-    if (!std::isnan(options->mass_error)) {
-      if (!(options->mass_error > -1) || !std::isfinite(options->mass_error))
-        throw Error("--mass-error", format_value(options->mass_error),
-                    "--mass-error = " + format_value(options->mass_error) +
-                        " must be a number greater than -1 (the model's masses are (1 + error) times the true ones)");
-      sim.mass_error.fill(options->mass_error);
+    if (options->mass_error) {
+      const double error = *options->mass_error;
+      if (!(error > -1) || !std::isfinite(error))
+        throw Error("--mass-error", format_value(error),
+                    "--mass-error = " + format_value(error) +
+                        " must be a finite number greater than -1 (the model's masses are (1 + error) times the true "
+                        "ones)");
+      sim.mass_error.fill(error);
     }
     validate(sim);
     const bool progress = !options->quiet && isatty(STDERR_FILENO) != 0;

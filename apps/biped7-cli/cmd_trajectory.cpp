@@ -65,7 +65,10 @@ void register_trajectory_command(CLI::App& app) {
       "second derivatives; the hip x, z with derivatives; the torso pitch with derivatives (found "
       "automatically with zmp_mode: fixed); q, qd, qdd of the six URDF joints");
   add_common_options(*command, *options, true);
-  command->callback([options] { write_trajectory(load_robot(*options), load_gait(*options), options->output); });
+  command->callback([options] {
+    refuse_output_onto_inputs(*options);
+    write_trajectory(load_robot(*options), load_gait(*options), options->output);
+  });
 }
 
 }  // namespace biped7::cli

@@ -87,6 +87,7 @@ void register_walk_command(CLI::App& app) {
                     "acceleration, and inertial force");
   command->add_flag("--quiet,-q", options->quiet, "No summary on standard error");
   command->callback([options] {
+    refuse_output_onto_inputs(*options);
     const Model model = load_robot(*options);
     const WalkEvaluator<double> walk = make_walk(model, load_gait(*options));
     AtomicFile file(options->output);

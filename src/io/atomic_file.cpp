@@ -11,6 +11,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -66,6 +68,26 @@ std::string file_name_of(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
+// The temporary's name beside `destination`: ".NAME.tmp.XXXXXX", with NAME cut so that the
+// whole fits a file name (255 bytes on Linux file systems) when the target's own name is long.
+std::string temporary_pattern(const std::string& destination) {
+  constexpr std::size_t name_max = 255;
+  const std::string suffix = ".tmp.XXXXXX";
+  std::string name = file_name_of(destination);
+  if (1 + name.size() + suffix.size() > name_max) name.resize(name_max - 1 - suffix.size());
+  return directory_of(destination) + "/." + name + suffix;
+}
+
+// The file a symbolic link names, as a path (a relative target is relative to the link's
+// directory); the link's own path when it is not a link.
+std::string link_target(const std::string& path) {
+  std::string target(4096, '\0');
+  const ssize_t n = ::readlink(path.c_str(), target.data(), target.size());
+  if (n <= 0 || static_cast<std::size_t>(n) >= target.size()) return path;
+  target.resize(static_cast<std::size_t>(n));
+  return target.front() == '/' ? target : directory_of(path) + "/" + target;
+}
+
 }  // namespace
 
 AtomicFile::AtomicFile(std::string path, std::string parameter)
@@ -90,16 +112,19 @@ AtomicFile::AtomicFile(std::string path, std::string parameter)
     return;
   }
   // Through a symbolic link to a file: the temporary goes beside the file it names and replaces
-  // that file, so that the link stays a link.
+  // that file, so that the link stays a link. A dangling link is followed too: the file it
+  // names is created.
   destination_ = path_;
   struct stat link {};
-  if (exists && ::lstat(path_.c_str(), &link) == 0 && S_ISLNK(link.st_mode)) {
-    if (char* resolved = ::realpath(path_.c_str(), nullptr)) {
+  if (::lstat(path_.c_str(), &link) == 0 && S_ISLNK(link.st_mode)) {
+    if (!exists) {
+      destination_ = link_target(path_);
+    } else if (char* resolved = ::realpath(path_.c_str(), nullptr)) {
       destination_ = resolved;
       std::free(resolved);
     }
   }
-  std::string pattern = directory_of(destination_) + "/." + file_name_of(destination_) + ".tmp.XXXXXX";
+  std::string pattern = temporary_pattern(destination_);
   const int fd = ::mkstemp(pattern.data());
   if (fd < 0)
     throw Error(parameter_, path_,
@@ -107,10 +132,15 @@ AtomicFile::AtomicFile(std::string path, std::string parameter)
                     ": " + std::strerror(errno));
   temporary_ = pattern;
   register_temporary(temporary_);
-  // Keep the permissions an ordinary new file would get (mkstemp makes it 0600).
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::fchmod(fd, static_cast<mode_t>(0666 & ~mask));
+  // The permissions of the file replaced (0600 stays 0600), or those an ordinary new file would
+  // get (mkstemp makes it 0600).
+  if (exists) {
+    ::fchmod(fd, static_cast<mode_t>(target.st_mode & 07777));
+  } else {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    ::fchmod(fd, static_cast<mode_t>(0666 & ~mask));
+  }
   stream_ = ::fdopen(fd, "wb");
   if (!stream_) {
     ::close(fd);
@@ -143,8 +173,13 @@ void AtomicFile::write(const std::string& text) {
 void AtomicFile::commit() {
   if (committed_) return;
   if (stream_ == stdout) {
-    if (std::fflush(stdout) != 0)
-      throw Error(parameter_, path_, parameter_ + " = -: write to standard output failed");
+    // An earlier fwrite may have failed with nothing left to flush: the error flag tells.
+    if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+      const int error = errno;
+      throw Error(parameter_, path_,
+                  parameter_ + " = -: write to standard output failed" +
+                      (error != 0 ? std::string(": ") + std::strerror(error) : std::string()));
+    }
     committed_ = true;
     return;
   }
@@ -179,7 +214,22 @@ void AtomicFile::commit() {
 }
 
 void AtomicFile::remove_temporaries_on_signal() {
-  for (int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, remove_temporaries_and_die);
+  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE}) std::signal(s, remove_temporaries_and_die);
+}
+
+void refuse_output_onto_inputs(const std::string& output,
+                               const std::vector<std::pair<std::string, std::string>>& inputs,
+                               const std::string& parameter) {
+  struct stat out {};
+  if (output == "-" || output.empty() || ::stat(output.c_str(), &out) != 0 || !S_ISREG(out.st_mode)) return;
+  for (const auto& [name, path] : inputs) {
+    struct stat in {};
+    if (path.empty() || path == "-" || ::stat(path.c_str(), &in) != 0) continue;
+    if (in.st_dev == out.st_dev && in.st_ino == out.st_ino)
+      throw Error(parameter, output,
+                  parameter + " = " + output + " is the " + name + " file: writing it would destroy the input; "
+                  "choose another output file");
+  }
 }
 
 void write_file_atomically(const std::string& path, const std::string& text,

@@ -15,6 +15,7 @@
 
 #include "biped7/control/control_config.hpp"
 #include "biped7/core/error.hpp"
+#include "biped7/io/input_file.hpp"
 
 namespace biped7 {
 namespace {
@@ -220,23 +221,24 @@ class Parser {
     return control(section);
   }
 
+  // The one YAML document of the text (a second one, after `---`, would be ignored silently).
   YAML::Node load(const std::string& text) const {
+    std::vector<YAML::Node> documents;
     try {
-      return YAML::Load(text);
+      documents = YAML::LoadAll(text);
     } catch (const YAML::Exception& e) {
       throw Error(source_, "not YAML", source_ + ": not valid YAML: " + e.msg + " at line " +
                                            std::to_string(e.mark.line + 1));
     }
+    if (documents.size() > 1)
+      throw Error(source_, std::to_string(documents.size()) + " documents",
+                  source_ + ": holds " + std::to_string(documents.size()) +
+                      " YAML documents (separated by ---); a gait configuration is one");
+    return documents.empty() ? YAML::Node() : documents.front();
   }
 
   GaitParams parse(const std::string& text) const {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-      throw Error(source_, "not YAML", source_ + ": not valid YAML: " + e.msg + " at line " +
-                                           std::to_string(e.mark.line + 1));
-    }
+    const YAML::Node root = load(text);
     GaitParams p;
     if (root.IsNull()) return p;  // an empty file: every Table 1 default
     if (!root.IsMap())
@@ -264,6 +266,7 @@ class Parser {
         num("sample_period", p.sample_period),
         num("gravity", p.gravity),
         num("handover_time", p.handover_time),
+        num("max_samples", p.max_samples),
         num("zmp_tolerance", p.zmp_tolerance),
         {"interpolation",
          [&](const YAML::Node& n) {
@@ -314,21 +317,11 @@ SimulationOptions parse_control_config(const std::string& yaml_text, const std::
 }
 
 SimulationOptions load_control_config(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw Error("--config", path, "--config = " + path + ": cannot open the file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_control_config(text.str(), path);
+  return parse_control_config(read_input_file(path, "--config"), path);
 }
 
 GaitParams load_gait_config(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw Error("--config", path, "--config = " + path + ": cannot open the file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_gait_config(text.str(), path);
+  return parse_gait_config(read_input_file(path, "--config"), path);
 }
 
 std::string to_yaml(const GaitParams& p) {
@@ -361,6 +354,7 @@ std::string to_yaml(const GaitParams& p) {
   line("handover_time", p.handover_time, "[s]");
   line("zmp_tolerance", p.zmp_tolerance, "[m]");
   line("sample_period", p.sample_period, "[s]");
+  line("max_samples", p.max_samples, "the most samples a walk may have");
   line("gravity", p.gravity, "g [m/s^2]");
   out << "terrain:\n";
   for (const TerrainSegment& s : p.terrain) {

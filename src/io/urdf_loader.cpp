@@ -2,7 +2,9 @@
 // and the value, so that a user can fix the file from the message alone.
 #include "biped7/io/urdf_loader.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <mutex>
@@ -15,6 +17,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "biped7/core/error.hpp"
+#include "biped7/io/input_file.hpp"
 
 namespace biped7 {
 namespace {
@@ -31,6 +34,53 @@ class CollectingOutputHandler : public console_bridge::OutputHandler {
   }
   std::string first_error;
 };
+
+// How deep the XML's elements nest, counted without parsing: the XML parser behind urdfdom
+// recurses once per level, so a document nested tens of thousands deep would exhaust the stack.
+// Comments, CDATA, processing instructions, declarations and quoted attribute values are
+// skipped; an unterminated one ends the scan (the parser reports it).
+std::size_t element_depth(const std::string& xml) {
+  std::size_t depth = 0, deepest = 0;
+  const auto skip_past = [&](std::size_t from, const char* end) {
+    const std::size_t at = xml.find(end, from);
+    return at == std::string::npos ? xml.size() : at + std::strlen(end);
+  };
+  for (std::size_t i = 0; i < xml.size();) {
+    if (xml[i] != '<') {
+      ++i;
+      continue;
+    }
+    if (xml.compare(i, 4, "<!--") == 0) {
+      i = skip_past(i + 4, "-->");
+    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      i = skip_past(i + 9, "]]>");
+    } else if (xml.compare(i, 2, "<?") == 0) {
+      i = skip_past(i + 2, "?>");
+    } else if (xml.compare(i, 2, "<!") == 0) {
+      i = skip_past(i + 2, ">");
+    } else if (xml.compare(i, 2, "</") == 0) {
+      if (depth > 0) --depth;
+      i = skip_past(i + 2, ">");
+    } else {
+      // A start tag: to its '>', past quoted values; "/>" closes it at once.
+      std::size_t j = i + 1;
+      char quote = 0;
+      for (; j < xml.size(); ++j) {
+        if (quote) {
+          if (xml[j] == quote) quote = 0;
+        } else if (xml[j] == '"' || xml[j] == '\'') {
+          quote = xml[j];
+        } else if (xml[j] == '>') {
+          break;
+        }
+      }
+      if (j >= xml.size()) break;
+      if (xml[j - 1] != '/') deepest = std::max(deepest, ++depth);
+      i = j + 1;
+    }
+  }
+  return deepest;
+}
 
 urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml, std::string& reason) {
   // console_bridge's handler is process-global: serialise the swap.
@@ -295,6 +345,14 @@ class Loader {
 }  // namespace
 
 Model parse_model(const std::string& urdf_xml, const std::string& source) {
+  if (urdf_xml.size() > max_input_bytes)
+    throw Error(source, "too large",
+                source + " is larger than an input may be (" + std::to_string(max_input_bytes >> 20) + " MiB)");
+  const std::size_t depth = element_depth(urdf_xml);
+  if (depth > max_urdf_depth)
+    throw Error(source, "nested " + std::to_string(depth) + " deep",
+                source + ": not a robot description: its elements nest " + std::to_string(depth) +
+                    " deep, more than the " + std::to_string(max_urdf_depth) + " a URDF may have");
   std::string reason;
   const urdf::ModelInterfaceSharedPtr urdf_model = parse_with_urdfdom(urdf_xml, reason);
   if (!urdf_model)
@@ -304,11 +362,7 @@ Model parse_model(const std::string& urdf_xml, const std::string& source) {
 }
 
 Model load_model(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("--urdf", path, "--urdf = " + path + ": cannot open the file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_model(text.str(), path);
+  return parse_model(read_input_file(path, "--urdf"), path);
 }
 
 std::string default_urdf_path() {

@@ -90,8 +90,11 @@ void validate(const GaitParams& p, const std::string& source) {
     c.fail("sample_period", p.sample_period, "s",
            "must not exceed double_support_time = " + format_value(p.double_support_time) +
                " s, or double support is never sampled");
-  c.positive("gravity", p.gravity, "m/s^2");
-  if ((p.zmp_mode == ZmpMode::fixed || p.hip_motion == HipMotion::balanced) && !p.zmp_region.automatic) {
+  // Bounded so that every force stays far from overflow (the Sun's surface has 274 m/s²).
+  c.open_interval("gravity", p.gravity, "m/s^2", 0, 1000);
+  // Checked whatever the modes: a region given is meant, and a bad one is no less wrong where
+  // neither the fixed ZMP nor the balanced hip reads it.
+  if (!p.zmp_region.automatic) {
     c.finite("zmp_region.min", p.zmp_region.min, "m");
     c.finite("zmp_region.max", p.zmp_region.max, "m");
     if (!(p.zmp_region.min < p.zmp_region.max))
@@ -121,6 +124,22 @@ void validate(const GaitParams& p, const std::string& source) {
       c.positive(key + ".clearance", s.clearance, "m");
     }
   }
+  // The walk's size, before anything is planned: N steps last (N + 1) T_c (the designed first
+  // double support and the last step's closing one included), sampled every sample_period.
+  if (!(p.max_samples >= 1) || !std::isfinite(p.max_samples))
+    c.fail("max_samples", p.max_samples, "", "must be a finite number of at least 1");
+  double steps = 0;
+  for (const TerrainSegment& s : p.terrain) steps += s.steps;
+  const double duration = (steps + 1) * p.cycle_time;
+  const double samples = std::floor(duration / p.sample_period) + 1;
+  if (samples > p.max_samples)
+    throw Error("max_samples", format_value(p.max_samples),
+                (source.empty() ? "" : source + ": ") + "the walk would have " + format_value(samples) +
+                    " samples (" + format_value(steps) + " steps, " + format_value(duration) +
+                    " s every sample_period = " + format_value(p.sample_period) + " s; about " +
+                    format_value(std::round(samples * 800e-9 * 10) / 10) +
+                    " GB of gait CSV), more than max_samples = " + format_value(p.max_samples) +
+                    ": walk fewer steps, sample less often or raise max_samples");
 }
 
 const char* to_string(Interpolation value) noexcept {

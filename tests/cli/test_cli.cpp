@@ -111,6 +111,71 @@ TEST(Cli, FailedRunLeavesAnExistingOutputUntouched) {
     EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
 }
 
+TEST(Cli, AWalkToAFullStandardOutputFailsInOneLine) {
+  // The shell's own redirection, so that standard output itself is /dev/full.
+  const fs::path err = cli.dir() / "full.err";
+  const std::string command = std::string("'") + BIPED7_CLI + "' walk --quiet >/dev/full 2>'" + err.string() + "'";
+  const int raw = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  CliRun run;
+  run.status = WEXITSTATUS(raw);
+  run.err = read_file(err);
+  EXPECT_EQ(run.status, 3);
+  expect_one_error_line(run, "--output = -: write to standard output failed: No space left on device");
+}
+
+TEST(Cli, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
+  const fs::path config = cli.dir() / "in.yaml";
+  write_file(config, "steps: 2\n");
+  for (const char* command : {"walk", "config", "optimize", "trajectory", "simulate"}) {
+    const CliRun run =
+        cli(std::string(command) + " --config '" + config.string() + "' --output '" + config.string() + "'");
+    EXPECT_EQ(run.status, 3) << command;
+    expect_one_error_line(run, "is the --config file: writing it would destroy the input");
+    EXPECT_EQ(read_file(config), "steps: 2\n") << command;
+  }
+}
+
+TEST(Cli, InputsThatAreNoFilesOrTooLargeAreRefusedInOneLine) {
+  const CliRun empty = cli("model --urdf ''");
+  EXPECT_EQ(empty.status, 3);
+  expect_one_error_line(empty, "--urdf = '' must name a file (leave --urdf out for the bundled robot)");
+  const CliRun empty_config = cli("walk --config '' --quiet");
+  EXPECT_EQ(empty_config.status, 3);
+  expect_one_error_line(empty_config, "--config = '' must name a file (leave --config out for Table 1's gait)");
+  const CliRun directory = cli("walk --quiet --config '" + cli.dir().string() + "'");
+  EXPECT_EQ(directory.status, 3);
+  expect_one_error_line(directory, "is a directory, must name a file");
+  EXPECT_TRUE(directory.out.empty());
+  const CliRun endless = cli("model --urdf /dev/zero");
+  EXPECT_EQ(endless.status, 3);
+  expect_one_error_line(endless, "--urdf = /dev/zero is larger than an input may be (16 MiB)");
+  // Nested far deeper than a robot description: refused before the XML parser recurses.
+  std::string deep = "<robot name='deep'>";
+  for (int i = 0; i < 100000; ++i) deep += "<link>";
+  for (int i = 0; i < 100000; ++i) deep += "</link>";
+  deep += "</robot>";
+  const fs::path path = cli.dir() / "deep.urdf";
+  write_file(path, deep);
+  const CliRun nested = cli("model --urdf '" + path.string() + "'");
+  EXPECT_EQ(nested.status, 3);
+  expect_one_error_line(nested,
+                        "not a robot description: its elements nest 100001 deep, more than the 64 a URDF may have");
+}
+
+TEST(Cli, NonFiniteNumbersOnTheCommandLineAreRefusedNamingTheOption) {
+  const CliRun q = cli("dynamics --q 0 0.6 nan 0 0 0 0 0 0 --qd 0 0 0 0 0 0 0 0 0");
+  EXPECT_EQ(q.status, 3);
+  expect_one_error_line(q, "--q = nan (value 3 of 9) must be a finite number");
+  const CliRun qd = cli("dynamics --q 0 0.6 0 0 0 0 0 0 0 --qd 0 0 0 0 0 inf 0 0 0");
+  EXPECT_EQ(qd.status, 3);
+  expect_one_error_line(qd, "--qd = inf (value 6 of 9) must be a finite number");
+  const CliRun mass = cli("simulate --mass-error nan --quiet");
+  EXPECT_EQ(mass.status, 3);
+  expect_one_error_line(mass, "--mass-error = nan must be a finite number greater than -1");
+  EXPECT_TRUE(mass.out.empty());
+}
+
 class CliBadUrdf : public ::testing::TestWithParam<testing::BadUrdf> {};
 
 TEST_P(CliBadUrdf, ExitsWithStatus3AndOneLine) {

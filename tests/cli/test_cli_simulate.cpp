@@ -132,7 +132,7 @@ TEST(CliSimulate, BadFlags) {
   EXPECT_THAT(r.err, HasSubstr("--controller: pid not in {adaptive,computed-torque}"));
   r = cli("simulate --mass-error -1.5 --output " + out.string());
   EXPECT_EQ(r.status, 3) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("--mass-error = -1.5 must be a number greater than -1"));
+  EXPECT_THAT(r.err, HasSubstr("--mass-error = -1.5 must be a finite number greater than -1"));
   r = cli("simulate --mass-error heavy --output " + out.string());
   EXPECT_EQ(r.status, 2) << r.err;
   std::ifstream in(out);

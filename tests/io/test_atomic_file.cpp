@@ -123,6 +123,80 @@ TEST(AtomicFile, ASymbolicLinkStaysALinkAndItsFileIsReplaced) {
   EXPECT_EQ(entries(dir), 2u);  // no temporary left
 }
 
+TEST(AtomicFile, AReplacedFileKeepsItsPermissions) {
+  const fs::path dir = scratch_dir("mode");
+  const fs::path target = dir / "private.csv";
+  { std::ofstream(target) << "old\n"; }
+  ::chmod(target.c_str(), 0600);
+  write_file_atomically(target.string(), "new\n");
+  struct stat st {};
+  ASSERT_EQ(::stat(target.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 07777, 0600u);
+  EXPECT_EQ(read(target), "new\n");
+}
+
+TEST(AtomicFile, ADanglingSymbolicLinkIsFollowedAndStaysALink) {
+  const fs::path dir = scratch_dir("dangling");
+  const fs::path link = dir / "link.csv";
+  fs::create_symlink("made.csv", link);  // names a file not yet there
+  write_file_atomically(link.string(), "new\n");
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(read(dir / "made.csv"), "new\n");
+  EXPECT_EQ(entries(dir), 2u);
+}
+
+TEST(AtomicFile, AFileNameOfTheLongestLengthIsWritten) {
+  // 255 bytes, the most a name may have: the temporary's longer name is cut to fit.
+  const fs::path dir = scratch_dir("long");
+  const fs::path target = dir / (std::string(251, 'a') + ".csv");
+  write_file_atomically(target.string(), "new\n");
+  EXPECT_EQ(read(target), "new\n");
+  EXPECT_EQ(entries(dir), 1u);
+}
+
+TEST(AtomicFile, AnOutputThatIsAnInputIsRefusedNamingBoth) {
+  const fs::path dir = scratch_dir("input");
+  const fs::path config = dir / "gait.yaml", alias = dir / "alias.yaml";
+  { std::ofstream(config) << "steps: 4\n"; }
+  fs::create_symlink(config.filename(), alias);
+  try {
+    refuse_output_onto_inputs(alias.string(), {{"--urdf", ""}, {"--config", config.string()}});
+    ADD_FAILURE() << "not refused";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.parameter(), "--output");
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("is the --config file"));
+  }
+  EXPECT_EQ(read(config), "steps: 4\n");
+  // Another file, standard output and a file not yet there pass.
+  EXPECT_NO_THROW(refuse_output_onto_inputs((dir / "out.yaml").string(), {{"--config", config.string()}}));
+  EXPECT_NO_THROW(refuse_output_onto_inputs("-", {{"--config", config.string()}}));
+}
+
+TEST(AtomicFile, AFailedWriteToStandardOutputIsAnError) {
+  // Standard output on /dev/full: every write fails with ENOSPC, however small.
+  const int saved = ::dup(STDOUT_FILENO);
+  const int full = ::open("/dev/full", O_WRONLY);
+  ASSERT_GE(full, 0);
+  std::fflush(stdout);
+  ::dup2(full, STDOUT_FILENO);
+  bool threw = false;
+  try {
+    AtomicFile file("-");
+    // More than the buffer, written as the walk's writer does: the failed fwrite leaves nothing
+    // to flush, and commit must still see the error.
+    const std::string text(1 << 17, 'x');
+    if (std::fwrite(text.data(), 1, text.size(), file.stream()) == text.size()) ADD_FAILURE() << "wrote to /dev/full";
+    file.commit();
+  } catch (const Error&) {
+    threw = true;
+  }
+  std::clearerr(stdout);
+  ::dup2(saved, STDOUT_FILENO);
+  ::close(saved);
+  ::close(full);
+  EXPECT_TRUE(threw);
+}
+
 TEST(AtomicFile, DirectoryAsTargetIsAnError) {
   const fs::path dir = scratch_dir("dir");
   EXPECT_THROW(AtomicFile file(dir.string()), Error);

@@ -188,7 +188,19 @@ const std::vector<BadParams>& bad_params() {
        "sample_period = 0 s must be positive"},
       {"SamplePeriodBeyondDoubleSupport", [](GaitParams& p) { p.sample_period = 0.5; }, "sample_period", "0.5",
        "sample_period = 0.5 s must not exceed double_support_time = 0.18 s, or double support is never sampled"},
-      {"GravityZero", [](GaitParams& p) { p.gravity = 0; }, "gravity", "0", "gravity = 0 m/s^2 must be positive"},
+      {"GravityZero", [](GaitParams& p) { p.gravity = 0; }, "gravity", "0",
+       "gravity = 0 m/s^2 must lie strictly between 0 and 1000 m/s^2"},
+      {"GravityBeyondAnyPlanet", [](GaitParams& p) { p.gravity = 1e308; }, "gravity", "1e+308",
+       "gravity = 1e+308 m/s^2 must lie strictly between 0 and 1000 m/s^2"},
+      {"ZmpRegionCheckedWhereNothingReadsIt",
+       [](GaitParams& p) {
+         p.hip_motion = HipMotion::huang;  // with the moving ZMP: no pass reads the region
+         p.zmp_region = ZmpRegion{false, 0.1, nan};
+       },
+       "zmp_region.max", "nan", "zmp_region.max = nan m must be a finite number"},
+      {"WalkLargerThanMaxSamples", [](GaitParams& p) { p.sample_period = 1e-7; }, "max_samples", "1000000",
+       "the walk would have 45000001 samples (4 steps, 4.5 s every sample_period = 1e-07 s; about 36 GB of gait "
+       "CSV), more than max_samples = 1000000: walk fewer steps, sample less often or raise max_samples"},
       {"ZmpRegionReversed",
        [](GaitParams& p) {
          p.zmp_mode = ZmpMode::fixed;
@@ -284,11 +296,6 @@ TEST(GaitParamsValidate, AcceptsTheBoundsThatAreValid) {
       {"sample_period = T_d", [](GaitParams& p) { p.sample_period = p.double_support_time; }},
       {"T_m just after T_d", [](GaitParams& p) { p.ankle_peak_time = std::nextafter(0.18, 1.0); }},
       {"L_ao just below 2 D_s", [](GaitParams& p) { p.ankle_peak_distance = std::nextafter(1.0, 0.0); }},
-      {"moving ZMP on Huang's hip ignores its region",
-       [](GaitParams& p) {
-         p.hip_motion = HipMotion::huang;
-         p.zmp_region = ZmpRegion{false, 0.1, nan};
-       }},
       {"automatic region ignores min and max",
        [](GaitParams& p) {
          p.zmp_mode = ZmpMode::fixed;

@@ -93,8 +93,8 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, BalancedAtTable1Hips,
 // The chapter's finding (Figs. 1.8-1.13) with balanced hips: on level ground, up +10° and down
 // -8°, the lowered hip (0.50/0.52 m) needs more knee torque than the nominal one (Table 1's
 // 0.60/0.62 m), in its peak and in its RMS over the walk. (On Huang's hip the peak does not hold
-// uphill; docs/reproduction.md.) Measured: level 155.0 -> 197.2 N·m peak, 61.9 -> 88.9 RMS;
-// +10° 188.9 -> 211.8, 62.3 -> 88.4; -8° 160.7 -> 197.2, 64.9 -> 91.1.
+// uphill; docs/reproduction.md.) Measured: level 155.5 -> 197.6 N·m peak, 61.7 -> 87.3 RMS;
+// +10° 191.2 -> 211.8, 62.4 -> 88.4; -8° 155.8 -> 197.3, 63.3 -> 91.3.
 class KneeTorqueWithBalancedHips : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(KneeTorqueWithBalancedHips, IsHigherWithTheLoweredHipInPeakAndRms) {

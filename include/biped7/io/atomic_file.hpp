@@ -6,6 +6,8 @@
 
 #include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace biped7 {
 
@@ -14,7 +16,8 @@ namespace biped7 {
 /// target stays as it was. The path "-" writes to standard output instead, directly, and so
 /// does an existing target that is not a regular file (/dev/null, a named pipe): renaming a
 /// file over it would replace the device or the pipe. Through a symbolic link the file it names
-/// is replaced, and the link stays.
+/// is replaced (or, for a dangling link, created), and the link stays. A replaced file keeps its
+/// permissions.
 class AtomicFile {
  public:
   /// Creates the temporary file next to `path`. Throws biped7::Error naming `parameter`
@@ -39,7 +42,7 @@ class AtomicFile {
   /// over it would replace the device or pipe by a file).
   const std::string& temporary_path() const noexcept { return temporary_; }
 
-  /// Installs SIGINT/SIGTERM/SIGHUP handlers that delete the temporary files of every open
+  /// Installs SIGINT/SIGTERM/SIGHUP/SIGQUIT/SIGPIPE handlers that delete the temporary files of every open
   /// AtomicFile before the process dies, so that even an interrupted run leaves nothing behind.
   /// Call once from main(); harmless to call twice.
   static void remove_temporaries_on_signal();
@@ -53,6 +56,13 @@ class AtomicFile {
   bool committed_ = false;
   bool direct_ = false;  // the target is a device or a pipe: written in place, no temporary
 };
+
+/// Throws biped7::Error (naming `parameter`) when `output` is the same file as one of `inputs`
+/// (pairs of an option name and a path; "-" and empty paths are skipped): writing it would
+/// destroy what the run reads.
+void refuse_output_onto_inputs(const std::string& output,
+                               const std::vector<std::pair<std::string, std::string>>& inputs,
+                               const std::string& parameter = "--output");
 
 /// Writes `text` to `path` atomically ("-" for standard output).
 void write_file_atomically(const std::string& path, const std::string& text,

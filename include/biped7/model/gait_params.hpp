@@ -83,6 +83,10 @@ struct GaitParams {
   /// balanced (the ZMP's travel between samples).
   double zmp_tolerance = 0.002;
   double sample_period = 0.001;       ///< output sampling period in [s]
+  /// The most samples a walk may have (its duration over sample_period, plus one): a walk
+  /// larger than this is refused before any work, not found out by a full memory or disk. The
+  /// default, 1000 s at 1 ms, is about 0.8 GB of gait CSV.
+  double max_samples = 1e6;
   double gravity = 9.81;              ///< g in [m/s²]
   std::vector<TerrainSegment> terrain{TerrainSegment{}};  ///< one level segment of 4 steps
 };
