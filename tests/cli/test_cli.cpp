@@ -1,7 +1,14 @@
 // biped7-cli as a user runs it: exit statuses (0, 2, 3), one-line errors on standard error, the
 // config round trip, and every bad URDF and YAML of the shared table through the CLI.
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <thread>
 
 #include <cstdio>
 #include <cstdlib>
@@ -109,6 +116,59 @@ TEST(Cli, FailedRunLeavesAnExistingOutputUntouched) {
   EXPECT_EQ(read_file(out), "precious\n");
   for (const auto& entry : fs::directory_iterator(cli.dir()))
     EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
+}
+
+// Starts `biped7-cli walk` into `target`, waits until its temporary file exists beside it (the
+// walk is writing) and sends `signal_number`; returns the wait status.
+int walk_interrupted(const fs::path& config, const fs::path& target, int signal_number) {
+  const std::string cli_path = BIPED7_CLI, config_text = config.string(), target_text = target.string();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const rlimit no_core{0, 0};  // SIGQUIT would dump core
+    ::setrlimit(RLIMIT_CORE, &no_core);
+    const int null = ::open("/dev/null", O_RDWR);
+    ::dup2(null, STDIN_FILENO);
+    ::dup2(null, STDOUT_FILENO);
+    ::dup2(null, STDERR_FILENO);
+    ::execl(cli_path.c_str(), cli_path.c_str(), "walk", "--quiet", "--config", config_text.c_str(), "--output",
+            target_text.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const auto writing = [&] {
+    for (const auto& entry : fs::directory_iterator(target.parent_path()))
+      if (entry.path().filename().string().find(".tmp.") != std::string::npos) return true;
+    return false;
+  };
+  for (int i = 0; i < 20000 && !writing(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  EXPECT_TRUE(writing()) << "no temporary file appeared";
+  ::kill(pid, signal_number);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return status;
+}
+
+TEST(Cli, AWalkInterruptedBySignalLeavesTheOldFileWithItsModeAndNoTemporary) {
+  for (int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE}) {
+    const fs::path dir = cli.dir() / ("signal_" + std::to_string(signal_number));
+    fs::create_directories(dir);
+    const fs::path config = dir / "long.yaml", target = dir / "walk.csv";
+    // Long enough to be written for a while: the signal comes while it is.
+    write_file(config, "hip_motion: huang\nterrain: [{type: level, steps: 400}]\n");
+    write_file(target, "old\n");
+    ::chmod(target.c_str(), 0640);
+    const int status = walk_interrupted(config, target, signal_number);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal_number) << "signal " << signal_number;
+    EXPECT_EQ(read_file(target), "old\n") << "signal " << signal_number;
+    struct stat st {};
+    ASSERT_EQ(::stat(target.c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 07777, 0640u);
+    std::size_t files = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
+      ++files;
+    }
+    EXPECT_EQ(files, 2u) << "signal " << signal_number;
+  }
 }
 
 TEST(Cli, AWalkToAFullStandardOutputFailsInOneLine) {
