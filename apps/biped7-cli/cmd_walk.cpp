@@ -1,4 +1,5 @@
 // biped7-cli walk: the whole walking motion as the gait CSV, with a summary on standard error.
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -18,7 +19,7 @@ struct WalkOptions : CommonOptions {
 };
 
 std::string summary_text(const WalkEvaluator<double>& walk, const WalkSummary& s) {
-  std::string out = "walk: " + std::to_string(s.steps) + " steps, " + format_value(s.duration) + " s, " +
+  std::string out = "walk: " + std::to_string(s.steps) + " steps, " + format_value(std::round(s.duration * 1e9) / 1e9) + " s, " +
                     std::to_string(s.samples) + " samples\n";
   char line[256];
   if (const auto& b = walk.torso_balance()) {

@@ -135,7 +135,7 @@ void validate(const GaitParams& p, const std::string& source) {
   if (samples > p.max_samples)
     throw Error("max_samples", format_value(p.max_samples),
                 (source.empty() ? "" : source + ": ") + "the walk would have " + format_value(samples) +
-                    " samples (" + format_value(steps) + " steps, " + format_value(duration) +
+                    " samples (" + format_value(steps) + " steps, " + format_value(std::round(duration * 1e9) / 1e9) +
                     " s every sample_period = " + format_value(p.sample_period) + " s; about " +
                     format_value(std::round(samples * 800e-9 * 10) / 10) +
                     " GB of gait CSV), more than max_samples = " + format_value(p.max_samples) +
