@@ -37,6 +37,14 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::ValidationError& e) {
+    // A value outside its choices or range: invalid input, like every other bad value.
+    std::fprintf(stderr, "biped7-cli: error: %s\n", e.what());
+    return exit_invalid_input;
+  } catch (const CLI::ConversionError& e) {
+    // A value that is not a number where the option takes one.
+    std::fprintf(stderr, "biped7-cli: error: %s\n", e.what());
+    return exit_invalid_input;
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "biped7-cli: error: %s (see biped7-cli --help)\n", e.what());
     return exit_usage;

@@ -15,6 +15,8 @@
 #include <vector>
 
 #include <fcntl.h>
+#include <pthread.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -49,6 +51,9 @@ void unregister_temporary(const std::string& path) {
       slot_used[i].store(false);
     }
 }
+
+// The signals on which the temporaries are removed before the process dies.
+constexpr int removal_signals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE};
 
 extern "C" void remove_temporaries_and_die(int signal_number) {
   for (std::size_t i = 0; i < max_open; ++i)
@@ -125,13 +130,21 @@ AtomicFile::AtomicFile(std::string path, std::string parameter)
     }
   }
   std::string pattern = temporary_pattern(destination_);
+  // The signals that remove temporaries wait while the file is created and registered: one in
+  // between would leave it behind.
+  sigset_t removing, previous;
+  sigemptyset(&removing);
+  for (int s : removal_signals) sigaddset(&removing, s);
+  pthread_sigmask(SIG_BLOCK, &removing, &previous);
   const int fd = ::mkstemp(pattern.data());
+  const int create_error = errno;
+  if (fd >= 0) register_temporary(pattern);
+  pthread_sigmask(SIG_SETMASK, &previous, nullptr);
   if (fd < 0)
     throw Error(parameter_, path_,
                 parameter_ + " = " + path_ + ": cannot write in directory " + directory_of(destination_) +
-                    ": " + std::strerror(errno));
+                    ": " + std::strerror(create_error));
   temporary_ = pattern;
-  register_temporary(temporary_);
   // The permissions of the file replaced (0600 stays 0600), or those an ordinary new file would
   // get (mkstemp makes it 0600).
   if (exists) {
@@ -214,7 +227,7 @@ void AtomicFile::commit() {
 }
 
 void AtomicFile::remove_temporaries_on_signal() {
-  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE}) std::signal(s, remove_temporaries_and_die);
+  for (int s : removal_signals) std::signal(s, remove_temporaries_and_die);
 }
 
 void refuse_output_onto_inputs(const std::string& output,

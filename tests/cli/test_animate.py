@@ -92,7 +92,7 @@ def page_checks(cli, src, work):
         ([bad], 3, "GAIT.csv = " + bad + ": not a gait CSV: its header row must start with t,step,phase,support"),
         ([short], 3, "GAIT.csv = " + short + ": column q_left_hip is missing"),
         ([text], 3, "GAIT.csv = " + text + ": line 4, column base_z = 'high' is not a finite number"),
-        ([csv, "--rate", "0"], 2, "--rate"),
+        ([csv, "--rate", "0"], 3, "--rate"),
     ]
     for extra, status, message in cases:
         r = run([cli, "animate"] + extra + ["--output", target])

@@ -65,6 +65,20 @@ TEST(Cli, UsageErrorsExitWithStatus2) {
   expect_one_error_line(unknown, "--wings");
 }
 
+TEST(Cli, BadOptionValuesAreInvalidInputLikeEveryOtherBadValue) {
+  // Outside the parser's choices or range, or not a number: 3, as for --objective or the YAML.
+  const CliRun stance =
+      cli("dynamics --q 0 0.6 0 0 0 0 0 0 0 --qd 0 0 0 0 0 0 0 0 0 --qdd 0 0 0 0 0 0 0 0 0 --stance middle");
+  EXPECT_EQ(stance.status, 3);
+  expect_one_error_line(stance, "--stance: middle not in {left,right}");
+  const CliRun leg = cli("plot gait.csv --output figures --leg middle");
+  EXPECT_EQ(leg.status, 3);
+  expect_one_error_line(leg, "--leg: middle not in {left,right}");
+  const CliRun heavy = cli("simulate --mass-error heavy");
+  EXPECT_EQ(heavy.status, 3);
+  expect_one_error_line(heavy, "--mass-error");
+}
+
 TEST(Cli, ModelPrintsTheRobot) {
   const CliRun run = cli("model");
   ASSERT_EQ(run.status, 0) << run.err;
@@ -164,7 +178,8 @@ TEST(Cli, AWalkInterruptedBySignalLeavesTheOldFileWithItsModeAndNoTemporary) {
     EXPECT_EQ(st.st_mode & 07777, 0640u);
     std::size_t files = 0;
     for (const auto& entry : fs::directory_iterator(dir)) {
-      EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
+      EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos)
+          << entry.path() << ", signal " << signal_number;
       ++files;
     }
     EXPECT_EQ(files, 2u) << "signal " << signal_number;

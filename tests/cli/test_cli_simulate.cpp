@@ -128,13 +128,13 @@ TEST(CliSimulate, BadFlags) {
   const fs::path out = cli.dir() / "keep.csv";
   write_file(out, "precious\n");
   CliRun r = cli("simulate --controller pid --output " + out.string());
-  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.status, 3) << r.err;  // a bad value, like every other
   EXPECT_THAT(r.err, HasSubstr("--controller: pid not in {adaptive,computed-torque}"));
   r = cli("simulate --mass-error -1.5 --output " + out.string());
   EXPECT_EQ(r.status, 3) << r.err;
   EXPECT_THAT(r.err, HasSubstr("--mass-error = -1.5 must be a finite number greater than -1"));
   r = cli("simulate --mass-error heavy --output " + out.string());
-  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.status, 3) << r.err;
   std::ifstream in(out);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(text, "precious\n");  // not clobbered
