@@ -70,7 +70,11 @@ class Parser {
                 const std::map<std::string, std::function<void(const YAML::Node&)>>& handlers) const {
     std::set<std::string> seen;
     for (const auto& entry : map) {
-      const std::string key = entry.first.as<std::string>();
+      if (!entry.first.IsScalar())
+        throw Error(where.empty() ? "key" : where, node_text(entry.first),
+                    source_ + ": a key " + (where.empty() ? "" : "of " + where + " ") + "must be a word such as " +
+                        handlers.begin()->first + ", not " + node_text(entry.first));
+      const std::string key = entry.first.Scalar();
       const std::string full = where.empty() ? key : where + "." + key;
       const auto handler = handlers.find(key);
       if (handler == handlers.end()) {

@@ -179,6 +179,8 @@ inline const std::vector<BadYaml>& bad_yamls() {
        "control.initial_error.qd.right_ankle = 50 rad/s must be finite and at most 10 rad/s in size"},
       {"control: {initial_error: {v: [0, 0, 0, 0, 0, 0]}}", "unknown key 'control.initial_error.v'"},
       {"- 1\n- 2", "a gait configuration must be a map"},
+      {"? [1, 2]\n: 3", "a key must be a word such as "},
+      {"control: {? {a: 1} : 2}", "a key of control must be a word such as "},
       {"step_length: [0.5", "not valid YAML"},
   };
   return cases;
