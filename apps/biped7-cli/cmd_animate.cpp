@@ -55,12 +55,28 @@ std::string number(double v) {
 
 std::string point(const Vector2d& p) { return "[" + number(p.x()) + "," + number(p.y()) + "]"; }
 
+/// One line of the CSV into `line`, at most 64 KiB (a row of `walk --detail` has about 2.5 KB):
+/// a file without line ends (/dev/zero) is refused instead of read whole into memory.
+bool read_line(std::istream& in, std::string& line, const std::string& path, long line_number) {
+  constexpr std::size_t max_line = std::size_t(64) << 10;
+  line.clear();
+  for (int c; (c = in.get()) != std::char_traits<char>::eof();) {
+    if (c == '\n') return true;
+    if (line.size() == max_line)
+      throw Error("GAIT.csv", path,
+                  "GAIT.csv = " + path + ": line " + std::to_string(line_number) +
+                      " is longer than a gait CSV row may be (64 KiB)");
+    line += static_cast<char>(c);
+  }
+  return !line.empty();
+}
+
 /// The gait's columns as JSON arrays, one frame per 1/rate s of gait time (and the last row).
 std::string gait_json(const std::string& path, double rate) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error("GAIT.csv", path, "GAIT.csv = " + path + ": cannot open the file for reading");
   std::string line;
-  std::getline(in, line);
+  read_line(in, line, path, 1);
   const std::vector<std::string> header = split(line);
   if (header.empty() || header[0] != "t")
     throw Error("GAIT.csv", path, "GAIT.csv = " + path + ": not a gait CSV: its header row must "
@@ -90,7 +106,7 @@ std::string gait_json(const std::string& path, double rate) {
     ++frames;
   };
   bool last_kept = false;
-  while (std::getline(in, line)) {
+  while (read_line(in, line, path, line_number + 1)) {
     ++line_number;
     if (line.empty() || line == "\r") continue;
     std::vector<std::string> f = split(line);

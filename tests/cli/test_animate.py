@@ -93,6 +93,7 @@ def page_checks(cli, src, work):
         ([short], 3, "GAIT.csv = " + short + ": column q_left_hip is missing"),
         ([text], 3, "GAIT.csv = " + text + ": line 4, column base_z = 'high' is not a finite number"),
         ([csv, "--rate", "0"], 3, "--rate"),
+        (["/dev/zero"], 3, "GAIT.csv = /dev/zero: line 1 is longer than a gait CSV row may be (64 KiB)"),
     ]
     for extra, status, message in cases:
         r = run([cli, "animate"] + extra + ["--output", target])
