@@ -3,7 +3,9 @@
 #include "biped7/io/urdf_loader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <cstdio>
 #include <fstream>
@@ -80,6 +82,47 @@ std::size_t element_depth(const std::string& xml) {
     }
   }
   return deepest;
+}
+
+// The text of attribute `name` in the start tag `tag` ("" when it has none).
+std::string attribute(const std::string& tag, const std::string& name) {
+  for (std::size_t at = tag.find(name); at != std::string::npos; at = tag.find(name, at + 1)) {
+    if (at == 0 || !std::isspace(static_cast<unsigned char>(tag[at - 1]))) continue;
+    std::size_t i = at + name.size();
+    while (i < tag.size() && std::isspace(static_cast<unsigned char>(tag[i]))) ++i;
+    if (i >= tag.size() || tag[i] != '=') continue;
+    ++i;
+    while (i < tag.size() && std::isspace(static_cast<unsigned char>(tag[i]))) ++i;
+    if (i >= tag.size() || (tag[i] != '"' && tag[i] != '\'')) continue;
+    const std::size_t end = tag.find(tag[i], i + 1);
+    return end == std::string::npos ? std::string() : tag.substr(i + 1, end - i - 1);
+  }
+  return "";
+}
+
+// urdfdom reads a mass it cannot parse ("nan", "inf", "heavy") as 0 without a word, so the
+// message would say "mass = 0 kg": each link's <mass value> text is checked here, so that the
+// message says what the file says.
+void check_mass_texts(const std::string& xml, const std::string& source) {
+  for (std::size_t at = xml.find("<link"); at != std::string::npos; at = xml.find("<link", at + 1)) {
+    if (at + 5 >= xml.size() || !(std::isspace(static_cast<unsigned char>(xml[at + 5])) || xml[at + 5] == '>'))
+      continue;
+    const std::size_t tag_end = xml.find('>', at);
+    if (tag_end == std::string::npos) return;
+    if (xml[tag_end - 1] == '/') continue;  // <link name="x"/>: no body
+    const std::string name = attribute(xml.substr(at, tag_end - at), "name");
+    const std::size_t body_end = std::min(xml.find("</link>", tag_end), xml.size());
+    const std::size_t mass = xml.find("<mass", tag_end);
+    if (mass == std::string::npos || mass >= body_end) continue;
+    const std::string value = attribute(xml.substr(mass, xml.find('>', mass) - mass), "value");
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    while (end && std::isspace(static_cast<unsigned char>(*end))) ++end;
+    if (value.empty() || !end || *end != '\0' || !std::isfinite(v))
+      throw Error("link " + name + " mass", value,
+                  source + ": link '" + name + "': mass = " + (value.empty() ? "missing" : value) +
+                      " kg, must be positive and finite");
+  }
 }
 
 urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml, std::string& reason) {
@@ -353,6 +396,7 @@ Model parse_model(const std::string& urdf_xml, const std::string& source) {
     throw Error(source, "nested " + std::to_string(depth) + " deep",
                 source + ": not a robot description: its elements nest " + std::to_string(depth) +
                     " deep, more than the " + std::to_string(max_urdf_depth) + " a URDF may have");
+  check_mass_texts(urdf_xml, source);
   std::string reason;
   const urdf::ModelInterfaceSharedPtr urdf_model = parse_with_urdfdom(urdf_xml, reason);
   if (!urdf_model)

@@ -63,6 +63,10 @@ inline const std::vector<BadUrdf>& bad_urdfs() {
       {"MissingContactFrame", {{R"("right_toe")", R"("right_tiptoe")"}}, "missing contact frame 'right_toe'"},
       {"ZeroMass", {{R"(<mass value="5.7"/>)", R"(<mass value="0"/>)"}}, "link 'left_shank': mass = 0 kg, must be positive"},
       {"NegativeMass", {{R"(<mass value="3.3"/>)", R"(<mass value="-3.3"/>)"}}, "link 'left_foot': mass = -3.3 kg, must be positive"},
+      // What the file says, not the 0 that urdfdom makes of a text it cannot read.
+      {"NanMass", {{R"(<mass value="43"/>)", R"(<mass value="nan"/>)"}}, "link 'torso': mass = nan kg, must be positive and finite"},
+      {"InfiniteMass", {{R"(<mass value="5.7"/>)", R"(<mass value="inf"/>)"}}, "link 'left_shank': mass = inf kg, must be positive and finite"},
+      {"WordMass", {{R"(<mass value="3.3"/>)", R"(<mass value="heavy"/>)"}}, "link 'left_foot': mass = heavy kg, must be positive and finite"},
       {"ZeroPitchInertia", {{R"(iyy="0.08")", R"(iyy="0")"}}, "link 'left_thigh': pitch inertia iyy = 0 kg m^2, must be positive"},
       {"MissingInertial",
        {{R"(<link name="right_shank">
