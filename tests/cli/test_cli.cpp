@@ -34,6 +34,7 @@ using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
 using testing::CliRun;
+using testing::expect_invalid_input;
 using testing::expect_one_error_line;
 
 using testing::read_file;
@@ -69,14 +70,11 @@ TEST(Cli, BadOptionValuesAreInvalidInputLikeEveryOtherBadValue) {
   // Outside the parser's choices or range, or not a number: 3, as for --objective or the YAML.
   const CliRun stance =
       cli("dynamics --q 0 0.6 0 0 0 0 0 0 0 --qd 0 0 0 0 0 0 0 0 0 --qdd 0 0 0 0 0 0 0 0 0 --stance middle");
-  EXPECT_EQ(stance.status, 3);
-  expect_one_error_line(stance, "--stance: middle not in {left,right}");
+  expect_invalid_input(stance, "--stance: middle not in {left,right}");
   const CliRun leg = cli("plot gait.csv --output figures --leg middle");
-  EXPECT_EQ(leg.status, 3);
-  expect_one_error_line(leg, "--leg: middle not in {left,right}");
+  expect_invalid_input(leg, "--leg: middle not in {left,right}");
   const CliRun heavy = cli("simulate --mass-error heavy");
-  EXPECT_EQ(heavy.status, 3);
-  expect_one_error_line(heavy, "--mass-error");
+  expect_invalid_input(heavy, "--mass-error");
 }
 
 TEST(Cli, ModelPrintsTheRobot) {
@@ -114,11 +112,9 @@ TEST(Cli, ConfigRoundTripPrintsTheSameText) {
 
 TEST(Cli, MissingFilesAreInvalidInput) {
   const CliRun urdf = cli("model --urdf /nonexistent.urdf");
-  EXPECT_EQ(urdf.status, 3);
-  expect_one_error_line(urdf, "--urdf = /nonexistent.urdf: cannot open");
+  expect_invalid_input(urdf, "--urdf = /nonexistent.urdf: cannot open");
   const CliRun config = cli("config --config /nonexistent.yaml");
-  EXPECT_EQ(config.status, 3);
-  expect_one_error_line(config, "--config = /nonexistent.yaml: cannot open");
+  expect_invalid_input(config, "--config = /nonexistent.yaml: cannot open");
 }
 
 TEST(Cli, FailedRunLeavesAnExistingOutputUntouched) {
@@ -195,8 +191,7 @@ TEST(Cli, AWalkToAFullStandardOutputFailsInOneLine) {
   CliRun run;
   run.status = WEXITSTATUS(raw);
   run.err = read_file(err);
-  EXPECT_EQ(run.status, 3);
-  expect_one_error_line(run, "--output = -: write to standard output failed: No space left on device");
+  expect_invalid_input(run, "--output = -: write to standard output failed: No space left on device");
 }
 
 TEST(Cli, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
@@ -213,18 +208,14 @@ TEST(Cli, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
 
 TEST(Cli, InputsThatAreNoFilesOrTooLargeAreRefusedInOneLine) {
   const CliRun empty = cli("model --urdf ''");
-  EXPECT_EQ(empty.status, 3);
-  expect_one_error_line(empty, "--urdf = '' must name a file (leave --urdf out for the bundled robot)");
+  expect_invalid_input(empty, "--urdf = '' must name a file (leave --urdf out for the bundled robot)");
   const CliRun empty_config = cli("walk --config '' --quiet");
-  EXPECT_EQ(empty_config.status, 3);
-  expect_one_error_line(empty_config, "--config = '' must name a file (leave --config out for Table 1's gait)");
+  expect_invalid_input(empty_config, "--config = '' must name a file (leave --config out for Table 1's gait)");
   const CliRun directory = cli("walk --quiet --config '" + cli.dir().string() + "'");
-  EXPECT_EQ(directory.status, 3);
-  expect_one_error_line(directory, "is a directory, must name a file");
+  expect_invalid_input(directory, "is a directory, must name a file");
   EXPECT_TRUE(directory.out.empty());
   const CliRun endless = cli("model --urdf /dev/zero");
-  EXPECT_EQ(endless.status, 3);
-  expect_one_error_line(endless, "--urdf = /dev/zero is larger than an input may be (16 MiB)");
+  expect_invalid_input(endless, "--urdf = /dev/zero is larger than an input may be (16 MiB)");
   // Nested far deeper than a robot description: refused before the XML parser recurses.
   std::string deep = "<robot name='deep'>";
   for (int i = 0; i < 100000; ++i) deep += "<link>";
@@ -233,21 +224,17 @@ TEST(Cli, InputsThatAreNoFilesOrTooLargeAreRefusedInOneLine) {
   const fs::path path = cli.dir() / "deep.urdf";
   write_file(path, deep);
   const CliRun nested = cli("model --urdf '" + path.string() + "'");
-  EXPECT_EQ(nested.status, 3);
-  expect_one_error_line(nested,
+  expect_invalid_input(nested,
                         "not a robot description: its elements nest 100001 deep, more than the 64 a URDF may have");
 }
 
 TEST(Cli, NonFiniteNumbersOnTheCommandLineAreRefusedNamingTheOption) {
   const CliRun q = cli("dynamics --q 0 0.6 nan 0 0 0 0 0 0 --qd 0 0 0 0 0 0 0 0 0");
-  EXPECT_EQ(q.status, 3);
-  expect_one_error_line(q, "--q = nan (value 3 of 9) must be a finite number");
+  expect_invalid_input(q, "--q = nan (value 3 of 9) must be a finite number");
   const CliRun qd = cli("dynamics --q 0 0.6 0 0 0 0 0 0 0 --qd 0 0 0 0 0 inf 0 0 0");
-  EXPECT_EQ(qd.status, 3);
-  expect_one_error_line(qd, "--qd = inf (value 6 of 9) must be a finite number");
+  expect_invalid_input(qd, "--qd = inf (value 6 of 9) must be a finite number");
   const CliRun mass = cli("simulate --mass-error nan --quiet");
-  EXPECT_EQ(mass.status, 3);
-  expect_one_error_line(mass, "--mass-error = nan must be a finite number greater than -1");
+  expect_invalid_input(mass, "--mass-error = nan must be a finite number greater than -1");
   EXPECT_TRUE(mass.out.empty());
 }
 
@@ -260,8 +247,7 @@ TEST_P(CliBadUrdf, ExitsWithStatus3AndOneLine) {
   const fs::path path = cli.dir() / (std::string(GetParam().name) + ".urdf");
   write_file(path, text);
   const CliRun run = cli("model --urdf '" + path.string() + "'");
-  EXPECT_EQ(run.status, 3);
-  expect_one_error_line(run, GetParam().message);
+  expect_invalid_input(run, GetParam().message);
   EXPECT_THAT(run.err, HasSubstr(path.string()));
   EXPECT_TRUE(run.out.empty());
 }
@@ -275,8 +261,7 @@ TEST_P(CliBadYaml, ExitsWithStatus3AndOneLine) {
   const fs::path path = cli.dir() / "bad_case.yaml";
   write_file(path, GetParam().yaml);
   const CliRun run = cli("config --config '" + path.string() + "'");
-  EXPECT_EQ(run.status, 3);
-  expect_one_error_line(run, GetParam().message);
+  expect_invalid_input(run, GetParam().message);
   EXPECT_TRUE(run.out.empty());
 }
 

@@ -83,4 +83,10 @@ inline void expect_one_error_line(const CliRun& run, const std::string& text) {
   EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
 }
 
+/// Status 3, invalid input, with expect_one_error_line's one line holding `text`.
+inline void expect_invalid_input(const CliRun& run, const std::string& text) {
+  EXPECT_EQ(run.status, 3) << run.err;
+  expect_one_error_line(run, text);
+}
+
 }  // namespace biped7::testing

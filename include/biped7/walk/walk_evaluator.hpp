@@ -344,7 +344,8 @@ void WalkEvaluator<Scalar>::distribute(const FootKinematics<Scalar> (&feet)[2], 
   const auto moment_about_zmp = [&](const Vector2<Scalar>& p) {
     return (p.y() - zmp.y()) * total.x() - (p.x() - zmp.x()) * total.y();
   };
-  // Rear and front foot by their contact intervals.
+  // Rear and front foot by their contact intervals; the rear foot is always in contact (with
+  // one foot down, it is that foot).
   const bool left_rear = !out.feet[1].in_contact ||
                          (out.feet[0].in_contact && out.feet[0].rear <= out.feet[1].rear);
   const Side rear = left_rear ? Side::left : Side::right;
@@ -374,9 +375,6 @@ void WalkEvaluator<Scalar>::distribute(const FootKinematics<Scalar> (&feet)[2], 
   Scalar w_rear(1);
   if (!f.in_contact) {
     r.cop = on_own_ground(rear);
-  } else if (!r.in_contact) {
-    w_rear = Scalar(0);
-    f.cop = on_own_ground(front);
   } else {
     // The unloaded foot's centre of pressure is where the shared case leaves it as its share
     // goes to zero: its contact nearest the other foot.
