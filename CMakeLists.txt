@@ -10,6 +10,7 @@ project(biped7
 option(BIPED7_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(BIPED7_BUILD_APPS "Build biped7-cli" ${PROJECT_IS_TOP_LEVEL})
 option(BIPED7_BUILD_BENCHMARKS "Build the Google Benchmark target 'bench'" OFF)
+option(BIPED7_BUILD_FUZZERS "Build the libFuzzer targets (Clang; the fuzz preset)" OFF)
 option(BIPED7_SANITIZER_BUILD "A sanitizer build: leave out the tests too heavy to compile under it" OFF)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
@@ -96,6 +97,11 @@ endif()
 if(BIPED7_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(BIPED7_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(BIPED7_BUILD_BENCHMARKS)

@@ -2,6 +2,7 @@
 // GaitParams, then validate(); and the inverse, to_yaml, in a fixed key order.
 #include "biped7/io/gait_config.hpp"
 
+#include <algorithm>
 #include <array>
 #include <fstream>
 #include <functional>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include "biped7/control/control_config.hpp"
@@ -226,19 +228,50 @@ class Parser {
   }
 
   // The one YAML document of the text (a second one, after `---`, would be ignored silently).
+  // The documents are counted first with the parser's events: yaml-cpp 0.7's LoadAll never
+  // returns on a token that starts no value (a lone ","), making one empty document after
+  // another at the same place, so a document that starts where the previous one did ends the
+  // count as invalid YAML.
   YAML::Node load(const std::string& text) const {
-    std::vector<YAML::Node> documents;
+    struct DocumentStarts : YAML::EventHandler {
+      std::vector<YAML::Mark> marks;
+      void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+      void OnDocumentEnd() override {}
+      void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+      void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+      void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+      void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+      void OnSequenceEnd() override {}
+      void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+      void OnMapEnd() override {}
+    };
+    auto not_yaml = [this](const std::string& what, const YAML::Mark& mark) {
+      return Error(source_, "not YAML",
+                   source_ + ": not valid YAML: " + what + " at line " + std::to_string(mark.line + 1));
+    };
+    YAML::Node root;
     try {
-      documents = YAML::LoadAll(text);
+      std::istringstream in(text);
+      YAML::Parser parser(in);
+      DocumentStarts starts;
+      while (parser.HandleNextDocument(starts)) {
+        const std::vector<YAML::Mark>& m = starts.marks;
+        if (m.size() >= 2 && m[m.size() - 1].pos == m[m.size() - 2].pos) {
+          const auto at = static_cast<std::size_t>(std::max(0, m.back().pos));
+          throw not_yaml(at < text.size() ? "'" + one_line(text.substr(at, 1)) + "' begins no value"
+                                          : "a token that begins no value",
+                         m.back());
+        }
+      }
+      if (starts.marks.size() > 1)
+        throw Error(source_, std::to_string(starts.marks.size()) + " documents",
+                    source_ + ": holds " + std::to_string(starts.marks.size()) +
+                        " YAML documents (separated by ---); a gait configuration is one");
+      if (!starts.marks.empty()) root = YAML::Load(text);
     } catch (const YAML::Exception& e) {
-      throw Error(source_, "not YAML", source_ + ": not valid YAML: " + e.msg + " at line " +
-                                           std::to_string(e.mark.line + 1));
+      throw not_yaml(e.msg, e.mark);
     }
-    if (documents.size() > 1)
-      throw Error(source_, std::to_string(documents.size()) + " documents",
-                  source_ + ": holds " + std::to_string(documents.size()) +
-                      " YAML documents (separated by ---); a gait configuration is one");
-    return documents.empty() ? YAML::Node() : documents.front();
+    return root;
   }
 
   GaitParams parse(const std::string& text) const {

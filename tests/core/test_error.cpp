@@ -171,3 +171,13 @@ TEST(FormatValue, ShortestAndPlainInTheDocumentedRange) {
 }
 
 }  // namespace
+
+// A name quoted from a file may hold any byte: the message stays one line, its control
+// characters written as the C escapes a reader can see.
+TEST(Error, ControlCharactersInTheMessageAreEscapedToKeepItOneLine) {
+  const Error e("link", "a\nb", std::string("link 'a\nb\tc\x01\x7f\r' is odd"));
+  EXPECT_STREQ(e.what(), "link 'a\\nb\\tc\\x01\\x7f\\r' is odd");
+  EXPECT_EQ(e.value(), "a\nb");  // the value itself is kept as given
+  EXPECT_EQ(biped7::one_line("plain text, \xc3\xa9 too"), "plain text, \xc3\xa9 too");  // UTF-8 is not control
+  EXPECT_EQ(biped7::one_line(std::string(1, '\0')), "\\x00");
+}

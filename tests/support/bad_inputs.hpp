@@ -186,6 +186,10 @@ inline const std::vector<BadYaml>& bad_yamls() {
       {"? [1, 2]\n: 3", "a key must be a word such as "},
       {"control: {? {a: 1} : 2}", "a key of control must be a word such as "},
       {"step_length: [0.5", "not valid YAML"},
+      // yaml-cpp 0.7 loops for ever, allocating, on a token that begins no value (found by
+      // fuzz_gait_yaml): refused with where it is.
+      {",", "not valid YAML: ',' begins no value at line 1"},
+      {"# a comment\n,,: 1", "not valid YAML: ',' begins no value at line 2"},
   };
   return cases;
 }

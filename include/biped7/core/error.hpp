@@ -21,9 +21,36 @@ enum class ErrorKind {
   infeasible,     ///< the request is well formed but cannot be met (exit 4)
 };
 
+/// `text` on one line: each control character (a line end, a tab, an escape, DEL) written as its
+/// C escape, `\n`, `\t` or `\xHH`, so that a name or a value quoted from a file or an argument
+/// can never break an error message in two or drive the terminal.
+inline std::string one_line(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte != 0x7f) {
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else {
+      static const char hex[] = "0123456789abcdef";
+      out += "\\x";
+      out += hex[byte >> 4];
+      out += hex[byte & 0xf];
+    }
+  }
+  return out;
+}
+
 /// A configuration-time error. `what()` is one line a user can act on: it names the
 /// parameter, its value and what would be valid, e.g.
 /// "step_length = 1.5 m is out of reach: the leg reaches at most 0.58 m at hip_height_min = 0.6 m".
+/// The message is kept as one_line() of what it is given.
 class Error : public std::runtime_error {
  public:
   /// \param parameter the key, flag, file, link or joint at fault (e.g. "step_length")
@@ -31,7 +58,7 @@ class Error : public std::runtime_error {
   /// \param message   the whole one-line message
   Error(std::string parameter, std::string value, const std::string& message,
         ErrorKind kind = ErrorKind::invalid_input)
-      : std::runtime_error(message),
+      : std::runtime_error(one_line(message)),
         parameter_(std::move(parameter)),
         value_(std::move(value)),
         kind_(kind) {}
