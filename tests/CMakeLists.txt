@@ -1,6 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Every test runs with TMPDIR in the build tree's test-tmp/, which the fixture test_tmp_setup
+# empties first and test_tmp_litter checks is empty again after the last test: a test that
+# leaves anything in its temporary directory, pass or fail, fails the suite by name.
+set(BIPED7_TEST_TMPDIR "${CMAKE_CURRENT_BINARY_DIR}/test-tmp")
+set(BIPED7_TEST_PROPERTIES ENVIRONMENT "TMPDIR=${BIPED7_TEST_TMPDIR}" FIXTURES_REQUIRED test_tmp)
+
 # biped7_add_test(LAYER/NAME [extra sources...]): tests/LAYER/NAME.cpp mirrors
 # include/biped7/LAYER/<concept>.hpp. Each test sees tests/ on its include path (support/ and
 # witness/), the source tree's urdf/ and tests/data/ through compile definitions, and the
@@ -18,7 +24,7 @@ function(biped7_add_test path)
     target_compile_definitions(${name} PRIVATE BIPED7_CLI="$<TARGET_FILE:biped7-cli>")
     add_dependencies(${name} biped7-cli)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${BIPED7_TEST_PROPERTIES})
 endfunction()
 
 # One test per header, in the folder of its layer (include/biped7/<layer>/<concept>.hpp).
@@ -81,7 +87,8 @@ add_executable(test_gait_csv_scalar_fallback io/test_gait_csv.cpp ${PROJECT_SOUR
 target_include_directories(test_gait_csv_scalar_fallback PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(test_gait_csv_scalar_fallback PRIVATE biped7::biped7 fmt::fmt GTest::gmock GTest::gtest_main)
 target_compile_definitions(test_gait_csv_scalar_fallback PRIVATE BIPED7_GAIT_CSV_SCALAR)
-gtest_discover_tests(test_gait_csv_scalar_fallback DISCOVERY_TIMEOUT 60 TEST_PREFIX "ScalarFallback.")
+gtest_discover_tests(test_gait_csv_scalar_fallback DISCOVERY_TIMEOUT 60 TEST_PREFIX "ScalarFallback."
+                     PROPERTIES ${BIPED7_TEST_PROPERTIES})
 # The recursive Newton-Euler witness of the closed-form dynamics (tests/witness/rnea.hpp).
 biped7_add_test(witness/test_rnea)
 
@@ -137,3 +144,14 @@ add_test(NAME installed_package_consumer
     "-DCONSUMER_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(installed_package_consumer PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+
+# The tests above added with add_test (scripts, Python, the consumer) get the same TMPDIR and
+# fixture as the GoogleTest cases.
+get_property(biped7_script_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${biped7_script_tests} PROPERTIES ${BIPED7_TEST_PROPERTIES})
+add_test(NAME test_tmp_setup COMMAND ${CMAKE_COMMAND} -DDIR=${BIPED7_TEST_TMPDIR} -DMODE=setup
+                                     -P ${CMAKE_CURRENT_SOURCE_DIR}/test_tmp.cmake)
+add_test(NAME test_tmp_litter COMMAND ${CMAKE_COMMAND} -DDIR=${BIPED7_TEST_TMPDIR} -DMODE=check
+                                      -P ${CMAKE_CURRENT_SOURCE_DIR}/test_tmp.cmake)
+set_tests_properties(test_tmp_setup PROPERTIES FIXTURES_SETUP test_tmp)
+set_tests_properties(test_tmp_litter PROPERTIES FIXTURES_CLEANUP test_tmp)

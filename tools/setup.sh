@@ -4,6 +4,8 @@
 #   tools/setup.sh                 the build and the tests
 #   tools/setup.sh --with-figures  also matplotlib (biped7-cli plot) and Chromium (the test of
 #                                  the animation page); without them those tests are skipped
+#   tools/setup.sh --with-fuzzing  also Clang and its libFuzzer runtime (the fuzz preset)
+# The two options may be given together.
 set -euo pipefail
 
 packages=(
@@ -12,9 +14,13 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3
 )
-if [[ ${1:-} == --with-figures ]]; then
-  packages+=(python3-matplotlib fonts-dejavu-core chromium)
-fi
+for option in "$@"; do
+  case $option in
+    --with-figures) packages+=(python3-matplotlib fonts-dejavu-core chromium) ;;
+    --with-fuzzing) packages+=(clang-14 libclang-rt-14-dev) ;;
+    *) echo "setup: unknown option '$option': valid are --with-figures and --with-fuzzing" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

@@ -9,10 +9,13 @@
 #include <cstring>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <console_bridge/console.h>
 #include <urdf_model/model.h>
@@ -122,6 +125,83 @@ void check_mass_texts(const std::string& xml, const std::string& source) {
       throw Error("link " + name + " mass", value,
                   source + ": link '" + name + "': mass = " + (value.empty() ? "missing" : value) +
                       " kg, must be positive and finite");
+  }
+}
+
+// The start tags `<element ...>` of `xml` (comments left out), each with the text up to its
+// closing tag (empty for a tag closed by "/>").
+struct Element {
+  std::string tag, body;
+};
+std::vector<Element> elements(const std::string& xml, const std::string& element) {
+  std::string text;  // xml without its comments, which may hold any tag
+  for (std::size_t i = 0; i < xml.size();) {
+    const std::size_t open = xml.find("<!--", i);
+    text.append(xml, i, open == std::string::npos ? std::string::npos : open - i);
+    if (open == std::string::npos) break;
+    const std::size_t close = xml.find("-->", open + 4);
+    i = close == std::string::npos ? xml.size() : close + 3;
+  }
+  std::vector<Element> found;
+  const std::string start = "<" + element, end = "</" + element + ">";
+  for (std::size_t at = text.find(start); at != std::string::npos; at = text.find(start, at + 1)) {
+    const std::size_t after = at + start.size();
+    if (after >= text.size() || !(std::isspace(static_cast<unsigned char>(text[after])) || text[after] == '>' ||
+                                  text[after] == '/'))
+      continue;
+    const std::size_t tag_end = text.find('>', at);
+    if (tag_end == std::string::npos) break;
+    Element e{text.substr(at, tag_end - at), ""};
+    if (text[tag_end - 1] != '/') e.body = text.substr(tag_end, text.find(end, tag_end) - tag_end);
+    found.push_back(std::move(e));
+  }
+  return found;
+}
+
+// The tree the joints make of the links, checked before urdfdom builds it: a joint from a link
+// to itself, a link that hangs from two joints, a loop of joints, or a link that hangs from no
+// joint (a joint left out) would each get urdfdom's terse "two root links" or none, and make it
+// build a cycle of shared pointers that is never freed (found by fuzz_urdf).
+void check_joint_tree(const std::string& xml, const std::string& source) {
+  std::map<std::string, std::pair<std::string, std::string>> parent_of;  // child -> (joint, parent)
+  for (const Element& joint : elements(xml, "joint")) {
+    const std::string name = attribute(joint.tag, "name");
+    std::string parent, child;
+    for (const Element& p : elements(joint.body, "parent")) parent = attribute(p.tag, "link");
+    for (const Element& c : elements(joint.body, "child")) child = attribute(c.tag, "link");
+    if (parent.empty() || child.empty()) continue;  // urdfdom names what is missing
+    if (parent == child)
+      throw Error("joint " + name, parent,
+                  source + ": joint '" + name + "' joins link '" + parent + "' to itself: a joint joins two links");
+    const auto [it, first] = parent_of.emplace(child, std::make_pair(name, parent));
+    if (!first)
+      throw Error("link " + child, name,
+                  source + ": link '" + child + "' hangs from two joints, '" + it->second.first + "' and '" + name +
+                      "': every link but the root hangs from one");
+  }
+  for (const auto& [child, joint] : parent_of) {
+    std::string link = joint.second;
+    for (std::size_t up = 0; up <= parent_of.size(); ++up) {
+      if (link == child)
+        throw Error("joint " + joint.first, child,
+                    source + ": joint '" + joint.first + "' closes a loop of links through '" + child +
+                        "': the joints must make a tree");
+      const auto next = parent_of.find(link);
+      if (next == parent_of.end()) break;
+      link = next->second.second;
+    }
+  }
+  std::vector<std::string> roots;
+  for (const Element& link : elements(xml, "link")) {
+    const std::string name = attribute(link.tag, "name");
+    if (!name.empty() && parent_of.count(name) == 0) roots.push_back(name);
+  }
+  if (roots.size() > 1) {
+    std::string names;
+    for (const std::string& r : roots) names += (names.empty() ? "'" : ", '") + r + "'";
+    throw Error("joints", names,
+                source + ": links " + names + " hang from no joint: a joint is missing (every link but the " +
+                    "root 'torso' is the child of one)");
   }
 }
 
@@ -397,6 +477,7 @@ Model parse_model(const std::string& urdf_xml, const std::string& source) {
                 source + ": not a robot description: its elements nest " + std::to_string(depth) +
                     " deep, more than the " + std::to_string(max_urdf_depth) + " a URDF may have");
   check_mass_texts(urdf_xml, source);
+  check_joint_tree(urdf_xml, source);
   std::string reason;
   const urdf::ModelInterfaceSharedPtr urdf_model = parse_with_urdfdom(urdf_xml, reason);
   if (!urdf_model)

@@ -9,6 +9,7 @@
 The chromium mode exits 77 (ctest: skipped) when no Chromium is installed.
 """
 import argparse
+import atexit
 import json
 import os
 import re
@@ -206,6 +207,7 @@ def main():
     ap.add_argument("--source", required=True)
     args = ap.parse_args()
     work = tempfile.mkdtemp(prefix="biped7-animate-")
+    atexit.register(shutil.rmtree, work, True)  # pass or fail: the suite counts what is left
     if args.mode == "page":
         page_checks(args.cli, args.source, work)
     else:
@@ -214,7 +216,7 @@ def main():
             print("skipped: no chromium (apt-get install chromium)")
             return SKIP
         chromium_checks(args.cli, args.source, work, chromium)
-    print(f"test_animate {args.mode}: {'all checks passed' if not failures else f'{len(failures)} checks failed'} ({work})")
+    print(f"test_animate {args.mode}: {'all checks passed' if not failures else f'{len(failures)} checks failed'}")
     return 1 if failures else 0
 
 

@@ -6,12 +6,14 @@ Exit 77 (ctest: skipped) when no Python 3 here has matplotlib; the CLI picks its
 the same way (BIPED7_PYTHON, python3, /usr/bin/python3).
 """
 import argparse
+import atexit
 import concurrent.futures
 import glob
 import os
 import struct
 import subprocess
 import sys
+import shutil
 import tempfile
 import xml.etree.ElementTree as ET
 
@@ -108,6 +110,7 @@ def main():
     cli, src = args.cli, args.source
     data = os.path.join(src, "tests", "data", "figures")
     work = tempfile.mkdtemp(prefix="biped7-plot-")
+    atexit.register(shutil.rmtree, work, True)  # pass or fail: the suite counts what is left
 
     # 1. Each scenario: walk --detail, then plot; every panel, both formats, the right size.
     scenarios = sorted(glob.glob(os.path.join(src, "scenarios", "*.yaml")))
@@ -215,7 +218,7 @@ def main():
           f"no matplotlib: exit 3 and the message (got {r.returncode}: {r.stderr.strip()})")
 
     total = len(failures)
-    print(f"test_plot: {'all checks passed' if not total else f'{total} checks failed'} ({work})")
+    print(f"test_plot: {'all checks passed' if not total else f'{total} checks failed'}")
     return 1 if failures else 0
 
 

@@ -15,6 +15,7 @@
 
 #include "biped7/io/atomic_file.hpp"
 #include "biped7/core/error.hpp"
+#include "support/cli_run.hpp"
 
 namespace biped7 {
 namespace {
@@ -32,6 +33,7 @@ fs::path scratch_dir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("biped7_test_atomic_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
+  biped7::testing::remove_at_exit(dir);
   return dir;
 }
 

@@ -96,6 +96,31 @@ inline const std::vector<BadUrdf>& bad_urdfs() {
       {"MassOnFixedFrame",
        {{R"(<link name="left_sole"/>)", R"(<link name="left_sole"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>)"}},
        "joint 'left_sole_joint' is fixed to link 'left_sole', which has an <inertial>"},
+      // The joints' tree, checked before urdfdom (which leaks a cycle of links, found by fuzz_urdf).
+      {"JointToItself",
+       {{R"(<parent link="left_thigh"/>
+    <child link="left_shank"/>)", R"(<parent link="left_thigh"/>
+    <child link="left_thigh"/>)"}},
+       "joint 'left_knee' joins link 'left_thigh' to itself: a joint joins two links"},
+      {"LinkOnTwoJoints",
+       {{R"(<parent link="right_shank"/>
+    <child link="right_foot"/>)", R"(<parent link="right_shank"/>
+    <child link="left_foot"/>)"}},
+       "link 'left_foot' hangs from two joints, 'left_ankle' and 'right_ankle': every link but the root hangs from one"},
+      {"LoopOfJoints",
+       {{R"(<joint name="left_hip" type="revolute">
+    <parent link="torso"/>)", R"(<joint name="left_hip" type="revolute">
+    <parent link="left_foot"/>)"}},
+       "joint 'left_ankle' closes a loop of links through 'left_foot': the joints must make a tree"},
+      {"LeftOutJoint",
+       {{R"(<joint name="left_knee" type="revolute">
+    <parent link="left_thigh"/>
+    <child link="left_shank"/>
+    <origin xyz="0 0 -0.3" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="0" upper="2.6" effort="500" velocity="20"/>
+  </joint>)", ""}},
+       "links 'torso', 'left_shank' hang from no joint: a joint is missing (every link but the root 'torso' is the child of one)"},
       {"NotUrdfYaml", {{bundled_urdf_text(), "step_length: 0.5\n"}}, "not a valid URDF file"},
       {"NotUrdfHtml", {{bundled_urdf_text(), "<html><body>hello</body></html>"}}, "not a valid URDF file"},
       {"TruncatedUrdf", {{bundled_urdf_text(), bundled_urdf_text().substr(0, 3000)}}, "not a valid URDF file"},

@@ -11,7 +11,9 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <utility>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -35,7 +37,24 @@ inline void write_file(const std::filesystem::path& path, const std::string& tex
   std::ofstream(path) << text;
 }
 
-/// A fresh directory for this process, `<temp>/<prefix><pid>`, emptied on first use.
+/// Removes `dir` and all it holds when the test process exits, whether its tests passed or
+/// failed (the suite's test_tmp_litter counts what is left).
+inline void remove_at_exit(const std::filesystem::path& dir) {
+  struct Removals {
+    std::vector<std::filesystem::path> dirs;
+    ~Removals() {
+      for (const auto& d : dirs) {
+        std::error_code ignored;  // nothing to do at exit about a directory that will not go
+        std::filesystem::remove_all(d, ignored);
+      }
+    }
+  };
+  static Removals removals;
+  if (std::find(removals.dirs.begin(), removals.dirs.end(), dir) == removals.dirs.end()) removals.dirs.push_back(dir);
+}
+
+/// A fresh directory for this process, `<temp>/<prefix><pid>`, emptied on first use and
+/// removed at exit.
 inline std::filesystem::path scratch_dir(const std::string& prefix) {
   namespace fs = std::filesystem;
   const fs::path d = fs::temp_directory_path() / (prefix + std::to_string(::getpid()));
@@ -43,6 +62,7 @@ inline std::filesystem::path scratch_dir(const std::string& prefix) {
   if (emptied != d) {
     fs::remove_all(d);
     fs::create_directories(d);
+    remove_at_exit(d);
     emptied = d;
   }
   return d;
