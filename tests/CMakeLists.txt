@@ -108,6 +108,8 @@ if(TARGET biped7-cli)
   biped7_add_test(cli/test_cli_trajectory)
   biped7_add_test(cli/test_cli_optimize)
   biped7_add_test(cli/test_cli_simulate)
+  # docs/errors.md: every row's status and exact error line.
+  biped7_add_test(cli/test_errors_table)
   # Behaviour kept: every bundled scenario's outputs against their recorded hashes
   # (tests/golden/bundled_outputs.cmake says how to record them anew).
   add_test(NAME bundled_outputs_unchanged

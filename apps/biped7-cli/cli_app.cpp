@@ -26,6 +26,20 @@ void register_commands(CLI::App& app) {
 }
 
 int parse_and_report(CLI::App& app, int argc, const char* const* argv) {
+  // CLI11 says only "A subcommand is required" of a word that names none: name the valid ones.
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) {
+      known = known || command->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + command->get_name();
+    }
+    if (!known) {
+      std::fprintf(stderr, "biped7-cli: error: unknown subcommand '%s': valid are %s (see biped7-cli --help)\n",
+                   biped7::one_line(argv[1]).c_str(), names.c_str());
+      return exit_usage;
+    }
+  }
   try {
     app.parse(argc, argv);
     return exit_success;

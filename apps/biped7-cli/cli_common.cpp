@@ -1,5 +1,8 @@
 #include "cli_common.hpp"
 
+#include <cmath>
+#include <cstdlib>
+
 #include "biped7/core/error.hpp"
 #include "biped7/io/atomic_file.hpp"
 #include "biped7/io/gait_config.hpp"
@@ -17,7 +20,43 @@ void require_a_file_name(CLI::Option* option, const std::string& name, const std
   });
 }
 
+// The option's text as a number, if the whole of it is one.
+bool parse_number(const std::string& text, double& value) {
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return !text.empty() && end == text.c_str() + text.size();
+}
+
+std::string with_unit(const std::string& number, const std::string& unit) {
+  return unit.empty() ? number : number + " " + unit;
+}
+
 }  // namespace
+
+CLI::Validator number_between(double lower, double upper, const std::string& unit, bool lower_included) {
+  const std::string range = (lower_included ? "between " : "above ") + format_value(lower) + " and " +
+                            with_unit(format_value(upper), unit);
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        double v = 0;
+        if (!parse_number(text, v)) return "'" + text + "' is not a number";
+        const bool above = lower_included ? v >= lower : v > lower;
+        if (std::isfinite(v) && above && v <= upper) return "";
+        return with_unit(text, unit) + " must lie " + range;
+      },
+      "in " + range);
+}
+
+CLI::Validator positive_number(const std::string& unit) {
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        double v = 0;
+        if (!parse_number(text, v)) return "'" + text + "' is not a number";
+        if (std::isfinite(v) && v > 0) return "";
+        return with_unit(text, unit) + " must be a positive number";
+      },
+      "positive");
+}
 
 void add_urdf_option(CLI::App& command, std::string& urdf) {
   require_a_file_name(command.add_option("--urdf", urdf, "Robot description (default: the bundled urdf/biped7.urdf)"),

@@ -30,6 +30,15 @@ void add_urdf_option(CLI::App& command, std::string& urdf);
 /// Adds --urdf and --config (and --output when `with_output`) to `command`.
 void add_common_options(CLI::App& command, CommonOptions& options, bool with_output);
 
+/// A check for a numeric option: the value a finite number with lower < value <= upper (or
+/// lower <= value when `lower_included`), its message the shortest numbers and the unit, e.g.
+/// "--rate: 0 Hz must lie between 1 and 1000 Hz" (CLI11's own ranges print every digit of
+/// the largest double).
+CLI::Validator number_between(double lower, double upper, const std::string& unit, bool lower_included = true);
+
+/// A check for a positive finite number, e.g. "--stick-period: -1 s must be a positive number".
+CLI::Validator positive_number(const std::string& unit);
+
 /// Refuses (status 3) an --output that is the --urdf or --config file, or one of `more` (an
 /// option name and a path each): writing it would destroy the input.
 void refuse_output_onto_inputs(const CommonOptions& options,

@@ -103,7 +103,7 @@ void register_animate_command(CLI::App& app) {
   command->add_option("--output,-o", o->common.output, "The HTML file, '-' for standard output")
       ->required();
   command->add_option("--rate", o->rate, "Frames kept per second of gait time [Hz]")
-      ->check(CLI::Range(1.0, 1000.0))
+      ->check(number_between(1, 1000, "Hz"))
       ->capture_default_str();
   command->callback([o] { animate(*o); });
 }

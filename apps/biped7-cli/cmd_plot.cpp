@@ -59,7 +59,7 @@ void register_plot_command(CLI::App& app) {
                       "Which panels to draw, e.g. abh (a, b and h need no --detail columns)")
       ->capture_default_str();
   command->add_option("--stick-period", o->stick_period, "Time between stick figures of panel a [s]")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number("s"))
       ->capture_default_str();
   command->callback([o] { plot(*o); });
 }

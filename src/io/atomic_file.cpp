@@ -228,6 +228,9 @@ void AtomicFile::commit() {
 
 void AtomicFile::remove_temporaries_on_signal() {
   for (int s : removal_signals) std::signal(s, remove_temporaries_and_die);
+  // A write past the file size limit (ulimit -f) fails with EFBIG instead of killing the
+  // process with SIGXFSZ, so that the failing write's error path removes the temporary.
+  std::signal(SIGXFSZ, SIG_IGN);
 }
 
 void refuse_output_onto_inputs(const std::string& output,

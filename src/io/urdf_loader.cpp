@@ -158,6 +158,35 @@ std::vector<Element> elements(const std::string& xml, const std::string& element
   return found;
 }
 
+// An attribute's text as the XML parser reads it: the character references (&#95;, &#x5f;)
+// and the five named entities replaced by their characters (others are left as written).
+std::string xml_text(const std::string& raw) {
+  std::string out;
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    const std::size_t semicolon = raw[i] == '&' ? raw.find(';', i) : std::string::npos;
+    if (semicolon == std::string::npos || semicolon - i > 10) {
+      out += raw[i];
+      continue;
+    }
+    const std::string name = raw.substr(i + 1, semicolon - i - 1);
+    static const std::map<std::string, char> named = {
+        {"amp", '&'}, {"lt", '<'}, {"gt", '>'}, {"quot", '"'}, {"apos", '\''}};
+    unsigned long code = 0;
+    char* end = nullptr;
+    if (const auto it = named.find(name); it != named.end()) {
+      out += it->second;
+    } else if (name.size() > 1 && name[0] == '#' &&
+               (code = std::strtoul(name.c_str() + (name[1] == 'x' ? 2 : 1), &end, name[1] == 'x' ? 16 : 10),
+                end && *end == '\0' && code > 0 && code < 0x80)) {
+      out += static_cast<char>(code);  // ASCII is all a link name of biped7 may hold
+    } else {
+      out += raw.substr(i, semicolon - i + 1);
+    }
+    i = semicolon;
+  }
+  return out;
+}
+
 // The tree the joints make of the links, checked before urdfdom builds it: a joint from a link
 // to itself, a link that hangs from two joints, a loop of joints, or a link that hangs from no
 // joint (a joint left out) would each get urdfdom's terse "two root links" or none, and make it
@@ -166,9 +195,10 @@ void check_joint_tree(const std::string& xml, const std::string& source) {
   std::map<std::string, std::pair<std::string, std::string>> parent_of;  // child -> (joint, parent)
   for (const Element& joint : elements(xml, "joint")) {
     const std::string name = attribute(joint.tag, "name");
-    std::string parent, child;
-    for (const Element& p : elements(joint.body, "parent")) parent = attribute(p.tag, "link");
-    for (const Element& c : elements(joint.body, "child")) child = attribute(c.tag, "link");
+    // The first <parent> and <child>, the ones urdfdom reads.
+    const std::vector<Element> parents = elements(joint.body, "parent"), children = elements(joint.body, "child");
+    const std::string parent = parents.empty() ? "" : xml_text(attribute(parents.front().tag, "link"));
+    const std::string child = children.empty() ? "" : xml_text(attribute(children.front().tag, "link"));
     if (parent.empty() || child.empty()) continue;  // urdfdom names what is missing
     if (parent == child)
       throw Error("joint " + name, parent,
@@ -193,7 +223,7 @@ void check_joint_tree(const std::string& xml, const std::string& source) {
   }
   std::vector<std::string> roots;
   for (const Element& link : elements(xml, "link")) {
-    const std::string name = attribute(link.tag, "name");
+    const std::string name = xml_text(attribute(link.tag, "name"));
     if (!name.empty() && parent_of.count(name) == 0) roots.push_back(name);
   }
   if (roots.size() > 1) {
@@ -480,9 +510,12 @@ Model parse_model(const std::string& urdf_xml, const std::string& source) {
   check_joint_tree(urdf_xml, source);
   std::string reason;
   const urdf::ModelInterfaceSharedPtr urdf_model = parse_with_urdfdom(urdf_xml, reason);
-  if (!urdf_model)
+  if (!urdf_model) {
+    // tinyxml2's word for a text without any XML element (an empty file, YAML, plain text).
+    if (reason == "Error document empty.") reason = "it holds no XML element (is it a URDF at all?)";
     throw Error(source, "not URDF",
                 source + ": not a valid URDF file" + (reason.empty() ? "" : ": " + reason));
+  }
   return Loader(*urdf_model, source).load();
 }
 

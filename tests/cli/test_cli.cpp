@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -128,70 +129,152 @@ TEST(Cli, FailedRunLeavesAnExistingOutputUntouched) {
     EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
 }
 
-// Starts `biped7-cli walk` into `target`, waits until its temporary file exists beside it (the
-// walk is writing) and sends `signal_number`; returns the wait status.
-int walk_interrupted(const fs::path& config, const fs::path& target, int signal_number) {
-  const std::string cli_path = BIPED7_CLI, config_text = config.string(), target_text = target.string();
+// Starts biped7-cli with `args` (its output `target`) in a child with `setup` applied and its
+// streams on /dev/null (standard error on `err` when given).
+pid_t start_cli(const std::vector<std::string>& args, const std::function<void()>& setup,
+                const fs::path& err = "/dev/null") {
+  std::vector<std::string> words{BIPED7_CLI};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  const std::string err_text = err.string();
   const pid_t pid = ::fork();
   if (pid == 0) {
     const rlimit no_core{0, 0};  // SIGQUIT would dump core
     ::setrlimit(RLIMIT_CORE, &no_core);
+    setup();
     const int null = ::open("/dev/null", O_RDWR);
+    const int error = ::open(err_text.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(null, STDIN_FILENO);
     ::dup2(null, STDOUT_FILENO);
-    ::dup2(null, STDERR_FILENO);
-    ::execl(cli_path.c_str(), cli_path.c_str(), "walk", "--quiet", "--config", config_text.c_str(), "--output",
-            target_text.c_str(), static_cast<char*>(nullptr));
+    ::dup2(error, STDERR_FILENO);
+    ::execv(argv[0], argv.data());
     ::_exit(127);
   }
-  const auto writing = [&] {
-    for (const auto& entry : fs::directory_iterator(target.parent_path()))
-      if (entry.path().filename().string().find(".tmp.") != std::string::npos) return true;
-    return false;
-  };
-  for (int i = 0; i < 20000 && !writing(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  EXPECT_TRUE(writing()) << "no temporary file appeared";
-  ::kill(pid, signal_number);
+  return pid;
+}
+
+bool holds_a_temporary(const fs::path& dir) {
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().filename().string().find(".tmp.") != std::string::npos) return true;
+  return false;
+}
+
+// Runs biped7-cli with `args` and sends `signal_number` once it is under way: for a command
+// that streams its output (walk, simulate) once its temporary file beside `target` exists, for
+// one that writes at its end (optimize) after `delay`. Returns the wait status.
+int interrupted(const std::vector<std::string>& args, const fs::path& target, int signal_number,
+                std::chrono::milliseconds delay) {
+  const pid_t pid = start_cli(args, [] {});
+  if (delay.count() > 0) {
+    std::this_thread::sleep_for(delay);
+  } else {
+    for (int i = 0; i < 20000 && !holds_a_temporary(target.parent_path()); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    EXPECT_TRUE(holds_a_temporary(target.parent_path())) << "no temporary file appeared";
+  }
   int status = 0;
+  EXPECT_EQ(::waitpid(pid, &status, WNOHANG), 0) << "finished before the signal: make it longer";
+  ::kill(pid, signal_number);
   ::waitpid(pid, &status, 0);
   return status;
 }
 
-TEST(Cli, AWalkInterruptedBySignalLeavesTheOldFileWithItsModeAndNoTemporary) {
-  for (int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE}) {
-    const fs::path dir = cli.dir() / ("signal_" + std::to_string(signal_number));
-    fs::create_directories(dir);
-    const fs::path config = dir / "long.yaml", target = dir / "walk.csv";
-    // Long enough to be written for a while: the signal comes while it is.
-    write_file(config, "hip_motion: huang\nterrain: [{type: level, steps: 400}]\n");
-    write_file(target, "old\n");
-    ::chmod(target.c_str(), 0640);
-    const int status = walk_interrupted(config, target, signal_number);
-    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal_number) << "signal " << signal_number;
-    EXPECT_EQ(read_file(target), "old\n") << "signal " << signal_number;
-    struct stat st {};
-    ASSERT_EQ(::stat(target.c_str(), &st), 0);
-    EXPECT_EQ(st.st_mode & 07777, 0640u);
-    std::size_t files = 0;
-    for (const auto& entry : fs::directory_iterator(dir)) {
-      EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos)
-          << entry.path() << ", signal " << signal_number;
-      ++files;
+// `dir` holds the old `target`, unchanged, with mode 0640, and `inputs` other files, no
+// temporary and nothing else.
+void expect_old_file_alone(const fs::path& dir, const fs::path& target, std::size_t inputs, const std::string& what) {
+  EXPECT_EQ(read_file(target), "old\n") << what;
+  struct stat st {};
+  ASSERT_EQ(::stat(target.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 07777, 0640u) << what;
+  std::size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path() << ", " << what;
+    ++files;
+  }
+  EXPECT_EQ(files, inputs + 1) << what;
+}
+
+// One long run of each subcommand that writes a file as it works or at its end: walk and
+// simulate stream their CSV, optimize writes its YAML when done.
+struct LongRun {
+  const char* name;
+  std::vector<std::string> args;  // after the subcommand, before --config and --output
+  const char* config;
+  std::chrono::milliseconds delay;  // 0: signal once the temporary exists
+};
+
+const std::vector<LongRun>& long_runs() {
+  using std::chrono::milliseconds;
+  static const std::vector<LongRun> runs = {
+      {"walk", {"walk", "--quiet"}, "hip_motion: huang\nterrain: [{type: level, steps: 400}]\n", milliseconds(0)},
+      {"simulate", {"simulate", "--quiet"}, "hip_motion: huang\nterrain: [{type: level, steps: 200}]\n",
+       milliseconds(0)},
+      {"optimize", {"optimize", "--quiet"}, "", milliseconds(700)},
+  };
+  return runs;
+}
+
+TEST(Cli, RunsInterruptedBySignalLeaveTheOldFileWithItsModeAndNoTemporary) {
+  for (const LongRun& run : long_runs()) {
+    for (int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE}) {
+      const std::string what = std::string(run.name) + ", signal " + std::to_string(signal_number);
+      const fs::path dir = cli.dir() / ("signal_" + std::string(run.name) + std::to_string(signal_number));
+      fs::create_directories(dir);
+      const fs::path config = dir / "long.yaml", target = dir / "out";
+      write_file(config, run.config);
+      write_file(target, "old\n");
+      ::chmod(target.c_str(), 0640);
+      std::vector<std::string> args = run.args;
+      args.insert(args.end(), {"--config", config.string(), "--output", target.string()});
+      const int status = interrupted(args, target, signal_number, run.delay);
+      EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal_number) << what;
+      expect_old_file_alone(dir, target, 1, what);
     }
-    EXPECT_EQ(files, 2u) << "signal " << signal_number;
   }
 }
 
-TEST(Cli, AWalkToAFullStandardOutputFailsInOneLine) {
+TEST(Cli, RunsOnAFullDiskFailInOneLineAndLeaveTheOldFile) {
+  // A file size limit (ulimit -f) as the full disk: 64 KiB, which each CSV passes, and 600 bytes
+  // for optimize's YAML of about 1.2 KB (the error line on standard error, a file here too, fits).
+  for (const LongRun& run : long_runs()) {
+    const fs::path dir = cli.dir() / ("full_disk_" + std::string(run.name));
+    fs::create_directories(dir);
+    const fs::path config = dir / "long.yaml", target = dir / "out", err = cli.dir() / "full_disk.err";
+    write_file(config, run.config);
+    write_file(target, "old\n");
+    ::chmod(target.c_str(), 0640);
+    std::vector<std::string> args = run.args;
+    args.insert(args.end(), {"--config", config.string(), "--output", target.string()});
+    const rlim_t limit = std::string(run.name) == "optimize" ? 600 : 64 << 10;
+    const pid_t pid = start_cli(args, [limit] {
+      const rlimit small{limit, limit};
+      ::setrlimit(RLIMIT_FSIZE, &small);
+    }, err);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    CliRun result;
+    result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.err = read_file(err);
+    expect_invalid_input(result, "--output = " + target.string() + ": write failed: File too large");
+    expect_old_file_alone(dir, target, 1, run.name);
+  }
+}
+
+TEST(Cli, RunsToAFullStandardOutputFailInOneLine) {
   // The shell's own redirection, so that standard output itself is /dev/full.
-  const fs::path err = cli.dir() / "full.err";
-  const std::string command = std::string("'") + BIPED7_CLI + "' walk --quiet >/dev/full 2>'" + err.string() + "'";
-  const int raw = std::system(command.c_str());
-  ASSERT_TRUE(WIFEXITED(raw));
-  CliRun run;
-  run.status = WEXITSTATUS(raw);
-  run.err = read_file(err);
-  expect_invalid_input(run, "--output = -: write to standard output failed: No space left on device");
+  for (const char* args : {"walk --quiet", "simulate --quiet", "trajectory", "config", "model"}) {
+    const fs::path err = cli.dir() / "full.err";
+    const std::string command = std::string("'") + BIPED7_CLI + "' " + args + " >/dev/full 2>'" + err.string() + "'";
+    const int raw = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(raw));
+    CliRun run;
+    run.status = WEXITSTATUS(raw);
+    run.err = read_file(err);
+    SCOPED_TRACE(args);
+    expect_invalid_input(run, "--output = -: write to standard output failed: No space left on device");
+  }
 }
 
 TEST(Cli, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {

@@ -157,7 +157,6 @@ def main():
     for name in ("a_stick_diagram", "h_joint_torque"):
         ref = os.path.join(data, f"reference_{name}.png")
         if args.regenerate_reference:
-            import shutil
             shutil.copyfile(os.path.join(out, name + ".png"), ref)
         diff = changed_pixels(os.path.join(out, name + ".png"), ref)
         check(diff < TOLERANCE, f"{name}: share of pixels changed from the reference {diff:.5f} < {TOLERANCE}")

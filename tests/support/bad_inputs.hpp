@@ -102,6 +102,10 @@ inline const std::vector<BadUrdf>& bad_urdfs() {
     <child link="left_shank"/>)", R"(<parent link="left_thigh"/>
     <child link="left_thigh"/>)"}},
        "joint 'left_knee' joins link 'left_thigh' to itself: a joint joins two links"},
+      // As urdfdom reads the link names: character references decoded, the first <child> taken.
+      {"JointToItselfThroughCharacterReferences",
+       {{R"(<child link="left_shank"/>)", R"(<child link="left&#95;th&#x69;gh"/><child link="left_shank"/>)"}},
+       "joint 'left_knee' joins link 'left_thigh' to itself: a joint joins two links"},
       {"LinkOnTwoJoints",
        {{R"(<parent link="right_shank"/>
     <child link="right_foot"/>)", R"(<parent link="right_shank"/>

@@ -43,8 +43,9 @@ class AtomicFile {
   const std::string& temporary_path() const noexcept { return temporary_; }
 
   /// Installs SIGINT/SIGTERM/SIGHUP/SIGQUIT/SIGPIPE handlers that delete the temporary files of every open
-  /// AtomicFile before the process dies, so that even an interrupted run leaves nothing behind.
-  /// Call once from main(); harmless to call twice.
+  /// AtomicFile before the process dies, so that even an interrupted run leaves nothing behind,
+  /// and ignores SIGXFSZ, so that a write past the file size limit is an error (EFBIG) that
+  /// removes the temporary. Call once from main(); harmless to call twice.
   static void remove_temporaries_on_signal();
 
  private:
