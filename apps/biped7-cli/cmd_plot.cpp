@@ -19,7 +19,7 @@ struct PlotOptions {
   std::vector<std::string> gaits;
   std::vector<std::string> labels;
   std::string leg = "left";
-  std::string panels = "abcdefgh";
+  std::string panels;  ///< empty: every panel the CSVs have the columns for
   double stick_period = 0.2;
 };
 
@@ -27,8 +27,9 @@ void plot(const PlotOptions& o) {
   // Load the robot here so a bad URDF gets the library's one-line message, not Python's.
   load_robot(o.common);
   const std::string urdf = o.common.urdf.empty() ? default_urdf_path() : o.common.urdf;
-  std::vector<std::string> args{"--output", o.common.output, "--urdf", urdf, "--leg", o.leg, "--panels", o.panels,
+  std::vector<std::string> args{"--output", o.common.output, "--urdf", urdf, "--leg", o.leg,
                                 "--stick-period", format_value(o.stick_period)};
+  if (!o.panels.empty()) args.insert(args.end(), {"--panels", o.panels});
   for (const std::string& l : o.labels) args.insert(args.end(), {"--label", l});
   args.push_back("--");
   args.insert(args.end(), o.gaits.begin(), o.gaits.end());
@@ -44,7 +45,8 @@ void register_plot_command(CLI::App& app) {
       "Draw the chapter's figure panels a-h (stick diagram over the terrain, ZMP and support "
       "polygon, thigh and shank COM velocity and acceleration, angular velocity and acceleration, "
       "inertial forces, joint torques) as SVG and PNG, from one gait CSV of `walk --detail`, or "
-      "two overlaid (e.g. nominal and lowered hip); needs Python 3 with matplotlib");
+      "two overlaid (e.g. nominal and lowered hip); from a CSV without --detail the panels a, b "
+      "and h, saying so; needs Python 3 with matplotlib");
   command->add_option("gaits", o->gaits, "GAIT.csv [GAIT2.csv]: the CSV of `biped7-cli walk --detail`")
       ->required()
       ->expected(1, 2);
@@ -56,8 +58,8 @@ void register_plot_command(CLI::App& app) {
       ->check(CLI::IsMember({"left", "right"}))
       ->capture_default_str();
   command->add_option("--panels", o->panels,
-                      "Which panels to draw, e.g. abh (a, b and h need no --detail columns)")
-      ->capture_default_str();
+                      "Which panels to draw, e.g. abh (a, b and h need no --detail columns; default: "
+                      "all that the CSVs have the columns for)");
   command->add_option("--stick-period", o->stick_period, "Time between stick figures of panel a [s]")
       ->check(positive_number("s"))
       ->capture_default_str();

@@ -179,11 +179,24 @@ def main():
     short = os.path.join(work, "short.csv")
     open(short, "w").write("\n".join(",".join(l.split(",")[:40]) for l in lines) + "\n")
     nodetail = ref_csv
+    # A nan where animate refuses one too, and an empty cell outside the cop_ columns.
+    header_fields = lines[0].split(",")
+
+    def with_cell(line_number, column, text):
+        rows = [l.split(",") for l in lines]
+        rows[line_number - 1][header_fields.index(column)] = text
+        return "\n".join(",".join(r) for r in rows) + "\n"
+    nan_csv, empty_csv = os.path.join(work, "nan.csv"), os.path.join(work, "empty.csv")
+    open(nan_csv, "w").write(with_cell(3, "base_x", "nan"))
+    open(empty_csv, "w").write(with_cell(4, "zmp_x", ""))
     cases = [
         ([os.path.join(work, "none.csv")], 3, "GAIT.csv = " + os.path.join(work, "none.csv") + ": no such file"),
         ([bad], 3, "GAIT.csv = " + bad + ": not a gait CSV: its header row must start with t,step,phase,support"),
         ([short], 3, "GAIT.csv = " + short + ": column grf_left_x is missing"),
-        ([nodetail], 3, "column left_thigh_com_vx is missing: panels c-g need the link columns that biped7-cli walk --detail writes"),
+        ([nodetail, "--panels", "ac"], 3,
+         "column left_thigh_com_vx is missing: panels c-g need the link columns that biped7-cli walk --detail writes"),
+        ([nan_csv], 3, "GAIT.csv = " + nan_csv + ": line 3, column base_x = 'nan' is not a finite number"),
+        ([empty_csv], 3, "GAIT.csv = " + empty_csv + ": line 4, column zmp_x is empty: only the cop_ columns may be"),
         ([ref_csv, "--panels", "az"], 3, "--panels = az: valid panels are letters of abcdefgh"),
         ([ref_csv, ref_csv, ref_csv], 2, "gaits"),
     ]
@@ -194,6 +207,17 @@ def main():
         check(r.returncode == status, f"plot {extra}: exit {status} (got {r.returncode})")
         check(len(lines_err) == 1 and lines_err[0].startswith("biped7-cli: error: ") and text in lines_err[0],
               f"plot {extra}: one line containing '{text}' (got {r.stderr.strip()!r})")
+    # Without --detail and without --panels: the panels it can (a, b, h), status 0, and one
+    # line saying which it left out.
+    out_nd = os.path.join(work, "nodetail")
+    r = run([cli, "plot", nodetail, "--output", out_nd])
+    check(r.returncode == 0, f"plot of a CSV without --detail: exit 0 (got {r.returncode}: {r.stderr.strip()})")
+    check(sorted(os.listdir(out_nd)) == sorted(f"{p}.{e}" for p in (PANELS[0], PANELS[1], PANELS[7])
+                                               for e in ("png", "svg")) if os.path.isdir(out_nd) else False,
+          "plot of a CSV without --detail draws exactly panels a, b and h")
+    check(r.stderr.count("\n") == 1 and "has no --detail columns" in r.stderr and
+          "left out panels c, d, e, f, g" in r.stderr,
+          f"plot of a CSV without --detail says in one line which panels it left out (got {r.stderr.strip()!r})")
     file_target = os.path.join(work, "a-file")
     open(file_target, "w").write("x")
     r = run([cli, "plot", ref_csv, "--panels", "a", "--output", file_target])

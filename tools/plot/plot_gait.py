@@ -101,7 +101,14 @@ def read_gait(path, np):
         if name in ("phase", "support"):
             data[name] = column
             continue
-        column = np.where(column == "", "nan", column)
+        # Only a foot's centre of pressure may be empty (the foot carries nothing); every other
+        # cell is a finite number, as animate checks too.
+        empty = column == ""
+        if empty.any() and not name.startswith("cop_"):
+            k = int(np.argmax(empty))
+            raise InvalidInput(f"GAIT.csv = {path}: line {k + 2}, column {name} is empty: "
+                               "only the cop_ columns may be")
+        column = np.where(empty, "nan", column)
         try:
             data[name] = column.astype(float)
         except ValueError:
@@ -111,6 +118,11 @@ def read_gait(path, np):
                 except ValueError:
                     raise InvalidInput(f"GAIT.csv = {path}: line {k + 2}, column {name} = "
                                        f"'{cell}' is not a number")
+        bad = ~np.isfinite(data[name]) & ~empty
+        if bad.any():
+            k = int(np.argmax(bad))
+            raise InvalidInput(f"GAIT.csv = {path}: line {k + 2}, column {name} = "
+                               f"'{column[k]}' is not a finite number")
     if not np.all(np.diff(data["t"]) > 0):
         k = int(np.argmax(~(np.diff(data["t"]) > 0)))
         raise InvalidInput(f"GAIT.csv = {path}: t = {data['t'][k + 1]:g} s on line {k + 3} does "
@@ -124,13 +136,14 @@ def read_gait(path, np):
     return data
 
 
-def require_detail(data, path, leg):
+def missing_detail(data, leg):
+    """The first link column of `walk --detail` that `data` lacks, or None."""
     for link in ("thigh", "shank", "foot"):
         for field in DETAIL_FIELDS:
             name = f"{leg}_{link}_{field}"
             if name not in data:
-                raise InvalidInput(f"GAIT.csv = {path}: column {name} is missing: panels c-g "
-                                   "need the link columns that biped7-cli walk --detail writes")
+                return name
+    return None
 
 
 def read_geometry(path):
@@ -460,26 +473,37 @@ def main(argv):
     parser.add_argument("--label", action="append", default=[], help="legend name of each CSV")
     parser.add_argument("--leg", choices=("left", "right"), default="left")
     parser.add_argument("--stick-period", type=float, default=0.2)
-    parser.add_argument("--panels", default=PANELS, help="which of the panels a-h to draw")
+    parser.add_argument("--panels", default=None,
+                        help="which of the panels a-h to draw (default: all the CSVs have columns for)")
     args = parser.parse_args(argv)
     if len(args.csv) > 2:
         raise InvalidInput(f"GAIT.csv: {len(args.csv)} files given: plot takes one, or two to overlay")
     if not (args.stick_period > 0):
         raise InvalidInput(f"--stick-period = {args.stick_period:g} s: must be > 0")
-    if not args.panels or any(p not in PANELS for p in args.panels):
+    if args.panels is not None and (not args.panels or any(p not in PANELS for p in args.panels)):
         raise InvalidInput(f"--panels = {args.panels}: valid panels are letters of {PANELS}")
     np, _, _ = setup_matplotlib()
     geo = read_geometry(args.urdf)
     gaits = []
     for i, path in enumerate(args.csv):
         d = read_gait(path, np)
-        if any(p in DETAIL_PANELS for p in args.panels):
-            require_detail(d, path, args.leg)
+        missing = missing_detail(d, args.leg)
+        if missing and args.panels is None:
+            # Asked for nothing in particular: draw what this CSV has the columns for.
+            print(f"plot: GAIT.csv = {path} has no --detail columns (no {missing}): left out panels "
+                  f"{', '.join(DETAIL_PANELS)}, which need the link columns of biped7-cli walk --detail",
+                  file=sys.stderr)
+            args.panels = "".join(p for p in PANELS if p not in DETAIL_PANELS)
+        elif missing and any(p in DETAIL_PANELS for p in args.panels):
+            raise InvalidInput(f"GAIT.csv = {path}: column {missing} is missing: panels c-g "
+                               "need the link columns that biped7-cli walk --detail writes")
         pts = forward_kinematics(d, geo, np)
         line = terrain_polyline(flat_feet(d, pts, np))
         name = args.label[i] if i < len(args.label) else os.path.splitext(os.path.basename(path))[0]
         gaits.append({"data": d, "points": pts, "terrain": line, "label": name,
                       "bounds": support_bounds(d, pts, line, np)})
+    if args.panels is None:
+        args.panels = PANELS
     if os.path.exists(args.output) and not os.path.isdir(args.output):
         raise InvalidInput(f"--output = {args.output}: exists and is not a directory")
     try:
