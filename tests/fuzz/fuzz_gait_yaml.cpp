@@ -10,31 +10,18 @@
 
 namespace {
 
-void check_gait(const std::string& text) {
+// `parse` of the text, then to_yaml of its result read back must give the same text again.
+template <class Parse>
+void check_round_trip(const std::string& text, Parse parse, const char* what) {
   try {
-    const std::string once = biped7::to_yaml(biped7::parse_gait_config(text, "fuzz.yaml"));
+    const std::string once = biped7::to_yaml(parse(text, "fuzz.yaml"));
     std::string twice;
     try {
-      twice = biped7::to_yaml(biped7::parse_gait_config(once, "round trip"));
+      twice = biped7::to_yaml(parse(once, "round trip"));
     } catch (const biped7::Error& e) {
-      biped7::fuzz::fail("the gait's to_yaml does not read back", e.what());
+      biped7::fuzz::fail(what, ("to_yaml does not read back: " + std::string(e.what())).c_str());
     }
-    if (once != twice) biped7::fuzz::fail("the gait's to_yaml round trip changed the text", once.c_str());
-  } catch (const biped7::Error& e) {
-    biped7::fuzz::check_one_line(e);
-  }
-}
-
-void check_control(const std::string& text) {
-  try {
-    const std::string once = biped7::to_yaml(biped7::parse_control_config(text, "fuzz.yaml"));
-    std::string twice;
-    try {
-      twice = biped7::to_yaml(biped7::parse_control_config(once, "round trip"));
-    } catch (const biped7::Error& e) {
-      biped7::fuzz::fail("the control section's to_yaml does not read back", e.what());
-    }
-    if (once != twice) biped7::fuzz::fail("the control section's round trip changed the text", once.c_str());
+    if (once != twice) biped7::fuzz::fail(what, ("the round trip changed the text: " + once).c_str());
   } catch (const biped7::Error& e) {
     biped7::fuzz::check_one_line(e);
   }
@@ -44,7 +31,7 @@ void check_control(const std::string& text) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  check_gait(text);
-  check_control(text);
+  check_round_trip(text, biped7::parse_gait_config, "the gait");
+  check_round_trip(text, biped7::parse_control_config, "the control: section");
   return 0;
 }
