@@ -152,7 +152,10 @@ std::vector<Element> elements(const std::string& xml, const std::string& element
     const std::size_t tag_end = text.find('>', at);
     if (tag_end == std::string::npos) break;
     Element e{text.substr(at, tag_end - at), ""};
-    if (text[tag_end - 1] != '/') e.body = text.substr(tag_end, text.find(end, tag_end) - tag_end);
+    // Without its closing tag the body stays empty (urdfdom refuses such a file), so that the
+    // bodies of many unclosed tags cannot add up to the square of the file's size.
+    const std::size_t close = text[tag_end - 1] == '/' ? std::string::npos : text.find(end, tag_end);
+    if (close != std::string::npos) e.body = text.substr(tag_end, close - tag_end);
     found.push_back(std::move(e));
   }
   return found;
@@ -209,16 +212,20 @@ void check_joint_tree(const std::string& xml, const std::string& source) {
                   source + ": link '" + child + "' hangs from two joints, '" + it->second.first + "' and '" + name +
                       "': every link but the root hangs from one");
   }
-  for (const auto& [child, joint] : parent_of) {
-    std::string link = joint.second;
-    for (std::size_t up = 0; up <= parent_of.size(); ++up) {
-      if (link == child)
-        throw Error("joint " + joint.first, child,
-                    source + ": joint '" + joint.first + "' closes a loop of links through '" + child +
+  // A loop: walking up from a link comes back to a link of the same walk. Each link is walked
+  // through once (`reached` keeps which walk reached it), so a long chain costs its length.
+  std::map<std::string, std::size_t> reached;
+  std::size_t walk = 0;
+  for (const auto& start : parent_of) {
+    ++walk;
+    for (auto at = parent_of.find(start.first); at != parent_of.end(); at = parent_of.find(at->second.second)) {
+      const auto [seen, first] = reached.emplace(at->first, walk);
+      if (first) continue;
+      if (seen->second == walk)
+        throw Error("joint " + at->second.first, at->first,
+                    source + ": joint '" + at->second.first + "' closes a loop of links through '" + at->first +
                         "': the joints must make a tree");
-      const auto next = parent_of.find(link);
-      if (next == parent_of.end()) break;
-      link = next->second.second;
+      break;  // joined an earlier walk, which ended without a loop
     }
   }
   std::vector<std::string> roots;
