@@ -16,8 +16,8 @@ bin=build/fuzz/tests/fuzz
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/biped7-fuzz.XXXXXX")
 keep=0
 trap '[[ $keep == 1 ]] || rm -rf "$scratch"' EXIT
-# Leaks are checked at the end of each input; symbolizing a report of the whole process's heap
-# could take minutes, so reports name addresses and tests/fuzz/README explains how to symbolize.
+# Leaks are checked after each input; a failure stops at once (abort_on_error), and its input
+# reruns alone as `build/fuzz/tests/fuzz/<target> <input>`.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 for target in "${targets[@]}"; do

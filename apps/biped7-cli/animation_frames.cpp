@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "biped7/core/error.hpp"
-#include "cli_common.hpp"
 
 namespace biped7::cli {
 namespace {
