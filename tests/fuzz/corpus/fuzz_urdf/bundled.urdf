@@ -2,7 +2,7 @@
 <!--
   biped7: the planar seven-link biped of Bagheri & Musavi (2007), Table 1.
 
-  Frames (CONVENTIONS.md): root link `torso`, its frame at the hip joint centre, z along the
+  Frames (docs/conventions.md): root link `torso`, its frame at the hip joint centre, z along the
   torso. Every joint is revolute about +y; a positive angle leans a link's z axis forward.
   The legs hang along -z; both hips sit at the torso origin (the model is sagittal: y = 0).
 
