@@ -10,7 +10,7 @@ project(biped7
 option(BIPED7_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(BIPED7_BUILD_APPS "Build biped7-cli" ${PROJECT_IS_TOP_LEVEL})
 option(BIPED7_BUILD_BENCHMARKS "Build the Google Benchmark target 'bench'" OFF)
-option(BIPED7_BUILD_FUZZERS "Build the libFuzzer targets (Clang; the fuzz preset)" OFF)
+option(BIPED7_BUILD_FUZZERS "Build the libFuzzer targets (Clang; the sanitize preset)" OFF)
 option(BIPED7_SANITIZER_BUILD "A sanitizer build: leave out the tests too heavy to compile under it" OFF)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
@@ -89,6 +89,16 @@ include(GNUInstallDirs)
 target_compile_definitions(biped7 PRIVATE
   BIPED7_SOURCE_URDF="${PROJECT_SOURCE_DIR}/urdf/biped7.urdf"
   BIPED7_INSTALLED_URDF="${CMAKE_INSTALL_FULL_DATADIR}/biped7/urdf/biped7.urdf")
+
+# libFuzzer's coverage instrumentation for the code the fuzz targets (tests/fuzz) feed: the
+# loaders and the validation behind them (and, in apps/, the CLI's option parsing and CSV
+# reading). Not for the numerics: there its comparison hooks would slow the sanitized suites
+# that share this build several times over (an optimize run took minutes instead of seconds).
+set(BIPED7_FUZZ_COVERAGE -fsanitize=fuzzer-no-link)
+if(BIPED7_BUILD_FUZZERS)
+  set_source_files_properties(src/io/urdf_loader.cpp src/io/gait_config.cpp src/io/input_file.cpp
+    src/model/gait_params.cpp PROPERTIES COMPILE_OPTIONS "${BIPED7_FUZZ_COVERAGE}")
+endif()
 
 if(BIPED7_BUILD_APPS)
   add_subdirectory(apps)

@@ -26,6 +26,12 @@ target_compile_definitions(biped7-cli-commands PRIVATE
   BIPED7_SOURCE_TOOLS="${PROJECT_SOURCE_DIR}/tools"
   BIPED7_INSTALLED_TOOLS="${CMAKE_INSTALL_FULL_DATADIR}/biped7/tools")
 set_target_properties(biped7-cli-commands PROPERTIES CXX_EXTENSIONS OFF)
+if(BIPED7_BUILD_FUZZERS)
+  # Coverage for the fuzz targets: the option parsing (registered in each subcommand's file) and
+  # the gait CSV reader; the numerics they call are in the library, uninstrumented.
+  get_target_property(biped7_cli_sources biped7-cli-commands SOURCES)
+  set_source_files_properties(${biped7_cli_sources} PROPERTIES COMPILE_OPTIONS "${BIPED7_FUZZ_COVERAGE}")
+endif()
 set_target_properties(biped7-cli PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}"
   CXX_EXTENSIONS OFF)

@@ -16,6 +16,14 @@ function(biped7_add_test path)
   add_executable(${name} ${path}.cpp ${ARGN})
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE biped7::biped7 GTest::gmock GTest::gtest_main)
+  # GoogleTest's TYPED_TEST_SUITE and INSTANTIATE_TEST_SUITE_P leave their variadic argument
+  # empty, which Clang's -Wpedantic reports (the sanitize preset builds with Clang).
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    target_compile_options(${name} PRIVATE -Wno-gnu-zero-variadic-macro-arguments)
+  endif()
+  if(BIPED7_SANITIZER_BUILD)
+    target_compile_definitions(${name} PRIVATE BIPED7_SANITIZER_BUILD=1)
+  endif()
   target_compile_definitions(${name} PRIVATE
     BIPED7_TEST_URDF="${PROJECT_SOURCE_DIR}/urdf/biped7.urdf"
     BIPED7_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -47,7 +55,7 @@ biped7_add_test(motion/test_gait_sample)
 # Under the sanitizers test_dynamics (1000-state witness comparisons instantiated for double,
 # long double and AutoDiff over the generated closed forms) takes minutes and gigabytes to
 # compile; the same closed forms run under the sanitizers in test_walk_evaluator, test_impact,
-# test_realtime and test_dynamics_no_malloc. The debug-asan preset sets BIPED7_SANITIZER_BUILD.
+# test_realtime and test_dynamics_no_malloc. The sanitize preset sets BIPED7_SANITIZER_BUILD.
 if(NOT BIPED7_SANITIZER_BUILD)
   biped7_add_test(dynamics/test_dynamics)
 endif()

@@ -1,27 +1,27 @@
 #!/bin/bash
-# Runs the libFuzzer targets of the fuzz preset (tests/fuzz) for SECONDS each, one after the
+# Runs the libFuzzer targets of the sanitize preset (tests/fuzz) for SECONDS each, one after the
 # other, each from its seed corpus tests/fuzz/corpus/<target> with its dictionary, into a scratch
 # corpus that is removed afterwards (the seed corpus is never written). A crash, hang (10 s for
 # one input), leak, memory beyond 2 GB or sanitizer report stops the run with status 1 and leaves
 # the input as <scratch>/<target>-crash-* (or -timeout-, -oom-, -leak-): add it to the seed
 # corpus as found-<what>, the regression input. Prints the executions and their rate per target.
-#   tools/fuzz.sh SECONDS [TARGET...]     (default: every target; build with the fuzz preset)
+#   tools/fuzz.sh SECONDS [TARGET...]     (default: every target; build with the sanitize preset)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:?usage: tools/fuzz.sh SECONDS [TARGET...]}
 shift
 targets=("$@")
 [[ ${#targets[@]} -gt 0 ]] || targets=(fuzz_urdf fuzz_gait_yaml fuzz_gait_csv fuzz_cli_options)
-bin=build/fuzz/tests/fuzz
+bin=build/sanitize/tests/fuzz
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/biped7-fuzz.XXXXXX")
 keep=0
 trap '[[ $keep == 1 ]] || rm -rf "$scratch"' EXIT
 # Leaks are checked after each input; a failure stops at once (abort_on_error), and its input
-# reruns alone as `build/fuzz/tests/fuzz/<target> <input>`.
+# reruns alone as `build/sanitize/tests/fuzz/<target> <input>`.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 for target in "${targets[@]}"; do
-  [[ -x $bin/$target ]] || { echo "fuzz: $bin/$target is not built (cmake --preset fuzz && cmake --build --preset fuzz)" >&2; exit 2; }
+  [[ -x $bin/$target ]] || { echo "fuzz: $bin/$target is not built (cmake --preset sanitize && cmake --build --preset sanitize)" >&2; exit 2; }
   name=${target#fuzz_}
   mkdir -p "$scratch/$target"
   log=$scratch/$target.log

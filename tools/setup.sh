@@ -4,7 +4,7 @@
 #   tools/setup.sh                 the build and the tests
 #   tools/setup.sh --with-figures  also matplotlib (biped7-cli plot) and Chromium (the test of
 #                                  the animation page); without them those tests are skipped
-#   tools/setup.sh --with-fuzzing  also Clang and its libFuzzer runtime (the fuzz preset)
+#   tools/setup.sh --with-fuzzing  also Clang and its libFuzzer runtime (the sanitize preset)
 # The two options may be given together.
 set -euo pipefail
 

@@ -239,6 +239,11 @@ TEST(Cli, RunsOnAFullDiskFailInOneLineAndLeaveTheOldFile) {
   // A file size limit (ulimit -f) as the full disk: 64 KiB, which each CSV passes, and 600 bytes
   // for optimize's YAML of about 1.2 KB (the error line on standard error, a file here too, fits).
   for (const LongRun& run : long_runs()) {
+#ifdef BIPED7_SANITIZER_BUILD
+    // Under the sanitizers optimize takes minutes to reach its write; its output goes through
+    // the same AtomicFile as walk's and simulate's, run here, and the release pass runs it.
+    if (std::string(run.name) == "optimize") continue;
+#endif
     const fs::path dir = cli.dir() / ("full_disk_" + std::string(run.name));
     fs::create_directories(dir);
     const fs::path config = dir / "long.yaml", target = dir / "out", err = cli.dir() / "full_disk.err";

@@ -1,10 +1,11 @@
-# libFuzzer targets (the fuzz preset: Clang, AddressSanitizer and UndefinedBehaviorSanitizer).
+# libFuzzer targets (the sanitize preset: Clang, AddressSanitizer and UndefinedBehaviorSanitizer).
 # Each runs over its seed corpus tests/fuzz/corpus/<target> (which also keeps every input that
 # once broke it) as a ctest, and is run longer by .ci/run and by hand (docs/errors.md, fuzzing).
 function(biped7_add_fuzzer name)
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE ${ARGN})
+  target_compile_options(${name} PRIVATE ${BIPED7_FUZZ_COVERAGE})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   set(corpus "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}")
   # -runs=0 over directories: each input once, the regression run.
