@@ -30,6 +30,15 @@ namespace {
 // Tolerance for "zero" in a URDF's decimal numbers (y coordinates, axis components, rotations).
 constexpr double zero_tolerance = 1e-9;
 
+// The ranges a link's numbers must lie in: wide for any walking robot, narrow enough that the
+// dynamics of a gait (masses times lengths squared times accelerations, g up to 1000 m/s^2)
+// stay far inside double precision, so that no result can overflow to inf or nan.
+constexpr double max_link_mass = 1e6;       // [kg]
+constexpr double max_pitch_inertia = 1e6;   // [kg m^2]
+constexpr double max_offset = 100;          // any joint origin or centre of mass coordinate [m]
+
+std::string mass_range_text() { return "must be positive, finite and at most " + format_value(max_link_mass) + " kg"; }
+
 // urdfdom reports why it rejects a file through console_bridge, on standard error. Collect those
 // lines instead, so that the reason becomes part of one biped7::Error line.
 class CollectingOutputHandler : public console_bridge::OutputHandler {
@@ -103,31 +112,6 @@ std::string attribute(const std::string& tag, const std::string& name) {
   return "";
 }
 
-// urdfdom reads a mass it cannot parse ("nan", "inf", "heavy") as 0 without a word, so the
-// message would say "mass = 0 kg": each link's <mass value> text is checked here, so that the
-// message says what the file says.
-void check_mass_texts(const std::string& xml, const std::string& source) {
-  for (std::size_t at = xml.find("<link"); at != std::string::npos; at = xml.find("<link", at + 1)) {
-    if (at + 5 >= xml.size() || !(std::isspace(static_cast<unsigned char>(xml[at + 5])) || xml[at + 5] == '>'))
-      continue;
-    const std::size_t tag_end = xml.find('>', at);
-    if (tag_end == std::string::npos) return;
-    if (xml[tag_end - 1] == '/') continue;  // <link name="x"/>: no body
-    const std::string name = attribute(xml.substr(at, tag_end - at), "name");
-    const std::size_t body_end = std::min(xml.find("</link>", tag_end), xml.size());
-    const std::size_t mass = xml.find("<mass", tag_end);
-    if (mass == std::string::npos || mass >= body_end) continue;
-    const std::string value = attribute(xml.substr(mass, xml.find('>', mass) - mass), "value");
-    char* end = nullptr;
-    const double v = std::strtod(value.c_str(), &end);
-    while (end && std::isspace(static_cast<unsigned char>(*end))) ++end;
-    if (value.empty() || !end || *end != '\0' || !std::isfinite(v))
-      throw Error("link " + name + " mass", value,
-                  source + ": link '" + name + "': mass = " + (value.empty() ? "missing" : value) +
-                      " kg, must be positive and finite");
-  }
-}
-
 // The start tags `<element ...>` of `xml` (comments left out), each with the text up to its
 // closing tag (empty for a tag closed by "/>").
 struct Element {
@@ -188,6 +172,58 @@ std::string xml_text(const std::string& raw) {
     i = semicolon;
   }
   return out;
+}
+
+// True when `text` holds exactly `count` finite decimal numbers, separated by white space.
+bool finite_numbers(const std::string& text, int count) {
+  const char* p = text.c_str();
+  for (int n = 0; n < count; ++n) {
+    char* end = nullptr;
+    const double v = std::strtod(p, &end);
+    if (end == p || !std::isfinite(v)) return false;
+    p = end;
+  }
+  while (std::isspace(static_cast<unsigned char>(*p))) ++p;
+  return *p == '\0';
+}
+
+// urdfdom reads a number it cannot parse ("nan", "inf", "heavy") as 0, or drops the element
+// around it, without a word, so that the message would say "mass = 0 kg" of a file that says
+// "nan". The numbers of every link's and joint's <mass>, <origin>, <inertia>, <axis> and
+// <limit> are checked here, so that the message says what the file says.
+void check_number_texts(const std::string& xml, const std::string& source) {
+  struct Numbers {
+    const char* element;
+    const char* attribute;
+    int count;
+  };
+  static constexpr Numbers numbers[] = {
+      {"origin", "xyz", 3},   {"origin", "rpy", 3},   {"axis", "xyz", 3},     {"inertia", "ixx", 1},
+      {"inertia", "ixy", 1},  {"inertia", "ixz", 1},  {"inertia", "iyy", 1},  {"inertia", "iyz", 1},
+      {"inertia", "izz", 1},  {"limit", "lower", 1},  {"limit", "upper", 1},  {"limit", "effort", 1},
+      {"limit", "velocity", 1}};
+  for (const char* kind : {"link", "joint"}) {
+    for (const Element& owner : elements(xml, kind)) {
+      const std::string name = xml_text(attribute(owner.tag, "name"));
+      const std::string who = std::string(kind) + " '" + name + "'";
+      if (std::string(kind) == "link")
+        for (const Element& mass : elements(owner.body, "mass")) {
+          const std::string value = xml_text(attribute(mass.tag, "value"));
+          if (!finite_numbers(value, 1))
+            throw Error("link " + name + " mass", value,
+                        source + ": " + who + ": mass = " + (value.empty() ? "missing" : value) + " kg, " +
+                            mass_range_text());
+        }
+      for (const Numbers& n : numbers)
+        for (const Element& e : elements(owner.body, n.element)) {
+          const std::string value = xml_text(attribute(e.tag, n.attribute));
+          if (value.empty() || finite_numbers(value, n.count)) continue;  // absent: urdfdom's default
+          throw Error(std::string(kind) + " " + name + " " + n.element + " " + n.attribute, value,
+                      source + ": " + who + ": <" + n.element + " " + n.attribute + "=\"" + value + "\"> must be " +
+                          (n.count == 1 ? std::string("a finite number") : std::to_string(n.count) + " finite numbers"));
+        }
+    }
+  }
 }
 
 // The tree the joints make of the links, checked before urdfdom builds it: a joint from a link
@@ -259,6 +295,8 @@ std::string vector_text(const urdf::Vector3& v) {
 }
 
 bool is_zero(double v) { return std::abs(v) <= zero_tolerance; }
+
+bool within_offset(double v) { return std::abs(v) <= max_offset; }  // false for nan
 
 bool is_identity(const urdf::Rotation& r) {
   double roll = 0, pitch = 0, yaw = 0;
@@ -394,6 +432,10 @@ class Loader {
       fail(parameter + " origin", rpy_text(pose.rotation),
            what + ": origin rpy = " + rpy_text(pose.rotation) +
                " must be (0 0 0): joint frames stay parallel to the torso at zero angles");
+    if (!(within_offset(pose.position.x) && within_offset(pose.position.z)))
+      fail(parameter + " origin", vector_text(pose.position),
+           what + ": origin xyz = " + vector_text(pose.position) + " must be finite and within " +
+               format_value(max_offset) + " m of its parent's origin");
     return {pose.position.x, pose.position.z};
   }
 
@@ -405,23 +447,23 @@ class Loader {
            "link '" + link_name + "' has no <inertial>: every one of the seven links needs its "
            "mass, centre of mass and inertia");
     const urdf::Inertial& in = *link->inertial;
-    if (!(std::isfinite(in.mass) && in.mass > 0))
+    if (!(in.mass > 0 && in.mass <= max_link_mass))
       fail("link " + link_name + " mass", format_value(in.mass),
-           "link '" + link_name + "': mass = " + format_value(in.mass) +
-               " kg, must be positive and finite");
+           "link '" + link_name + "': mass = " + format_value(in.mass) + " kg, " + mass_range_text());
     const double iyy = pitch_inertia(in);
-    if (!(std::isfinite(iyy) && iyy > 0))
+    if (!(iyy > 0 && iyy <= max_pitch_inertia))
       fail("link " + link_name + " inertia", format_value(iyy),
            "link '" + link_name + "': pitch inertia iyy = " + format_value(iyy) +
-               " kg m^2, must be positive and finite");
+               " kg m^2, must be positive, finite and at most " + format_value(max_pitch_inertia) + " kg m^2");
     const urdf::Vector3& c = in.origin.position;
     if (!is_zero(c.y))
       fail("link " + link_name + " centre of mass", vector_text(c),
            "link '" + link_name + "': centre of mass xyz = " + vector_text(c) +
                " is off the sagittal plane: y must be 0");
-    if (!(std::isfinite(c.x) && std::isfinite(c.z)))
+    if (!(within_offset(c.x) && within_offset(c.z)))
       fail("link " + link_name + " centre of mass", vector_text(c),
-           "link '" + link_name + "': centre of mass xyz = " + vector_text(c) + " must be finite");
+           "link '" + link_name + "': centre of mass xyz = " + vector_text(c) + " must be finite and within " +
+               format_value(max_offset) + " m of the link's origin");
     LinkInertia result;
     result.mass = in.mass;
     result.com = Vector2d(c.x, c.z);
@@ -513,7 +555,7 @@ Model parse_model(const std::string& urdf_xml, const std::string& source) {
     throw Error(source, "nested " + std::to_string(depth) + " deep",
                 source + ": not a robot description: its elements nest " + std::to_string(depth) +
                     " deep, more than the " + std::to_string(max_urdf_depth) + " a URDF may have");
-  check_mass_texts(urdf_xml, source);
+  check_number_texts(urdf_xml, source);
   check_joint_tree(urdf_xml, source);
   std::string reason;
   const urdf::ModelInterfaceSharedPtr urdf_model = parse_with_urdfdom(urdf_xml, reason);

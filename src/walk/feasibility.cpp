@@ -90,6 +90,10 @@ void throw_infeasible(const WalkEvaluator<double>& walk, const WalkFailure& f) {
       throw InfeasibleError("walk", "t = " + format_value(f.time) + " s",
                             "no foot touches the ground " + when + ": the " + side_name(f.side) + " foot is " +
                                 format_value(f.amount) + " m above it");
+    case WalkStatus::not_finite:
+      throw InfeasibleError("walk", "t = " + format_value(f.time) + " s",
+                            std::string(f.quantity) + " would not be finite " + when +
+                                ": this robot and gait are beyond what double precision evaluates");
     case WalkStatus::no_ground_reaction:
     case WalkStatus::ok:
       break;

@@ -189,6 +189,10 @@ def main():
     nan_csv, empty_csv = os.path.join(work, "nan.csv"), os.path.join(work, "empty.csv")
     open(nan_csv, "w").write(with_cell(3, "base_x", "nan"))
     open(empty_csv, "w").write(with_cell(4, "zmp_x", ""))
+    # One byte past the 64 MiB that plot reads (a sparse file: no disk is used).
+    huge_csv = os.path.join(work, "huge.csv")
+    with open(huge_csv, "wb") as f:
+        f.truncate((64 << 20) + 1)
     cases = [
         ([os.path.join(work, "none.csv")], 3, "GAIT.csv = " + os.path.join(work, "none.csv") + ": no such file"),
         ([bad], 3, "GAIT.csv = " + bad + ": not a gait CSV: its header row must start with t,step,phase,support"),
@@ -197,6 +201,8 @@ def main():
          "column left_thigh_com_vx is missing: panels c-g need the link columns that biped7-cli walk --detail writes"),
         ([nan_csv], 3, "GAIT.csv = " + nan_csv + ": line 3, column base_x = 'nan' is not a finite number"),
         ([empty_csv], 3, "GAIT.csv = " + empty_csv + ": line 4, column zmp_x is empty: only the cop_ columns may be"),
+        ([huge_csv], 3, "GAIT.csv = " + huge_csv + " is larger than plot reads (64 MiB): plot a shorter walk"),
+        (["/dev/zero"], 3, "GAIT.csv = /dev/zero is larger than plot reads (64 MiB)"),
         ([ref_csv, "--panels", "az"], 3, "--panels = az: valid panels are letters of abcdefgh"),
         ([ref_csv, ref_csv, ref_csv], 2, "gaits"),
     ]

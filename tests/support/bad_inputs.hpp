@@ -64,9 +64,12 @@ inline const std::vector<BadUrdf>& bad_urdfs() {
       {"ZeroMass", {{R"(<mass value="5.7"/>)", R"(<mass value="0"/>)"}}, "link 'left_shank': mass = 0 kg, must be positive"},
       {"NegativeMass", {{R"(<mass value="3.3"/>)", R"(<mass value="-3.3"/>)"}}, "link 'left_foot': mass = -3.3 kg, must be positive"},
       // What the file says, not the 0 that urdfdom makes of a text it cannot read.
-      {"NanMass", {{R"(<mass value="43"/>)", R"(<mass value="nan"/>)"}}, "link 'torso': mass = nan kg, must be positive and finite"},
-      {"InfiniteMass", {{R"(<mass value="5.7"/>)", R"(<mass value="inf"/>)"}}, "link 'left_shank': mass = inf kg, must be positive and finite"},
-      {"WordMass", {{R"(<mass value="3.3"/>)", R"(<mass value="heavy"/>)"}}, "link 'left_foot': mass = heavy kg, must be positive and finite"},
+      {"NanMass", {{R"(<mass value="43"/>)", R"(<mass value="nan"/>)"}}, "link 'torso': mass = nan kg, must be positive, finite and at most 1000000 kg"},
+      {"InfiniteMass", {{R"(<mass value="5.7"/>)", R"(<mass value="inf"/>)"}}, "link 'left_shank': mass = inf kg, must be positive, finite and at most 1000000 kg"},
+      {"WordMass", {{R"(<mass value="3.3"/>)", R"(<mass value="heavy"/>)"}}, "link 'left_foot': mass = heavy kg, must be positive, finite and at most 1000000 kg"},
+      // Finite but so large that a gait's torques would overflow to inf.
+      {"HugeMass", {{R"(<mass value="43"/>)", R"(<mass value="1e308"/>)"}}, "link 'torso': mass = 1e+308 kg, must be positive, finite and at most 1000000 kg"},
+      {"HugePitchInertia", {{R"(iyy="0.08")", R"(iyy="1e300")"}}, "link 'left_thigh': pitch inertia iyy = 1e+300 kg m^2, must be positive, finite and at most 1000000 kg m^2"},
       {"ZeroPitchInertia", {{R"(iyy="0.08")", R"(iyy="0")"}}, "link 'left_thigh': pitch inertia iyy = 0 kg m^2, must be positive"},
       {"MissingInertial",
        {{R"(<link name="right_shank">
@@ -82,6 +85,23 @@ inline const std::vector<BadUrdf>& bad_urdfs() {
     <origin xyz="0 0 0")", R"(<child link="left_thigh"/>
     <origin xyz="0 0.1 0")"}},
        "joint 'left_hip': origin xyz = (0 0.1 0) is off the sagittal plane"},
+      {"FarJointOrigin",
+       {{R"(<child link="left_shank"/>
+    <origin xyz="0 0 -0.3")", R"(<child link="left_shank"/>
+    <origin xyz="0 0 -1e200")"}},
+       "joint 'left_knee': origin xyz = (0 0 -1e+200) must be finite and within 100 m of its parent's origin"},
+      {"NanJointOrigin",
+       {{R"(<child link="left_shank"/>
+    <origin xyz="0 0 -0.3")", R"(<child link="left_shank"/>
+    <origin xyz="nan 0 -0.3")"}},
+       "joint 'left_knee': <origin xyz=\"nan 0 -0.3\"> must be 3 finite numbers"},
+      // urdfdom drops an inertial whose origin it cannot read, and would report its mass as 0.
+      {"NanCentreOfMass",
+       {{R"(<origin xyz="0 0 0.15" rpy="0 0 0"/>
+      <mass value="43"/>)", R"(<origin xyz="nan 0 0.15" rpy="0 0 0"/>
+      <mass value="43"/>)"}},
+       "link 'torso': <origin xyz=\"nan 0 0.15\"> must be 3 finite numbers"},
+      {"WordPitchInertia", {{R"(iyy="0.08")", R"(iyy="heavy")"}}, "link 'left_thigh': <inertia iyy=\"heavy\"> must be a finite number"},
       {"RotatedJointOrigin",
        {{R"(<child link="right_foot"/>
     <origin xyz="0 0 -0.3" rpy="0 0 0"/>)", R"(<child link="right_foot"/>
@@ -92,6 +112,11 @@ inline const std::vector<BadUrdf>& bad_urdfs() {
       <mass value="43"/>)", R"(<origin xyz="0 0.02 0.15" rpy="0 0 0"/>
       <mass value="43"/>)"}},
        "link 'torso': centre of mass xyz = (0 0.02 0.15) is off the sagittal plane"},
+      {"FarCentreOfMass",
+       {{R"(<origin xyz="0 0 0.15" rpy="0 0 0"/>
+      <mass value="43"/>)", R"(<origin xyz="1e9 0 0.15" rpy="0 0 0"/>
+      <mass value="43"/>)"}},
+       "link 'torso': centre of mass xyz = (1000000000 0 0.15) must be finite and within 100 m of the link's origin"},
       {"WrongRootLink", {{R"("torso")", R"("pelvis")"}}, "root link = pelvis, must be 'torso'"},
       {"MassOnFixedFrame",
        {{R"(<link name="left_sole"/>)", R"(<link name="left_sole"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>)"}},

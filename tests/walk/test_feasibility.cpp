@@ -127,9 +127,38 @@ TEST(Feasibility, ASwingFootIntoTheGroundBlamesTheAnklePeakHeightWithItsDepth) {
   EXPECT_GT(f.amount, ground_tolerance);
   try {
     throw_infeasible(walk, f);
+    ADD_FAILURE() << "throw_infeasible returned";
   } catch (const InfeasibleError& e) {
     EXPECT_EQ(e.parameter(), "ankle_peak_height");
     EXPECT_NE(std::string(e.what()).find("raise ankle_peak_height"), std::string::npos) << e.what();
+  }
+}
+
+// The loader refuses masses above 1e6 kg; a model built in code can still carry one whose weight
+// overflows double precision, and the walk then fails with a record, never with nan numbers.
+TEST(Feasibility, AResultBeyondDoublePrecisionIsAFailureRecordNotNan) {
+  Model model = table1_model();
+  model.torso.mass = 1e308;
+  GaitParams p;
+  p.hip_motion = HipMotion::huang;
+  // The witness: the robot's weight itself is not a double.
+  ASSERT_FALSE(std::isfinite(model.total_mass() * p.gravity));
+  const WalkEvaluator<double> walk = make_walk(model, p);
+  WalkSample<double> s;
+  // The motion does not depend on the masses: it evaluates; the ZMP, the ratio of two infinite
+  // moments and forces, cannot.
+  EXPECT_FALSE(walk.evaluate(0.0, s, WalkStage::contacts).failed());
+  const WalkFailure f = walk.evaluate(0.0, s, WalkStage::dynamics);
+  ASSERT_EQ(f.what, WalkStatus::not_finite);
+  EXPECT_EQ(f.time, 0.0);
+  EXPECT_STREQ(f.quantity, "the ZMP (zmp_x, zmp_z)");
+  try {
+    throw_infeasible(walk, f);
+    ADD_FAILURE() << "throw_infeasible returned";
+  } catch (const InfeasibleError& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::infeasible);  // exit status 4
+    EXPECT_STREQ(e.what(), "the ZMP (zmp_x, zmp_z) would not be finite at t = 0 s (step 0, double support): "
+                           "this robot and gait are beyond what double precision evaluates");
   }
 }
 

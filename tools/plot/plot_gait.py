@@ -26,6 +26,7 @@ joined by their lines' intersection (slope transitions) or by a riser half-way b
 """
 import argparse
 import csv
+import io
 import math
 import os
 import sys
@@ -33,6 +34,11 @@ import tempfile
 import xml.etree.ElementTree as ET
 
 EXIT_INVALID = 3
+
+# The most bytes of a gait CSV that plot reads: 64 MiB, about 8 times the default walk's CSV with
+# --detail (8 MB, 4,500 samples). Its string table takes about 13 times the file's size in
+# memory, so this bounds plot near 1 GB; a longer walk is plotted in pieces.
+MAX_GAIT_BYTES = 64 << 20
 EXIT_MISSING_MODULE = 5
 
 DETAIL_FIELDS = ("com_vx", "com_vz", "com_ax", "com_az", "omega", "alpha",
@@ -66,10 +72,15 @@ def required_columns():
 def read_gait(path, np):
     """Columns of a gait CSV as numpy arrays (strings for phase and support, NaN for empty)."""
     try:
-        with open(path, newline="", encoding="utf-8") as f:
-            reader = csv.reader(f)
-            header = next(reader, None)
-            rows = list(reader)
+        # A bounded read: a file, a pipe or a device that never ends costs at most the limit.
+        with open(path, "rb") as f:
+            raw = f.read(MAX_GAIT_BYTES + 1)
+        if len(raw) > MAX_GAIT_BYTES:
+            raise InvalidInput(f"GAIT.csv = {path} is larger than plot reads ({MAX_GAIT_BYTES >> 20} MiB): "
+                               "plot a shorter walk, or a part of this one")
+        reader = csv.reader(io.StringIO(raw.decode("utf-8"), newline=""))
+        header = next(reader, None)
+        rows = list(reader)
     except FileNotFoundError:
         raise InvalidInput(f"GAIT.csv = {path}: no such file")
     except (UnicodeDecodeError, csv.Error) as e:

@@ -56,6 +56,14 @@
 
 namespace biped7 {
 
+/// True when every coefficient of `m` is a finite number (its value, for AutoDiff scalars).
+template <class Derived>
+bool all_finite(const Eigen::MatrixBase<Derived>& m) noexcept {
+  for (Eigen::Index i = 0; i < m.size(); ++i)
+    if (!std::isfinite(scalar_value(m.derived().coeff(i)))) return false;
+  return true;
+}
+
 /// What failed at one sample of the walk.
 enum class WalkStatus : int {
   ok = 0,
@@ -63,6 +71,7 @@ enum class WalkStatus : int {
   no_contact = 2,          ///< neither foot touches the ground
   no_ground_reaction = 3,  ///< the ground would have to pull the robot down (no ZMP exists)
   foot_below_ground = 4,   ///< a foot would cut into the ground (more than ground_tolerance)
+  not_finite = 5,          ///< a number of the sample is inf or nan (beyond double precision)
 };
 
 /// How far WalkEvaluator::evaluate goes, in the order of its work; each stage includes those
@@ -89,6 +98,7 @@ struct WalkFailure {
   IkStatus ik = IkStatus::ok;  ///< ik_failed: the leg's IK status
   double distance = 0;         ///< ik_failed: the hip-to-ankle span asked [m]
   double reach = 0;            ///< ik_failed: the leg's reach [m] (its shortest, for too_close)
+  const char* quantity = "";   ///< not_finite: which of the sample's numbers, with their CSV columns
 
   bool failed() const noexcept { return what != WalkStatus::ok; }
 };
@@ -217,6 +227,15 @@ WalkFailure WalkEvaluator<Scalar>::evaluate(const Scalar& t, WalkSample<Scalar>&
     f.reach = scalar_value(leg.reach);
     return f;
   }
+  // The validated ranges keep every number finite; these checks are the backstop that turns a
+  // result beyond double precision into a failure record rather than nan in a CSV.
+  const auto not_finite = [&](const char* quantity) noexcept {
+    WalkFailure f = failure(WalkStatus::not_finite, out.plan.support, Scalar(0));
+    f.quantity = quantity;
+    return f;
+  };
+  if (!all_finite(out.joints.q) || !all_finite(out.joints.qd) || !all_finite(out.joints.qdd))
+    return not_finite("the joint motion (q_*, qd_*, qdd_*)");
   if (last == WalkStage::reach) {
     // The soles' corners from the planned foot poses (what the IK reached, to 1e-12 m): the
     // feasibility pass's check without the links' motion.
@@ -256,7 +275,10 @@ WalkFailure WalkEvaluator<Scalar>::evaluate(const Scalar& t, WalkSample<Scalar>&
 
   // The ZMP of eq. (30) on the polygon line, from the links' motion alone.
   if (!zmp_from_links(model_, link_accelerations(out.kinematics), Scalar(params_.gravity), out.polygon.rear, out.line_tangent, out.zmp))
-    return failure(WalkStatus::no_ground_reaction, out.plan.support, out.zmp.normal_force);
+    return std::isfinite(scalar_value(out.zmp.normal_force))
+               ? failure(WalkStatus::no_ground_reaction, out.plan.support, out.zmp.normal_force)
+               : not_finite("the ZMP's normal ground reaction");
+  if (!all_finite(out.zmp.point)) return not_finite("the ZMP (zmp_x, zmp_z)");
   out.margin = stability_margin(out.polygon, out.zmp.point);
   out.in_margin_window = counts_toward_stability_margin(params_, plan_.breakpoints(), out.plan);
   if (last == WalkStage::zmp) return {};
@@ -302,6 +324,8 @@ WalkFailure WalkEvaluator<Scalar>::evaluate(const Scalar& t, WalkSample<Scalar>&
   const Scalar rn = out.total_reaction.dot(normal);
   using std::abs;
   out.friction_ratio = rn > Scalar(0) ? abs(out.total_reaction.dot(out.line_tangent)) / rn : Scalar(0);
+  if (!all_finite(out.tau)) return not_finite("the joint torques (tau_*)");
+  if (!all_finite(out.total_reaction) || !all_finite(out.zmp_from_reaction.point)) return not_finite("the ground reactions (grf_*, cop_*)");
   return {};
 }
 
