@@ -11,6 +11,7 @@ option(BIPED7_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(BIPED7_BUILD_APPS "Build biped7-cli" ${PROJECT_IS_TOP_LEVEL})
 option(BIPED7_BUILD_BENCHMARKS "Build the Google Benchmark target 'bench'" OFF)
 option(BIPED7_BUILD_FUZZERS "Build the libFuzzer targets (Clang; the sanitize preset)" OFF)
+option(BIPED7_BUILD_PYTHON "Build the Python module biped7._biped7 (nanobind; pip install . sets it)" OFF)
 option(BIPED7_SANITIZER_BUILD "A sanitizer build: leave out the tests too heavy to compile under it" OFF)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
@@ -104,6 +105,11 @@ if(BIPED7_BUILD_APPS)
   add_subdirectory(apps)
 endif()
 
+# Before tests/, which runs the module's Python tests when it is built.
+if(BIPED7_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 if(BIPED7_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -118,4 +124,7 @@ if(BIPED7_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
 
-include(cmake/install-rules.cmake)
+# A wheel (scikit-build-core) installs only the Python package (python/CMakeLists.txt).
+if(NOT SKBUILD)
+  include(cmake/install-rules.cmake)
+endif()

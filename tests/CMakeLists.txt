@@ -165,3 +165,20 @@ add_test(NAME test_tmp_litter COMMAND ${CMAKE_COMMAND} -DDIR=${BIPED7_TEST_TMPDI
                                       -P ${CMAKE_CURRENT_SOURCE_DIR}/test_tmp.cmake)
 set_tests_properties(test_tmp_setup PROPERTIES FIXTURES_SETUP test_tmp)
 set_tests_properties(test_tmp_litter PROPERTIES FIXTURES_CLEANUP test_tmp)
+
+# The Python module's tests (tests/python, pytest) against the module of this build, when it is
+# built (BIPED7_BUILD_PYTHON) and its interpreter has pytest and NumPy.
+if(TARGET _biped7)
+  execute_process(COMMAND "${Python_EXECUTABLE}" -c "import pytest, numpy"
+                  RESULT_VARIABLE biped7_no_pytest OUTPUT_QUIET ERROR_QUIET)
+  if(biped7_no_pytest)
+    message(WARNING "${Python_EXECUTABLE} lacks pytest or NumPy: the Python module's tests are left out")
+  else()
+    add_test(NAME python_module
+             COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+                     "--basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-tmp" "${CMAKE_CURRENT_SOURCE_DIR}/python")
+    set_tests_properties(python_module PROPERTIES
+      FIXTURES_REQUIRED test_tmp TIMEOUT 600
+      ENVIRONMENT "TMPDIR=${BIPED7_TEST_TMPDIR};PYTHONPATH=${PROJECT_BINARY_DIR}/python;BIPED7_CLI=$<TARGET_FILE:biped7-cli>")
+  endif()
+endif()

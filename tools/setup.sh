@@ -5,7 +5,9 @@
 #   tools/setup.sh --with-figures  also matplotlib (biped7-cli plot) and Chromium (the test of
 #                                  the animation page); without them those tests are skipped
 #   tools/setup.sh --with-fuzzing  also Clang and its libFuzzer runtime (the sanitize preset)
-# The two options may be given together.
+#   tools/setup.sh --with-python   also Python's headers, venv and pip (the Python module: pip
+#                                  install . builds it; its build needs nothing else from Debian)
+# The options may be given together.
 set -euo pipefail
 
 packages=(
@@ -18,7 +20,8 @@ for option in "$@"; do
   case $option in
     --with-figures) packages+=(python3-matplotlib fonts-dejavu-core chromium) ;;
     --with-fuzzing) packages+=(clang-14 libclang-rt-14-dev) ;;
-    *) echo "setup: unknown option '$option': valid are --with-figures and --with-fuzzing" >&2; exit 2 ;;
+    --with-python) packages+=(python3-dev python3-venv python3-pip) ;;
+    *) echo "setup: unknown option '$option': valid are --with-figures, --with-fuzzing and --with-python" >&2; exit 2 ;;
   esac
 done
 

@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -41,6 +42,9 @@ std::vector<std::string> gait_csv_columns() {
   c.emplace_back("cop_right_z");
   return c;
 }
+
+std::size_t gait_csv_number_count() { return gait_csv_columns().size() - 2; }
+
 
 namespace {
 
@@ -229,6 +233,36 @@ char* append_17g_fixed(char* at, std::uint64_t bits) noexcept {
   return at + digits.last + 1;
 }
 
+// The cells of `row` in column order (docs/conventions.md): `number(v)` for a number,
+// `integer(i)` for the step, `word(w)` for phase and support, `empty()` for an empty cell (the
+// centre of pressure of a foot in the air). The writer and gait_csv_numbers share it, so that
+// the text and the numbers cannot come to disagree on the order.
+template <class Number, class Integer, class Word, class Empty>
+void visit_cells(const GaitCsvRow& row, Number&& number, Integer&& integer, Word&& word, Empty&& empty) {
+  number(row.t);
+  integer(row.step);
+  word(phase_name(row.phase));
+  word(side_name(row.support));
+  for (double v : row.base) number(v);
+  for (double v : row.base_d) number(v);
+  for (double v : row.base_dd) number(v);
+  for (std::size_t j = 0; j < joint_count; ++j) {
+    number(row.q[j]);
+    number(row.qd[j]);
+    number(row.qdd[j]);
+    number(row.tau[j]);
+  }
+  number(row.zmp_x);
+  number(row.zmp_z);
+  number(row.zmp_margin);
+  for (std::size_t f = 0; f < 2; ++f) {
+    number(row.in_contact[f] ? row.grf_x[f] : 0.0);
+    number(row.in_contact[f] ? row.grf_z[f] : 0.0);
+    row.in_contact[f] ? number(row.cop_x[f]) : empty();
+  }
+  for (std::size_t f = 0; f < 2; ++f) row.in_contact[f] ? number(row.cop_z[f]) : empty();
+}
+
 }  // namespace
 
 char* append_number(char* at, double value) noexcept {
@@ -261,42 +295,29 @@ std::size_t GaitCsvWriter::format(char* buffer, const GaitCsvRow& row, const dou
     p = append_number(p, v);
     *p++ = ',';
   };
-  auto text = [&p](const char* word) {
-    const std::size_t n = std::strlen(word);
-    std::memcpy(p, word, n);
-    p += n;
-    *p++ = ',';
-  };
-  number(row.t);
-  p = std::to_chars(p, p + 16, row.step).ptr;
-  *p++ = ',';
-  text(phase_name(row.phase));
-  text(side_name(row.support));
-  for (double v : row.base) number(v);
-  for (double v : row.base_d) number(v);
-  for (double v : row.base_dd) number(v);
-  for (std::size_t j = 0; j < joint_count; ++j) {
-    number(row.q[j]);
-    number(row.qd[j]);
-    number(row.qdd[j]);
-    number(row.tau[j]);
-  }
-  number(row.zmp_x);
-  number(row.zmp_z);
-  number(row.zmp_margin);
-  for (std::size_t f = 0; f < 2; ++f) {
-    number(row.in_contact[f] ? row.grf_x[f] : 0.0);
-    number(row.in_contact[f] ? row.grf_z[f] : 0.0);
-    if (row.in_contact[f]) p = append_number(p, row.cop_x[f]);  // empty when in the air
-    *p++ = ',';
-  }
-  for (std::size_t f = 0; f < 2; ++f) {
-    if (row.in_contact[f]) p = append_number(p, row.cop_z[f]);
-    *p++ = ',';
-  }
+  visit_cells(
+      row, number,
+      [&p](int i) {
+        p = std::to_chars(p, p + 16, i).ptr;
+        *p++ = ',';
+      },
+      [&p](const char* word) {
+        const std::size_t n = std::strlen(word);
+        std::memcpy(p, word, n);
+        p += n;
+        *p++ = ',';
+      },
+      [&p] { *p++ = ','; });
   for (std::size_t k = 0; k < extra_columns_.size(); ++k) number(extra[k]);
   p[-1] = '\n';  // the last separator ends the row
   return static_cast<std::size_t>(p - buffer);
+}
+
+void gait_csv_numbers(const GaitCsvRow& row, double* out) noexcept {
+  // + 0.0 turns -0 into 0, as the text does.
+  visit_cells(
+      row, [&out](double v) { *out++ = v + 0.0; }, [&out](int i) { *out++ = i; }, [](const char*) {},
+      [&out] { *out++ = std::numeric_limits<double>::quiet_NaN(); });
 }
 
 }  // namespace biped7

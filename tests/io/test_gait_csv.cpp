@@ -258,6 +258,41 @@ TEST(GaitCsv, FootInTheAirHasNoForceAndAnEmptyCentreOfPressure) {
   EXPECT_EQ(f[47], "");
 }
 
+// The numbers without the text are the text read back: the same bits in every column (+0 for
+// -0, NaN for an empty cell), for rows with both feet down and with one in the air.
+TEST(GaitCsv, NumbersWithoutTheTextAreTheTextReadBack) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1e3, 1e3);
+  for (const bool both_down : {true, false}) {
+    GaitCsvRow row;
+    row.t = 1.25;
+    row.step = 2;
+    auto fill = [&](double& v) { v = u(rng) / 3.0; };
+    for (auto* a : {&row.base, &row.base_d, &row.base_dd}) for (double& v : *a) fill(v);
+    for (auto* a : {&row.q, &row.qd, &row.qdd, &row.tau}) for (double& v : *a) fill(v);
+    fill(row.zmp_x); fill(row.zmp_z); fill(row.zmp_margin);
+    for (auto* a : {&row.grf_x, &row.grf_z, &row.cop_x, &row.cop_z}) for (double& v : *a) fill(v);
+    row.base_d[1] = -0.0;
+    row.in_contact = {true, both_down};
+    const std::string text = written({row});
+    const std::vector<std::string> f =
+        split_csv_line(text.substr(text.find('\n') + 1, text.size() - text.find('\n') - 2));
+    std::vector<double> numbers(gait_csv_number_count());
+    ASSERT_EQ(numbers.size() + 2, f.size());
+    gait_csv_numbers(row, numbers.data());
+    std::size_t k = 0;
+    for (std::size_t c = 0; c < f.size(); ++c) {
+      if (c == 2 || c == 3) continue;  // phase, support
+      const double read = f[c].empty() ? std::numeric_limits<double>::quiet_NaN() : std::strtod(f[c].c_str(), nullptr);
+      std::uint64_t a, b;
+      std::memcpy(&a, &read, 8);
+      std::memcpy(&b, &numbers[k], 8);
+      EXPECT_EQ(a, b) << gait_csv_columns()[c] << " = '" << f[c] << "', numbers: " << numbers[k];
+      ++k;
+    }
+  }
+}
+
 TEST(GaitCsv, ExtraColumnsFollowTheRequiredOnes) {
   std::vector<std::string> names;
   std::vector<double> values;

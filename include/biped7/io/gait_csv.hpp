@@ -38,6 +38,15 @@ std::vector<std::string> gait_csv_required_columns();
 /// of pressure height `cop_left_z`, `cop_right_z` (the feet may stand at different heights).
 std::vector<std::string> gait_csv_columns();
 
+/// The number of numeric columns of gait_csv_columns(): all but phase and support.
+std::size_t gait_csv_number_count();
+
+/// The numbers of `row` in the order of gait_csv_columns(), phase and support left out, as the
+/// CSV reads back: 0 for -0 (written "0"), NaN for the empty cells (the centre of pressure of a
+/// foot in the air). For callers that want the CSV's values without its text (the Python
+/// module); `out` holds gait_csv_number_count() values.
+void gait_csv_numbers(const GaitCsvRow& row, double* out) noexcept;
+
 /// Streams a gait CSV to `stream`: the header on construction, then one row per call.
 class GaitCsvWriter {
  public:

@@ -1,0 +1,244 @@
+"""biped7 from Python: the walk's arrays against the CLI's CSV, bit for bit; the batched dynamics
+against the C++ results (the CLI's `dynamics`, %.17g) and against each other (forward after
+inverse); bad inputs raising the documented exception with the CLI's message."""
+import csv
+import math
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import biped7
+from biped7 import dynamics
+from biped7.errors import Error, InfeasibleError, InvalidInputError
+
+SHORT_WALK = {"terrain": [{"type": "level", "steps": 3}]}
+
+
+@pytest.fixture(scope="module")
+def model():
+    return biped7.load_model()
+
+
+def read_csv(path):
+    """The CLI's gait CSV as columns of exact doubles (NaN for an empty cell) or strings."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header, body = rows[0], rows[1:]
+    columns = {}
+    for i, name in enumerate(header):
+        cells = [r[i] for r in body]
+        if name in ("phase", "support"):
+            columns[name] = np.array(cells)
+        else:
+            columns[name] = np.array([float(c) if c else math.nan for c in cells])
+    return header, columns
+
+
+def same_bits(a, b):
+    return a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes()
+
+
+@pytest.mark.parametrize("detail", [False, True])
+def test_walk_arrays_equal_the_cli_csv_bit_for_bit(model, run_cli, tmp_path, detail):
+    config = tmp_path / "walk.yaml"
+    config.write_text("terrain: [{type: level, steps: 3}]\n")
+    status, _, err = run_cli("walk", "-q", "--config", str(config), "-o", "walk.csv", *(["--detail"] if detail else []))
+    assert status == 0, err
+    header, expected = read_csv(tmp_path / "walk.csv")
+    gait = biped7.walk(model, biped7.load_config(config), detail=detail)
+    assert gait.columns == header
+    assert sorted(gait.keys()) == sorted(header)
+    for name in header:
+        if name in ("phase", "support"):
+            assert list(gait[name]) == list(expected[name]), name
+        else:
+            assert gait[name].dtype == np.float64
+            assert same_bits(gait[name], expected[name]), name
+
+
+def test_walk_summary_is_the_clis(model, run_cli, tmp_path):
+    status, _, err = run_cli("walk", "-o", "walk.csv")
+    assert status == 0, err
+    gait = biped7.walk(model)
+    # The CLI prints the stability margin to 0.1 mm and its time to the millisecond.
+    line = f"stability margin {gait.summary.min_margin:.4f} m at t = {gait.summary.min_margin_time:.3f} s"
+    assert line in err, (line, err)
+    assert gait.summary.samples == len(gait["t"])
+    assert gait.summary.peak_knee_torque == pytest.approx(np.abs(np.r_[gait["tau_left_knee"], gait["tau_right_knee"]]).max(), rel=0, abs=0)
+
+
+def test_config_from_dict_is_validated_as_a_file_with_the_same_message(run_cli, tmp_path):
+    (tmp_path / "g.yaml").write_text("step_lenght: 0.5\n")
+    status, _, err = run_cli("walk", "--config", "g.yaml", "-o", "out.csv")
+    assert status == 3
+    cli_message = err.strip().removeprefix("biped7-cli: error: ")
+    with pytest.raises(InvalidInputError) as e:
+        biped7.config_from_dict({"step_lenght": 0.5}, source="g.yaml")
+    assert str(e.value) == cli_message
+    assert e.value.status == 3 and isinstance(e.value, ValueError)
+
+
+@pytest.mark.parametrize("yaml_text, values", [
+    ("step_length: -0.5\n", {"step_length": -0.5}),
+    ("cycle_time: .nan\n", {"cycle_time": float("nan")}),
+    ("terrain: [{type: slope, angle: 95}]\n", {"terrain": [{"type": "slope", "angle": 95}]}),
+])
+def test_bad_values_raise_the_clis_message(run_cli, tmp_path, yaml_text, values):
+    (tmp_path / "g.yaml").write_text(yaml_text)
+    status, _, err = run_cli("walk", "--config", "g.yaml", "-o", "out.csv")
+    assert status == 3, err
+    with pytest.raises(InvalidInputError) as e:
+        biped7.config_from_dict(values, source="g.yaml")
+    assert str(e.value) == err.strip().removeprefix("biped7-cli: error: ")
+
+
+def test_an_infeasible_walk_raises_infeasible_error_with_the_clis_message(model, run_cli, tmp_path):
+    (tmp_path / "g.yaml").write_text("hip_motion: huang\nstep_length: 1.2\n")
+    status, _, err = run_cli("walk", "--config", "g.yaml", "-o", "out.csv")
+    assert status == 4
+    with pytest.raises(InfeasibleError) as e:
+        biped7.walk(model, {"hip_motion": "huang", "step_length": 1.2})
+    assert str(e.value) == err.strip().removeprefix("biped7-cli: error: ")
+    assert e.value.status == 4 and e.value.parameter == "step_length"
+
+
+def test_a_bad_urdf_raises_the_clis_message(run_cli, tmp_path, monkeypatch):
+    urdf = open(biped7.bundled_urdf_path()).read().replace('<mass value="43"/>', '<mass value="nan"/>')
+    (tmp_path / "bad.urdf").write_text(urdf)
+    status, _, err = run_cli("model", "--urdf", "bad.urdf")
+    assert status == 3
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(InvalidInputError) as e:
+        biped7.load_model("bad.urdf")
+    assert str(e.value) == err.strip().removeprefix("biped7-cli: error: ")
+
+
+def random_states(n, seed):
+    rng = np.random.default_rng(seed)
+    q = rng.uniform(-0.6, 0.6, (n, 9))
+    q[:, 1] += 0.8
+    return q, rng.uniform(-2, 2, (n, 9)), rng.uniform(-5, 5, (n, 9))
+
+
+def digits(values):
+    return [repr(float(v)) for v in values]  # the shortest text that reads back to the same double
+
+
+def cli_dynamics(run_cli, q, qd, qdd):
+    """H, C qd + G... as the CLI prints them (%.17g): the C++ results."""
+    status, out, err = run_cli("dynamics", *("--q", *digits(q)), *("--qd", *digits(qd)), *("--qdd", *digits(qdd)))
+    assert status == 0, err
+    lines = [l for l in out.splitlines() if not l.startswith("#")]
+    blocks, name = {}, None
+    for line in lines:
+        if line[0].isalpha():
+            name = line
+            blocks[name] = []
+        else:
+            blocks[name].append([float(x) for x in line.split()])
+    return {k: np.array(v) for k, v in blocks.items()}
+
+
+def test_batched_dynamics_equal_the_cpp_results(model, run_cli):
+    q, qd, qdd = random_states(4, 1)
+    H = dynamics.mass_matrix(model, q)
+    G = dynamics.gravity(model, q)
+    b = dynamics.bias(model, q, qd)
+    f = dynamics.inverse(model, q, qd, qdd)
+    assert H.shape == (4, 9, 9) and G.shape == b.shape == f.shape == (4, 9)
+    for k in range(4):
+        cpp = cli_dynamics(run_cli, q[k], qd[k], qdd[k])
+        assert same_bits(H[k], cpp["H"])
+        # gravity() evaluates G alone; the CLI prints the G of the combined H, C qd, G terms.
+        assert np.allclose(G[k], cpp["G"][0], rtol=1e-14, atol=1e-12)
+        assert same_bits(b[k], cpp["Cqd"][0] + cpp["G"][0])
+        # The CLI forms H qdd + C qd + G; inverse never forms H (Pinocchio's rnea): rounding apart.
+        assert np.allclose(f[k], cpp["tau"][0], rtol=1e-13, atol=1e-10)
+
+
+def test_a_batch_is_its_states_one_by_one(model):
+    q, qd, qdd = random_states(50, 2)
+    H = dynamics.mass_matrix(model, q)
+    f = dynamics.inverse(model, q, qd, qdd)
+    for k in (0, 17, 49):
+        assert same_bits(H[k], dynamics.mass_matrix(model, q[k]))
+        assert same_bits(f[k], dynamics.inverse(model, q[k], qd[k], qdd[k]))
+
+
+def test_inverse_is_h_qdd_plus_bias_and_forward_undoes_it(model):
+    q, qd, qdd = random_states(20, 3)
+    H = dynamics.mass_matrix(model, q)
+    b = dynamics.bias(model, q, qd)
+    f = dynamics.inverse(model, q, qd, qdd)
+    assert np.allclose(f, np.einsum("nij,nj->ni", H, qdd) + b, rtol=1e-12, atol=1e-9)
+    assert np.allclose(H, np.transpose(H, (0, 2, 1)))
+    assert np.all(np.linalg.eigvalsh(H) > 0)
+    # In the air, the six torques of f move the robot with q̈ only if the base rows of f are
+    # zero: forward dynamics returns the q̈ whose H q̈ + bias is [0, 0, 0, tau].
+    tau = f[:, 3:]
+    qdd_free = dynamics.forward(model, q, qd, tau, left="free", right="free")
+    rhs = np.einsum("nij,nj->ni", H, qdd_free) + b
+    assert np.allclose(rhs[:, :3], 0, atol=1e-8)
+    assert np.allclose(rhs[:, 3:], tau, rtol=1e-10, atol=1e-8)
+
+
+@pytest.mark.parametrize("q, message", [
+    (np.zeros(8), "q has shape (8,): must be (9,) or (N, 9)"),
+    (np.zeros((3, 7)), "q has shape (3, 7): must be (9,) or (N, 9)"),
+    (np.array([0, 0.8, 0, 0, math.nan, 0, 0, 0, 0]), "q = nan (value 5 of 9) must be a finite number"),
+    (np.array([[0, 0.8, 0, 0, 0, 0, 0, 0, 0]] * 3 + [[0, 0.8, 0, 0, 0, 0, 0, math.inf, 0]]),
+     "q[3] = inf (value 8 of 9) must be a finite number"),
+])
+def test_bad_states_raise_invalid_input(model, q, message):
+    with pytest.raises(InvalidInputError) as e:
+        dynamics.mass_matrix(model, q)
+    assert str(e.value) == message
+
+
+def test_a_nan_state_has_the_clis_message_with_the_argument_name(model, run_cli):
+    status, _, err = run_cli("dynamics", "--q", "0", "0", "0", "0", "nan", "0", "0", "0", "0", "--qd", *["0"] * 9)
+    assert status == 3
+    with pytest.raises(InvalidInputError) as e:
+        dynamics.bias(model, np.array([0, 0, 0, 0, math.nan, 0, 0, 0, 0.0]), np.zeros(9))
+    assert "--" + str(e.value) == err.strip().removeprefix("biped7-cli: error: ")
+
+
+def test_mismatched_batches_and_contacts_are_refused(model):
+    q, qd, _ = random_states(3, 4)
+    with pytest.raises(InvalidInputError, match=r"qd holds 2 states: must match q's 3"):
+        dynamics.bias(model, q, qd[:2])
+    with pytest.raises(InvalidInputError, match=r"left = 'hover': valid contacts are free, flat, heel and toe"):
+        dynamics.forward(model, q, qd, np.zeros((3, 6)), left="hover")
+
+
+def test_errors_are_one_family():
+    assert issubclass(InvalidInputError, Error) and issubclass(InfeasibleError, Error)
+    assert InvalidInputError.status == 3 and InfeasibleError.status == 4
+
+
+def test_the_walk_releases_the_gil(model):
+    # While a walk runs in another thread, this one keeps counting.
+    done = threading.Event()
+    def walk():
+        biped7.walk(model, {"terrain": [{"type": "level", "steps": 10}]})
+        done.set()
+    thread = threading.Thread(target=walk)
+    start = time.perf_counter()
+    thread.start()
+    ticks = 0
+    while not done.is_set():
+        ticks += 1
+        time.sleep(0)
+    thread.join()
+    elapsed = time.perf_counter() - start
+    assert elapsed > 0.02, "the walk was too short to tell"
+    assert ticks > 1000, f"{ticks} ticks in {elapsed:.3f} s: the walk held the GIL"
+
+
+def test_to_pandas_keeps_the_csv_order(model):
+    pandas = pytest.importorskip("pandas")
+    frame = biped7.walk(model, SHORT_WALK).to_pandas()
+    assert isinstance(frame, pandas.DataFrame)
+    assert list(frame.columns)[:4] == ["t", "step", "phase", "support"]
