@@ -131,6 +131,11 @@ if(TARGET biped7-cli)
     add_test(NAME plot_panels COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_plot.py
       --cli $<TARGET_FILE:biped7-cli> --source ${PROJECT_SOURCE_DIR})
     set_tests_properties(plot_panels PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+    # plot's gait CSV reader under 3000 seeded mutations of a walk's CSV (fuzz_gait_csv's twin
+    # for the Python reader); skipped (exit 77) when no Python 3 here has NumPy.
+    add_test(NAME plot_reader_mutations COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_plot_reader.py
+      --cli $<TARGET_FILE:biped7-cli> --source ${PROJECT_SOURCE_DIR})
+    set_tests_properties(plot_reader_mutations PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
     # The animated page: self-contained, the errors (standard library only); then in headless
     # Chromium, skipped (exit 77) without it: no console error, the robot drawn and moving.
     add_test(NAME animate_page COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_animate.py
