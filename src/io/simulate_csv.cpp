@@ -2,12 +2,44 @@
 /// The simulation CSV (simulate_csv.hpp).
 #include "biped7/io/simulate_csv.hpp"
 
+#include <charconv>
 #include <cmath>
+#include <cstring>
+#include <limits>
 
 #include "biped7/core/error.hpp"
 #include "biped7/io/gait_csv.hpp"
 
 namespace biped7 {
+namespace {
+
+// The cells of one row in column order, each handed to the visitor of its kind: a number, an
+// integer (the step), a word (phase, support) or an empty cell (the Lyapunov function of
+// computed torque). The writer and simulation_csv_numbers share it, so that the text and the
+// numbers cannot come to disagree on the order.
+template <class Number, class Integer, class Word, class Empty>
+void visit_cells(const SimulationRow& row, const BaseParameterVector<double>& theta_true, Number&& number,
+                 Integer&& integer, Word&& word, Empty&& empty) {
+  number(row.time);
+  integer(row.step);
+  word(phase_name(row.phase));
+  word(side_name(row.support));
+  for (Eigen::Index j = 0; j < 6; ++j) {
+    number(row.q(3 + j));
+    number(row.qd(3 + j));
+    number(row.ref.q(j));
+    number(row.tau(j));
+  }
+  for (Eigen::Index k = 0; k < controller_parameter_count; ++k) {
+    number(row.theta(k));
+    number(theta_true(k));
+  }
+  std::isnan(row.lyapunov) ? empty() : number(row.lyapunov);
+  number(row.work);
+  number(row.impact_loss);
+}
+
+}  // namespace
 
 std::vector<std::string> simulation_csv_columns() {
   std::vector<std::string> c = {"t", "step", "phase", "support"};
@@ -39,26 +71,31 @@ void SimulationCsvWriter::write(const SimulationRow& row) {
     at = append_number(at, v);
     *at++ = ',';
   };
-  number(row.time);
-  at += std::snprintf(at, 64, "%d,%s,%s,", row.step, phase_name(row.phase), side_name(row.support));
-  for (Eigen::Index j = 0; j < 6; ++j) {
-    number(row.q(3 + j));
-    number(row.qd(3 + j));
-    number(row.ref.q(j));
-    number(row.tau(j));
-  }
-  for (Eigen::Index k = 0; k < controller_parameter_count; ++k) {
-    number(row.theta(k));
-    number(theta_true_(k));
-  }
-  if (std::isnan(row.lyapunov))
-    *at++ = ',';
-  else
-    number(row.lyapunov);
-  number(row.work);
-  number(row.impact_loss);
-  at[-1] = '\n';
+  visit_cells(
+      row, theta_true_, number,
+      [&at](int i) {
+        at = std::to_chars(at, at + 16, i).ptr;
+        *at++ = ',';
+      },
+      [&at](const char* word) {
+        const std::size_t n = std::strlen(word);
+        std::memcpy(at, word, n);
+        at += n;
+        *at++ = ',';
+      },
+      [&at] { *at++ = ','; });
+  at[-1] = '\n';  // the last separator ends the row
   std::fwrite(buffer_.data(), 1, static_cast<std::size_t>(at - buffer_.data()), stream_);
+}
+
+std::size_t simulation_csv_number_count() { return simulation_csv_columns().size() - 2; }
+
+void simulation_csv_numbers(const SimulationRow& row, const BaseParameterVector<double>& theta_true,
+                            double* out) noexcept {
+  // + 0.0 turns -0 into 0, as the text does.
+  visit_cells(
+      row, theta_true, [&out](double v) { *out++ = v + 0.0; }, [&out](int i) { *out++ = i; }, [](const char*) {},
+      [&out] { *out++ = std::numeric_limits<double>::quiet_NaN(); });
 }
 
 }  // namespace biped7

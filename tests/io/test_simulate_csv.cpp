@@ -5,7 +5,9 @@
 // the true θ beside the estimate); the Lyapunov column is empty when the controller has none.
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -213,6 +215,35 @@ TEST(SimulateCsv, LyapunovIsEmptyWithoutOne) {
   EXPECT_EQ(f[n - 3], "");
   EXPECT_EQ(std::strtod(f[n - 2].c_str(), nullptr), row.work);
   EXPECT_EQ(std::strtod(f[n - 1].c_str(), nullptr), row.impact_loss);
+}
+
+// The numbers without the text (what the Python module hands out) are the text read back, bit
+// for bit: -0 as 0, the empty Lyapunov cell as NaN, the step as a number.
+TEST(SimulateCsv, NumbersWithoutTheTextAreTheTextReadBack) {
+  std::mt19937 rng(61);
+  for (const bool adaptive : {true, false}) {
+    SimulationRow row = random_row(rng);
+    if (!adaptive) row.lyapunov = std::nan("");
+    row.qd(5) = -0.0;
+    BaseParameterVector<double> theta_true;
+    for (Eigen::Index k = 0; k < controller_parameter_count; ++k) theta_true(k) = 0.5 + static_cast<double>(k);
+    const std::vector<std::string> lines = lines_of(written(theta_true, {row}));
+    ASSERT_EQ(lines.size(), 2u);
+    const std::vector<std::string> f = split_csv_line(lines[1]);
+    std::vector<double> numbers(simulation_csv_number_count());
+    ASSERT_EQ(numbers.size() + 2, f.size());
+    simulation_csv_numbers(row, theta_true, numbers.data());
+    std::size_t k = 0;
+    for (std::size_t c = 0; c < f.size(); ++c) {
+      if (c == 2 || c == 3) continue;  // phase, support
+      const double read = f[c].empty() ? std::numeric_limits<double>::quiet_NaN() : std::strtod(f[c].c_str(), nullptr);
+      std::uint64_t a, b;
+      std::memcpy(&a, &read, 8);
+      std::memcpy(&b, &numbers[k], 8);
+      EXPECT_EQ(a, b) << simulation_csv_columns()[c] << " = '" << f[c] << "', numbers: " << numbers[k];
+      ++k;
+    }
+  }
 }
 
 }  // namespace

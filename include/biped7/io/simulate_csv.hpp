@@ -32,6 +32,16 @@ static_assert(generated::floating_base::base_param::right_foot_inertia + 1 == co
 /// The column names, in order.
 std::vector<std::string> simulation_csv_columns();
 
+/// The number of numeric columns of simulation_csv_columns(): all but phase and support.
+std::size_t simulation_csv_number_count();
+
+/// The numbers of `row` in the order of simulation_csv_columns(), phase and support left out, as
+/// the CSV reads back: 0 for -0, NaN for the empty `lyapunov` cell of computed torque. For
+/// callers that want the CSV's values without its text (the Python module); `out` holds
+/// simulation_csv_number_count() values.
+void simulation_csv_numbers(const SimulationRow& row, const BaseParameterVector<double>& theta_true,
+                            double* out) noexcept;
+
 /// Streams the simulation CSV: the header on construction, then one row per call.
 class SimulationCsvWriter {
  public:
