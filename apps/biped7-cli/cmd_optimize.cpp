@@ -144,10 +144,7 @@ void register_optimize_command(CLI::App& app) {
     parse_bounds(o->bounds, settings);
     settings.optimize_torso_pitch = o->torso_pitch;
     settings.joint_limits = !o->no_joint_limits;
-    if (!(o->search_period >= 0))
-      throw Error("--search-period", format_value(o->search_period),
-                  "--search-period = " + format_value(o->search_period) + " s must be zero or positive");
-    settings.search_sample_period = o->search_period;
+    set_search_period(settings, o->search_period);
     // Progress only for a person watching (docs/conventions.md): a terminal on standard error.
     const bool terminal = ::isatty(2) != 0;
     if (terminal)
@@ -159,11 +156,7 @@ void register_optimize_command(CLI::App& app) {
     validate(settings);
     const OptimizeResult result = optimize_gait(model, start, settings);
     if (terminal) std::fputs("\r\033[K", stderr);
-    if (!result.feasible) {
-      const bool margin = result.message.rfind("min_margin", 0) == 0;
-      throw InfeasibleError(margin ? "min_margin" : "bounds", margin ? format_value(settings.min_margin) : "",
-                            "optimize: " + result.message);
-    }
+    if (!result.feasible) throw infeasible_error(result, settings);
     AtomicFile file(o->output);
     // The input's control: section goes along, so that `simulate` on the optimum runs as on
     // the start.

@@ -2,9 +2,7 @@
 // as a CSV, with a summary per step on standard error and progress when that is a terminal.
 #include <unistd.h>
 
-#include <cmath>
 #include <cstdio>
-#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -78,17 +76,8 @@ void register_simulate_command(CLI::App& app) {
     const Model model = load_robot(*options);
     const GaitParams gait = load_gait(*options);
     SimulationOptions sim = load_control(*options);
-    if (!options->controller.empty())
-      sim.controller = options->controller == "adaptive" ? ControllerKind::adaptive : ControllerKind::computed_torque;
-    if (options->mass_error) {
-      const double error = *options->mass_error;
-      if (!(error > -1) || !std::isfinite(error))
-        throw Error("--mass-error", format_value(error),
-                    "--mass-error = " + format_value(error) +
-                        " must be a finite number greater than -1 (the model's masses are (1 + error) times the true "
-                        "ones)");
-      sim.mass_error.fill(error);
-    }
+    if (!options->controller.empty()) sim.controller = parse_controller(options->controller);
+    if (options->mass_error) set_mass_error(sim, *options->mass_error);
     validate(sim);
     const bool progress = !options->quiet && isatty(STDERR_FILENO) != 0;
     AtomicFile file(options->output);

@@ -393,4 +393,17 @@ OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const 
   return result;
 }
 
+void set_search_period(OptimizeSettings& settings, double period) {
+  if (!(period >= 0))
+    throw Error("--search-period", format_value(period),
+                "--search-period = " + format_value(period) + " s must be zero or positive");
+  settings.search_sample_period = period;
+}
+
+InfeasibleError infeasible_error(const OptimizeResult& result, const OptimizeSettings& settings) {
+  const bool margin = result.message.rfind("min_margin", 0) == 0;
+  return InfeasibleError(margin ? "min_margin" : "bounds", margin ? format_value(settings.min_margin) : "",
+                         "optimize: " + result.message);
+}
+
 }  // namespace biped7

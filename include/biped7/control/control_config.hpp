@@ -79,6 +79,24 @@ struct SimulationOptions {
   std::vector<StateError> state_errors;  ///< errors added to the state during the run
 };
 
+/// Sets every link's mass error to `error` (the command line's --mass-error, which overrides the
+/// YAML's control.mass_error). Throws biped7::Error naming --mass-error unless error > −1.
+inline void set_mass_error(SimulationOptions& o, double error) {
+  if (!(error > -1) || !std::isfinite(error))
+    throw Error("--mass-error", format_value(error),
+                "--mass-error = " + format_value(error) +
+                    " must be a finite number greater than -1 (the model's masses are (1 + error) times the true "
+                    "ones)");
+  o.mass_error.fill(error);
+}
+
+/// The controller of a command-line name, adaptive or computed-torque (--controller).
+inline ControllerKind parse_controller(const std::string& name) {
+  if (name == "adaptive") return ControllerKind::adaptive;
+  if (name == "computed-torque") return ControllerKind::computed_torque;
+  throw Error("--controller", name, "--controller = '" + name + "': valid controllers are adaptive and computed-torque");
+}
+
 /// Throws biped7::Error naming the option, its value and the valid range.
 inline void validate(const SimulationOptions& o) {
   const auto positive = [](const char* key, double v, const char* unit) {

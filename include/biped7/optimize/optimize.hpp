@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "biped7/core/error.hpp"
 #include "biped7/optimize/gait_objective.hpp"
 #include "biped7/model/gait_params.hpp"
 #include "biped7/model/model.hpp"
@@ -119,6 +120,10 @@ struct OptimizeSettings {
   std::function<void(const OptimizeProgress&)> progress;
 };
 
+/// Sets the search's sampling from the command line's --search-period [s]; throws biped7::Error
+/// naming --search-period unless it is zero or positive.
+void set_search_period(OptimizeSettings& settings, double period);
+
 /// Checks the settings (bounds ordered and finite, min_margin finite, budgets positive, ...).
 /// Throws biped7::Error naming the setting, its value and what is valid.
 void validate(const OptimizeSettings& settings);
@@ -208,5 +213,9 @@ struct OptimizeResult {
 /// `feasible == false` with the best margin found, so that scripts can inspect it (the CLI
 /// turns it into exit status 4).
 OptimizeResult optimize_gait(const Model& model, const GaitParams& start, const OptimizeSettings& settings = {});
+
+/// What an infeasible result (`!result.feasible`) says as an error, status 4: "optimize: " and
+/// the result's message, naming min_margin when the margin could not be met, else the bounds.
+InfeasibleError infeasible_error(const OptimizeResult& result, const OptimizeSettings& settings);
 
 }  // namespace biped7
