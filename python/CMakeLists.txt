@@ -11,7 +11,8 @@ find_package(nanobind CONFIG REQUIRED)
 # NB_STATIC: nanobind's runtime inside the module, one shared object to install. NOMINSIZE: the
 # module compiles the closed-form dynamics inline, and -Os would slow them.
 nanobind_add_module(_biped7 NB_STATIC NOMINSIZE src/biped7_python.cpp)
-target_link_libraries(_biped7 PRIVATE biped7::biped7)
+# yaml-cpp: Config.to_dict reads the configuration's YAML back into dicts.
+target_link_libraries(_biped7 PRIVATE biped7::biped7 yaml-cpp)
 # nanobind's own sources and headers are not held to this project's warnings (-Werror in the
 # presets): its runtime compiles without warnings, its headers are system headers to the module.
 target_compile_options(nanobind-static PRIVATE -w)
@@ -28,7 +29,18 @@ foreach(source ${biped7_python_sources})
   configure_file("${source}" "${BIPED7_PYTHON_PACKAGE}/${name}" COPYONLY)
 endforeach()
 
+# Type stubs of the compiled module, generated from its signatures and docstrings, and the
+# py.typed marker (the package's Python files carry their annotations inline). Stub generation
+# imports the package, hence NumPy in pyproject.toml's build requirements.
+nanobind_add_stub(_biped7_stub
+  MODULE biped7._biped7
+  OUTPUT "${BIPED7_PYTHON_PACKAGE}/_biped7.pyi"
+  MARKER_FILE "${BIPED7_PYTHON_PACKAGE}/py.typed"
+  PYTHON_PATH "${CMAKE_CURRENT_BINARY_DIR}"
+  DEPENDS _biped7)
+
 if(SKBUILD)
   install(TARGETS _biped7 LIBRARY DESTINATION biped7)
+  install(FILES "${BIPED7_PYTHON_PACKAGE}/_biped7.pyi" "${BIPED7_PYTHON_PACKAGE}/py.typed" DESTINATION biped7)
   install(FILES "${PROJECT_SOURCE_DIR}/urdf/biped7.urdf" DESTINATION biped7/data)
 endif()

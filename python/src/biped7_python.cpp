@@ -7,22 +7,37 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
+#include <nanobind/stl/map.h>
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/pair.h>
 #include <nanobind/stl/string.h>
+#include <nanobind/stl/tuple.h>
 #include <nanobind/stl/vector.h>
 
+#include "biped7/control/control_config.hpp"
+#include "biped7/control/simulate.hpp"
 #include "biped7/core/error.hpp"
 #include "biped7/dynamics/dynamics.hpp"
+#include "biped7/dynamics/dynamics_parameters.hpp"
 #include "biped7/io/gait_config.hpp"
 #include "biped7/io/gait_csv.hpp"
+#include "biped7/io/input_file.hpp"
+#include "biped7/io/simulate_csv.hpp"
 #include "biped7/io/urdf_loader.hpp"
 #include "biped7/io/walk_csv.hpp"
+#include "biped7/optimize/optimize.hpp"
 #include "biped7/walk/walk.hpp"
 #include "biped7/walk/walk_summary.hpp"
 
@@ -32,26 +47,103 @@ namespace biped7::python {
 namespace {
 
 /// A robot as Python holds it: the model and its floating-base dynamics parameters (built once,
-/// so that a dynamics call costs what the C++ call costs).
+/// so that a dynamics call costs what the C++ call costs), and the URDF's text, so that a
+/// pickled robot (sent to a Dask worker) is rebuilt from it without the file.
 struct Robot {
+  std::string urdf;
   Model model;
   double gravity = default_gravity;
   FloatingBaseParameters<double> dynamics;
 
-  Robot(Model m, double g) : model(std::move(m)), gravity(g), dynamics(FloatingBaseParameters<double>::from_model(model, g)) {}
+  Robot(std::string text, const std::string& source, double g)
+      : urdf(std::move(text)),
+        model(parse_model(urdf, source)),
+        gravity(g),
+        dynamics(FloatingBaseParameters<double>::from_model(model, g)) {}
 };
 
-using Array = nb::ndarray<nb::numpy, double>;
+Robot load_robot(const std::string& path, double gravity) { return Robot(read_input_file(path, "--urdf"), path, gravity); }
+
+/// A configuration file as Python holds it: the gait and its `control:` section, as biped7-cli
+/// reads them from one file.
+struct Config {
+  GaitParams gait;
+  SimulationOptions control;
+
+  std::string to_yaml() const { return biped7::to_yaml(gait) + biped7::to_yaml(control); }
+};
+
+Config parse_config(const std::string& text, const std::string& source) {
+  return Config{parse_gait_config(text, source), parse_control_config(text, source)};
+}
+
+Config load_config(const std::string& path) { return parse_config(read_input_file(path, "--config"), path); }
+
+/// A YAML scalar as the Python value it spells: a bool, an int, a float, else a str.
+nb::object scalar_value(const std::string& text) {
+  if (text == "true") return nb::bool_(true);
+  if (text == "false") return nb::bool_(false);
+  if (!text.empty()) {
+    char* end = nullptr;
+    const long long integer = std::strtoll(text.c_str(), &end, 10);
+    if (*end == '\0') return nb::int_(integer);
+    const double number = std::strtod(text.c_str(), &end);
+    if (*end == '\0') return nb::float_(number);
+  }
+  return nb::str(text.c_str());
+}
+
+/// The YAML of a configuration as nested dicts and lists (to_yaml's text read back).
+nb::object python_value(const YAML::Node& node) {
+  if (node.IsMap()) {
+    nb::dict d;
+    for (const auto& kv : node) d[kv.first.Scalar().c_str()] = python_value(kv.second);
+    return std::move(d);
+  }
+  if (node.IsSequence()) {
+    nb::list l;
+    for (const auto& v : node) l.append(python_value(v));
+    return std::move(l);
+  }
+  return scalar_value(node.Scalar());
+}
+
+nb::dict config_dict(const Config& c) { return nb::cast<nb::dict>(python_value(YAML::Load(c.to_yaml()))); }
+
+/// A new float64 NumPy array of `shape`, uninitialized, made by numpy.empty: nanobind's export
+/// of a C++ buffer as a NumPy array costs about 0.8 µs a call (benchmarks/bench_python.py), more
+/// than H(q) itself; numpy.empty called from here about 0.1 µs.
+class Array {
+ public:
+  explicit Array(std::initializer_list<std::size_t> shape) {
+    // numpy.empty, looked up once and kept for the life of the process (never released: the
+    // interpreter may be gone when static objects are destroyed).
+    static PyObject* const empty = nb::object(nb::module_::import_("numpy").attr("empty")).release().ptr();
+    PyObject* dims = PyTuple_New(static_cast<Py_ssize_t>(shape.size()));
+    if (dims == nullptr) throw nb::python_error();
+    Py_ssize_t i = 0;
+    for (const std::size_t n : shape) PyTuple_SET_ITEM(dims, i++, PyLong_FromSize_t(n));
+    object_ = nb::steal(PyObject_CallOneArg(empty, dims));
+    Py_DECREF(dims);
+    if (!object_.is_valid()) throw nb::python_error();
+    Py_buffer view;
+    if (PyObject_GetBuffer(object_.ptr(), &view, PyBUF_WRITABLE | PyBUF_C_CONTIGUOUS) != 0) throw nb::python_error();
+    data_ = static_cast<double*>(view.buf);  // the array owns it; the view is not needed to keep it
+    PyBuffer_Release(&view);
+  }
+  Array() = default;
+
+  double* data() const noexcept { return data_; }
+  const nb::object& object() const noexcept { return object_; }
+
+ private:
+  nb::object object_;
+  double* data_ = nullptr;
+};
+
 using Input = nb::ndarray<const double, nb::c_contig, nb::device::cpu>;
 
-/// A new NumPy array of `shape`, uninitialized, owned by Python.
-Array new_array(std::initializer_list<std::size_t> shape) {
-  std::size_t n = 1;
-  for (const std::size_t s : shape) n *= s;
-  auto* data = new double[n];
-  nb::capsule owner(data, [](void* p) noexcept { delete[] static_cast<double*>(p); });
-  return Array(data, shape, owner);
-}
+Array new_array(std::initializer_list<std::size_t> shape) { return Array(shape); }
 
 /// The states of one argument: an (N, 9) array or one (9,) state. Checks the shape and that every
 /// value is finite, with the CLI's message ("q = nan (value 5 of 9) must be a finite number";
@@ -61,6 +153,20 @@ struct States {
   std::size_t count = 0;
   bool batch = false;
 };
+
+/// Throws the CLI's message for the first value of `count` rows of `width` that is not finite.
+void require_finite(const double* data, std::size_t count, std::size_t width, const char* name, bool batch) {
+  for (std::size_t k = 0; k < count; ++k)
+    for (std::size_t i = 0; i < width; ++i) {
+      const double x = data[k * width + i];
+      if (!std::isfinite(x)) {
+        const std::string who = batch ? std::string(name) + "[" + std::to_string(k) + "]" : std::string(name);
+        throw Error(name, format_value(x),
+                    who + " = " + format_value(x) + " (value " + std::to_string(i + 1) + " of " +
+                        std::to_string(width) + ") must be a finite number");
+      }
+    }
+}
 
 States states(const Input& a, const char* name, std::size_t expected_count = 0, bool expected_batch = false,
               bool check_count = false) {
@@ -81,15 +187,7 @@ States states(const Input& a, const char* name, std::size_t expected_count = 0, 
                                                    (s.batch ? " states" : " state") + ": must match q's " +
                                                    std::to_string(expected_count));
   s.data = a.data();
-  for (std::size_t k = 0; k < s.count; ++k)
-    for (std::size_t i = 0; i < 9; ++i) {
-      const double x = s.data[k * 9 + i];
-      if (!std::isfinite(x)) {
-        const std::string who = s.batch ? std::string(name) + "[" + std::to_string(k) + "]" : std::string(name);
-        throw Error(name, format_value(x),
-                    who + " = " + format_value(x) + " (value " + std::to_string(i + 1) + " of 9) must be a finite number");
-      }
-    }
+  require_finite(s.data, s.count, 9, name, s.batch);
   return s;
 }
 
@@ -186,10 +284,7 @@ Array forward(const Robot& r, const Input& q_in, const Input& qd_in, nb::ndarray
     throw Error("tau", "", std::string("tau must have shape ") + (q.batch ? "(N, 6) with q's N" : "(6,)") +
                                ": the six joint torques in joint_names order");
   const double* tau = tau_in.data();
-  for (std::size_t i = 0; i < 6 * q.count; ++i)
-    if (!std::isfinite(tau[i]))
-      throw Error("tau", format_value(tau[i]), "tau = " + format_value(tau[i]) + " (value " + std::to_string(i % 6 + 1) +
-                                                   " of 6) must be a finite number");
+  require_finite(tau, q.count, 6, "tau", q.batch);
   const ContactState contacts{foot_contact(left, "left"), foot_contact(right, "right")};
   Array out = vectors_like(q);
   double* o = out.data();
@@ -217,59 +312,56 @@ Array forward(const Robot& r, const Input& q_in, const Input& qd_in, nb::ndarray
   return out;
 }
 
-/// The walk's columns: the gait CSV's numbers in column order (phase and support as codes),
-/// and the summary the CLI prints.
-nb::dict walk(const Robot& robot, const GaitParams& params, bool detail) {
-  const std::vector<std::string> names = [&] {
-    std::vector<std::string> n = gait_csv_columns();
-    if (detail) for (const std::string& d : detail_columns()) n.push_back(d);
-    return n;
-  }();
-  const std::size_t detail_count = detail ? detail_columns().size() : 0;
-  const std::size_t numbers = gait_csv_number_count() + detail_count;
+/// A table's columns as Python receives them: the numbers row by row in column order (phase and
+/// support left out, as the CSVs' *_numbers give them), and phase and support as codes.
+struct Table {
+  std::vector<std::string> names;
+  std::size_t numbers = 0;  // per row
   std::vector<double> values;
-  std::vector<std::uint8_t> phase, support;
-  WalkSummary summary;
-  {
-    nb::gil_scoped_release release;
-    const WalkEvaluator<double> w = make_walk(robot.model, params);
-    values.reserve(w.plan().sample_times().size() * numbers);
-    summary = run_walk(w, [&](const WalkSample<double>& s) {
-      const GaitCsvRow row = to_csv_row(s);
-      const std::size_t at = values.size();
-      values.resize(at + numbers);
-      gait_csv_numbers(row, values.data() + at);
-      if (detail) {
-        double* extra = values.data() + at + gait_csv_number_count();
-        detail_values(robot.model, s, extra);
-        for (std::size_t k = 0; k < detail_count; ++k) extra[k] += 0.0;  // -0 reads back from the CSV as 0
-      }
-      phase.push_back(row.phase == Phase::single_support);
-      support.push_back(row.support == Side::right);
-    });
+  std::vector<std::uint8_t> single_support, right_support;
+
+  void add_row(Phase phase, Side support) {
+    values.resize(values.size() + numbers);
+    single_support.push_back(phase == Phase::single_support);
+    right_support.push_back(support == Side::right);
   }
-  const std::size_t rows = phase.size();
-  nb::dict columns;
-  std::size_t c = 0;
-  for (const std::string& name : names) {
-    if (name == "phase" || name == "support") continue;
-    Array column = new_array({rows});
-    double* o = column.data();
-    for (std::size_t k = 0; k < rows; ++k) o[k] = values[k * numbers + c];
-    columns[name.c_str()] = column;
-    ++c;
+  double* last_row() { return values.data() + values.size() - numbers; }
+
+  /// {"columns": {name: float64 array}, "names", "phase_single", "support_right"}.
+  nb::dict to_python() const {
+    const std::size_t rows = single_support.size();
+    nb::dict columns;
+    std::size_t c = 0;
+    for (const std::string& name : names) {
+      if (name == "phase" || name == "support") continue;
+      Array column = new_array({rows});
+      double* o = column.data();
+      for (std::size_t k = 0; k < rows; ++k) o[k] = values[k * numbers + c];
+      columns[name.c_str()] = column.object();
+      ++c;
+    }
+    const auto codes = [rows](const std::vector<std::uint8_t>& v) {
+      auto* data = new std::uint8_t[rows];
+      if (rows > 0) std::memcpy(data, v.data(), rows);
+      nb::capsule owner(data, [](void* p) noexcept { delete[] static_cast<std::uint8_t*>(p); });
+      return nb::ndarray<nb::numpy, std::uint8_t>(data, {rows}, owner);
+    };
+    nb::dict result;
+    result["columns"] = columns;
+    result["names"] = names;
+    result["phase_single"] = codes(single_support);
+    result["support_right"] = codes(right_support);
+    return result;
   }
-  auto codes = [rows](const std::vector<std::uint8_t>& v) {
-    auto* data = new std::uint8_t[rows];
-    std::memcpy(data, v.data(), rows);
-    nb::capsule owner(data, [](void* p) noexcept { delete[] static_cast<std::uint8_t*>(p); });
-    return nb::ndarray<nb::numpy, std::uint8_t>(data, {rows}, owner);
-  };
-  nb::dict result;
-  result["columns"] = columns;
-  result["names"] = names;
-  result["phase_single"] = codes(phase);
-  result["support_right"] = codes(support);
+};
+
+template <std::size_t N>
+std::vector<double> list(const std::array<double, N>& a) {
+  return std::vector<double>(a.begin(), a.end());
+}
+
+/// A walk's summary, the fields of biped7.WalkSummary.
+nb::dict summary_dict(const WalkSummary& summary) {
   nb::dict s;
   s["steps"] = summary.steps;
   s["duration"] = summary.duration;
@@ -278,15 +370,161 @@ nb::dict walk(const Robot& robot, const GaitParams& params, bool detail) {
   s["min_margin_time"] = summary.min_margin_time;
   s["least_margin"] = summary.least_margin;
   s["balanced"] = summary.balanced;
-  s["peak_tau"] = std::vector<double>(summary.peak_tau.begin(), summary.peak_tau.end());
-  s["rms_tau"] = std::vector<double>(summary.rms_tau.begin(), summary.rms_tau.end());
+  s["peak_tau"] = list(summary.peak_tau);
+  s["rms_tau"] = list(summary.rms_tau);
   s["peak_knee_torque"] = summary.peak_knee_torque();
   s["knee_rms"] = summary.knee_rms();
   s["peak_friction_ratio"] = summary.peak_friction_ratio;
   s["max_eom_residual"] = summary.max_eom_residual;
   s["impact_energy_lost"] = summary.impact_energy_lost;
-  result["summary"] = s;
+  return s;
+}
+
+/// The walk's columns: the gait CSV's numbers in column order (phase and support as codes),
+/// and the summary the CLI prints.
+nb::dict walk(const Robot& robot, const Config& config, bool detail) {
+  Table table;
+  table.names = gait_csv_columns();
+  if (detail)
+    for (const std::string& d : detail_columns()) table.names.push_back(d);
+  const std::size_t detail_count = detail ? detail_columns().size() : 0;
+  table.numbers = gait_csv_number_count() + detail_count;
+  WalkSummary summary;
+  {
+    nb::gil_scoped_release release;
+    const WalkEvaluator<double> w = make_walk(robot.model, config.gait);
+    table.values.reserve(w.plan().sample_times().size() * table.numbers);
+    summary = run_walk(w, [&](const WalkSample<double>& s) {
+      const GaitCsvRow row = to_csv_row(s);
+      table.add_row(row.phase, row.support);
+      double* values = table.last_row();
+      gait_csv_numbers(row, values);
+      if (detail) {
+        double* extra = values + gait_csv_number_count();
+        detail_values(robot.model, s, extra);
+        for (std::size_t k = 0; k < detail_count; ++k) extra[k] += 0.0;  // -0 reads back from the CSV as 0
+      }
+    });
+  }
+  nb::dict result = table.to_python();
+  result["summary"] = summary_dict(summary);
   return result;
+}
+
+nb::dict objectives_dict(const GaitObjectives& o) {
+  nb::dict d;
+  d["knee_peak"] = o.knee_peak;
+  d["knee_rms"] = o.knee_rms;
+  d["energy"] = o.energy;
+  d["min_margin"] = o.min_margin;
+  d["summary"] = summary_dict(o.summary);
+  return d;
+}
+
+/// The hip optimization as biped7-cli optimize runs it, with its options as arguments; the
+/// optimized configuration carries the start's control: section, as the CLI's YAML does.
+nb::dict optimize(const Robot& robot, const Config& start, const std::string& objective, double min_margin,
+                  const std::string& algorithm, const std::map<std::string, std::pair<double, double>>& bounds,
+                  bool torso_pitch, bool joint_limits, double search_period) {
+  OptimizeSettings settings;
+  settings.objective = parse_objective(objective);
+  settings.min_margin = min_margin;
+  settings.algorithm = parse_algorithm(algorithm);
+  for (const auto& [name, interval] : bounds) {
+    VariableBounds& b = settings.bounds[static_cast<std::size_t>(parse_design_variable(name))];
+    b.lower = interval.first;
+    b.upper = interval.second;
+  }
+  settings.optimize_torso_pitch = torso_pitch;
+  settings.joint_limits = joint_limits;
+  set_search_period(settings, search_period);
+  validate(settings);
+  OptimizeResult r;
+  {
+    nb::gil_scoped_release release;
+    r = optimize_gait(robot.model, start.gait, settings);
+  }
+  if (!r.feasible) throw infeasible_error(r, settings);
+  nb::dict d;
+  d["config"] = Config{r.params, start.control};
+  d["message"] = r.message;
+  d["evaluations"] = r.evaluations;
+  d["before"] = r.before_valid ? nb::object(objectives_dict(r.before)) : nb::none();
+  d["after"] = objectives_dict(r.after);
+  nb::dict variables;
+  for (std::size_t i = 0; i < design_variable_count; ++i) {
+    const auto v = static_cast<DesignVariable>(i);
+    if (v == DesignVariable::torso_pitch && !torso_pitch) continue;
+    variables[to_string(v)] = std::make_pair(get(r.start, v), get(r.params, v));
+  }
+  d["variables"] = variables;
+  return d;
+}
+
+nb::dict step_dict(const StepSummary& s) {
+  nb::dict d;
+  d["step"] = s.step;
+  d["begin"] = s.begin;
+  d["end"] = s.end;
+  d["samples"] = s.samples;
+  d["rms_error"] = s.rms_error;
+  d["peak_error"] = s.peak_error;
+  d["end_error"] = s.end_error;
+  d["end_velocity_error"] = s.end_velocity_error;
+  d["peak_velocity_error"] = s.peak_velocity_error;
+  d["parameter_error"] = s.parameter_error;
+  d["peak_tau"] = s.peak_tau;
+  d["peak_tau_joint"] = joint_names[static_cast<std::size_t>(s.peak_tau_joint)];
+  d["struck"] = s.struck;
+  d["striking"] = s.struck ? nb::object(nb::str(side_name(s.striking))) : nb::none();
+  d["heel_speed"] = s.heel_speed;
+  d["heel_gap"] = s.heel_gap;
+  d["strike_energy_lost"] = s.strike_energy_lost;
+  d["strike_pulls"] = s.strike_pulls;
+  d["flat_energy_lost"] = s.flat_energy_lost;
+  d["pull_samples"] = s.pull_samples;
+  d["cop_outside_samples"] = s.cop_outside_samples;
+  d["max_constraint_drift"] = s.max_constraint_drift;
+  return d;
+}
+
+std::vector<double> list(const BaseParameterVector<double>& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+/// The closed-loop simulation as biped7-cli simulate runs it: the simulation CSV's columns, the
+/// per-step summaries and the run's totals. `controller` and `mass_error` override the
+/// configuration's control: section, as --controller and --mass-error do.
+nb::dict simulate(const Robot& robot, const Config& config, const std::optional<std::string>& controller,
+                  const std::optional<double>& mass_error) {
+  SimulationOptions options = config.control;
+  if (controller) options.controller = parse_controller(*controller);
+  if (mass_error) set_mass_error(options, *mass_error);
+  validate(options);
+  Table table;
+  table.names = simulation_csv_columns();
+  table.numbers = simulation_csv_number_count();
+  const BaseParameterVector<double> theta_true = floating_base_base_parameters(robot.model);
+  SimulationResult r;
+  {
+    nb::gil_scoped_release release;
+    r = run_simulation(robot.model, config.gait, options, [&](const SimulationRow& row) {
+      table.add_row(row.phase, row.support);
+      simulation_csv_numbers(row, theta_true, table.last_row());
+    });
+  }
+  nb::dict d = table.to_python();
+  nb::list steps;
+  for (const StepSummary& s : r.steps) steps.append(step_dict(s));
+  d["steps"] = steps;
+  d["controller"] = to_string(r.controller);
+  d["duration"] = r.duration;
+  d["samples"] = r.samples;
+  d["work"] = r.work;
+  d["impact_energy_lost"] = r.impact_energy_lost;
+  d["theta_true"] = list(r.theta_true);
+  d["theta_initial"] = list(r.theta_initial);
+  d["theta_final"] = list(r.theta_final);
+  d["base_parameter_names"] = std::vector<std::string>(base_parameter_names.begin(), base_parameter_names.end());
+  return d;
 }
 
 /// biped7::Error → the Python exception of its exit status (biped7.errors), with the same text.
@@ -304,6 +542,18 @@ void translate_errors(const std::exception_ptr& p, void*) {
 }  // namespace
 }  // namespace biped7::python
 
+// A biped7::python::Array goes to Python as the NumPy array it is, typed as such in the stubs.
+namespace nanobind::detail {
+template <>
+struct type_caster<biped7::python::Array> {
+  NB_TYPE_CASTER(biped7::python::Array, const_name("numpy.typing.NDArray[numpy.float64]"))
+  bool from_python(handle, uint8_t, cleanup_list*) noexcept { return false; }
+  static handle from_cpp(const biped7::python::Array& a, rv_policy, cleanup_list*) noexcept {
+    return a.object().inc_ref();
+  }
+};
+}  // namespace nanobind::detail
+
 NB_MODULE(_biped7, m) {
   using namespace biped7;
   using namespace biped7::python;
@@ -314,16 +564,23 @@ NB_MODULE(_biped7, m) {
       .def_prop_ro("name", [](const Robot& r) { return r.model.name; })
       .def_prop_ro("source", [](const Robot& r) { return r.model.source; })
       .def_prop_ro("total_mass", [](const Robot& r) { return r.model.total_mass(); })
-      .def_prop_ro("gravity", [](const Robot& r) { return r.gravity; });
-  m.def("load_model", [](const std::string& path, double gravity) { return Robot(load_model(path), gravity); },
-        nb::arg("path"), nb::arg("gravity"));
+      .def_prop_ro("gravity", [](const Robot& r) { return r.gravity; })
+      .def_prop_ro("urdf", [](const Robot& r) { return r.urdf; })
+      .def("__getstate__", [](const Robot& r) { return std::make_tuple(r.urdf, r.model.source, r.gravity); })
+      .def("__setstate__", [](Robot& r, const std::tuple<std::string, std::string, double>& state) {
+        new (&r) Robot(std::get<0>(state), std::get<1>(state), std::get<2>(state));
+      });
+  m.def("load_model", &load_robot, nb::arg("path"), nb::arg("gravity"));
   m.def("default_urdf_path", &default_urdf_path);
 
-  nb::class_<GaitParams>(m, "GaitParams")
-      .def("to_yaml", [](const GaitParams& p) { return to_yaml(p); });
-  m.def("parse_gait_config", &parse_gait_config, nb::arg("yaml_text"), nb::arg("source"));
-  m.def("load_gait_config", &load_gait_config, nb::arg("path"));
-  m.def("default_gait_params", [] { return GaitParams{}; });
+  nb::class_<Config>(m, "Config")
+      .def("to_yaml", &Config::to_yaml)
+      .def("to_dict", &config_dict)
+      .def("__getstate__", [](const Config& c) { return c.to_yaml(); })
+      .def("__setstate__", [](Config& c, const std::string& yaml) { new (&c) Config(parse_config(yaml, "pickled config")); });
+  m.def("parse_config", &parse_config, nb::arg("yaml_text"), nb::arg("source"));
+  m.def("load_config", &load_config, nb::arg("path"));
+  m.def("default_config", [] { return Config{}; });
 
 // Docstrings are literals: nanobind keeps the pointer.
 #define BIPED7_STATES                                                                            \
@@ -341,5 +598,10 @@ NB_MODULE(_biped7, m) {
         nb::arg("right") = "flat",
         "qdd from the six joint torques tau ((6,) or (N, 6), joint_names order [N m]) with each foot "
         "'free', 'flat', 'heel' or 'toe' on the ground (its point held): (9,), or (N, 9)." BIPED7_STATES);
-  m.def("walk", &biped7::python::walk, nb::arg("model"), nb::arg("params"), nb::arg("detail"));
+  m.def("walk", &biped7::python::walk, nb::arg("model"), nb::arg("config"), nb::arg("detail"));
+  m.def("optimize", &biped7::python::optimize, nb::arg("model"), nb::arg("config"), nb::arg("objective"),
+        nb::arg("min_margin"), nb::arg("algorithm"), nb::arg("bounds"), nb::arg("torso_pitch"), nb::arg("joint_limits"),
+        nb::arg("search_period"));
+  m.def("simulate", &biped7::python::simulate, nb::arg("model"), nb::arg("config"), nb::arg("controller").none(),
+        nb::arg("mass_error").none());
 }

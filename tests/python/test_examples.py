@@ -1,4 +1,5 @@
-"""Every script in examples/ runs to its end, status 0, saying what it computed."""
+"""Every script in examples/ runs to its end, status 0, saying what it computed (the sweep's
+only where dask.distributed is installed: pip install .[sweep])."""
 import os
 import subprocess
 import sys
@@ -29,3 +30,26 @@ def test_dynamics_loop(tmp_path):
     r = run("dynamics_loop.py", cwd=tmp_path)
     assert r.returncode == 0, r.stdout + r.stderr
     assert "H(q) of 100000 states" in r.stdout and "forward after inverse" in r.stdout
+
+
+def test_optimize_hip(tmp_path):
+    import biped7
+    r = run("optimize_hip.py", str(tmp_path), cwd=tmp_path)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "peak knee torque" in r.stdout and "x_ed:" in r.stdout
+    optimized = biped7.load_config(tmp_path / "optimized.yaml")  # the YAML reads back, validated
+    assert optimized != biped7.load_config()
+
+
+def test_sweep_hip_height(tmp_path):
+    pytest.importorskip("dask.distributed", reason="dask.distributed not installed (pip install .[sweep])")
+    r = run("sweep_hip_height.py", str(tmp_path), "2", cwd=tmp_path)
+    assert r.returncode == 0, r.stdout + r.stderr
+    for surface in ("level", "up +10 deg", "down -8 deg"):
+        assert f"{surface}: " in r.stdout and "hip heights walk" in r.stdout
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError:
+        assert "matplotlib is not installed" in r.stdout
+    else:
+        assert (tmp_path / "knee_torque_vs_hip_height.png").stat().st_size > 10_000

@@ -242,3 +242,27 @@ def test_to_pandas_keeps_the_csv_order(model):
     frame = biped7.walk(model, SHORT_WALK).to_pandas()
     assert isinstance(frame, pandas.DataFrame)
     assert list(frame.columns)[:4] == ["t", "step", "phase", "support"]
+
+
+def test_the_compiled_module_has_type_stubs_and_the_package_is_typed():
+    import ast
+    import os
+    from biped7 import _biped7
+    here = os.path.dirname(_biped7.__file__)
+    with open(os.path.join(here, "_biped7.pyi")) as f:
+        stub = ast.parse(f.read())
+    declared = {n.name for n in stub.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
+    public = {n for n in dir(_biped7) if not n.startswith("_")}
+    assert public and public <= declared, sorted(public - declared)
+    assert os.path.exists(os.path.join(here, "py.typed"))
+
+
+@pytest.mark.parametrize("function", [biped7.load_model, biped7.load_config, biped7.config_from_dict, biped7.walk,
+                                      biped7.optimize, biped7.simulate, biped7.sweep])
+def test_the_public_functions_are_annotated_and_documented(function):
+    import inspect
+    signature = inspect.signature(function)
+    assert signature.return_annotation is not inspect.Signature.empty, function.__name__
+    for name, parameter in signature.parameters.items():
+        assert parameter.annotation is not inspect.Parameter.empty, f"{function.__name__}({name})"
+    assert function.__doc__ and len(function.__doc__) > 80
