@@ -2,6 +2,10 @@
 // H + C q̇ + G of the 9-coordinate model ≤ 250 ns, inverse dynamics ≤ 300 ns, forward
 // dynamics ≤ 700 ns. The recursive witness (rnea.hpp) is timed beside the closed form.
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
 
 #include <biped7/dynamics/dynamics.hpp>
 #include <witness/rnea.hpp>
@@ -141,5 +145,47 @@ void BM_stance_chain_forward_dynamics(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_stance_chain_forward_dynamics);
+
+// H(q) alone, one state: the C++ side of biped7.dynamics.mass_matrix(model, q)'s per-call
+// overhead (benchmarks/bench_python.py times the Python call).
+void BM_mass_matrix(benchmark::State& state) {
+  const Fixture& f = fixture();
+  biped7::Matrix9<double> h;
+  for (auto _ : state) {
+    biped7::mass_matrix(f.fb, f.q, h);
+    benchmark::DoNotOptimize(h);
+  }
+}
+BENCHMARK(BM_mass_matrix);
+
+// H(q) of a batch of states, each written in C order into one buffer: the loop the Python
+// module runs for an (N, 9) array. `fresh`: the buffer is allocated for every batch (uninitialized,
+// as numpy.empty's: the kernel provides its pages on first touch), as a new result array is;
+// otherwise it is reused, as an `out=` array is.
+void mass_matrix_batch(benchmark::State& state, bool fresh) {
+  const Fixture& f = fixture();
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::vector<double> states(9 * n);
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t i = 0; i < 9; ++i)
+      states[9 * k + i] = f.q(static_cast<Eigen::Index>(i)) + 1e-5 * static_cast<double>(k % 1000);
+  std::unique_ptr<double[]> reused(new double[81 * n]);
+  for (auto _ : state) {
+    std::unique_ptr<double[]> new_buffer(fresh ? new double[81 * n] : nullptr);
+    double* out = fresh ? new_buffer.get() : reused.get();
+    for (std::size_t k = 0; k < n; ++k) {
+      biped7::Matrix9<double> h;
+      biped7::mass_matrix(f.fb, Eigen::Map<const biped7::Vector9<double>>(states.data() + 9 * k), h);
+      Eigen::Map<Eigen::Matrix<double, 9, 9, Eigen::RowMajor>>(out + 81 * k) = h;
+    }
+    benchmark::DoNotOptimize(out);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
+}
+void BM_mass_matrix_batch(benchmark::State& state) { mass_matrix_batch(state, false); }
+void BM_mass_matrix_batch_new(benchmark::State& state) { mass_matrix_batch(state, true); }
+BENCHMARK(BM_mass_matrix_batch)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_mass_matrix_batch_new)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 }  // namespace

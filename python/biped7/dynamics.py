@@ -15,6 +15,10 @@ be a finite number"; in a batch "q[3] = ...").
     forward(model, q, qd, tau, left="flat", right="flat")
                                        q̈ from the six joint torques, each foot free, flat,
                                        heel or toe (that point held by the ground)
+
+Each takes `out=`: an array of the result's shape (float64, C-contiguous, writable) to write
+the result into, and returns it. A new result of 10^5 mass matrices is 65 MB, and touching
+fresh memory costs about half of computing them: a loop over batches should pass one `out`.
 """
 from ._biped7 import bias, forward, gravity, inverse, mass_matrix
 

@@ -181,6 +181,8 @@ def sweep(grid, fn="walk", client=None, model=None, config=None, workers: Option
 
 
 def _run(client, points, model, base, task) -> list:
-    model_on_workers, base_on_workers = client.scatter([model, base], broadcast=True)
+    # hash=False: keys of this sweep's own, so that a later sweep of the same model never finds
+    # them released under it.
+    model_on_workers, base_on_workers = client.scatter([model, base], broadcast=True, hash=False)
     futures = client.map(point_row, points, model=model_on_workers, base=base_on_workers, task=task, pure=False)
     return client.gather(futures)

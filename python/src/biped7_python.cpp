@@ -110,12 +110,28 @@ nb::object python_value(const YAML::Node& node) {
 
 nb::dict config_dict(const Config& c) { return nb::cast<nb::dict>(python_value(YAML::Load(c.to_yaml()))); }
 
-/// A new float64 NumPy array of `shape`, uninitialized, made by numpy.empty: nanobind's export
-/// of a C++ buffer as a NumPy array costs about 0.8 µs a call (benchmarks/bench_python.py), more
-/// than H(q) itself; numpy.empty called from here about 0.1 µs.
+/// The `out=` argument of the dynamics: None, or the array the caller wants the result in.
+struct Out {
+  nb::object array;
+};
+
+std::string shape_text(const Py_ssize_t* shape, std::size_t ndim) {
+  std::string text = "(";
+  for (std::size_t i = 0; i < ndim; ++i) text += (i ? ", " : "") + std::to_string(shape[i]);
+  return text + (ndim == 1 ? ",)" : ")");
+}
+
+/// A result array of `shape`: the caller's `out`, checked, or a new float64 NumPy array made by
+/// numpy.empty (nanobind's export of a C++ buffer as a NumPy array costs about twice as much a
+/// call, more than H(q) itself). A batch of 10^5 mass matrices is 65 MB, whose first touch
+/// costs about half the computing: `out` lets a caller reuse one (BENCHMARKS.md, "From Python").
 class Array {
  public:
-  explicit Array(std::initializer_list<std::size_t> shape) {
+  explicit Array(std::initializer_list<std::size_t> shape, const Out& out = {}) {
+    if (out.array.is_valid() && !out.array.is_none()) {
+      use(shape, out.array);
+      return;
+    }
     // numpy.empty, looked up once and kept for the life of the process (never released: the
     // interpreter may be gone when static objects are destroyed).
     static PyObject* const empty = nb::object(nb::module_::import_("numpy").attr("empty")).release().ptr();
@@ -137,13 +153,36 @@ class Array {
   const nb::object& object() const noexcept { return object_; }
 
  private:
+  // The caller's array, if it is float64, C-contiguous, writable and of `shape`.
+  void use(std::initializer_list<std::size_t> shape, const nb::object& array) {
+    std::string expected = "(";
+    for (const std::size_t n : shape) expected += (expected.size() > 1 ? ", " : "") + std::to_string(n);
+    expected += shape.size() == 1 ? ",)" : ")";
+    const std::string valid = ": must be a writable, C-contiguous float64 array of shape " + expected;
+    Py_buffer view;
+    if (PyObject_GetBuffer(array.ptr(), &view, PyBUF_WRITABLE | PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) != 0) {
+      PyErr_Clear();
+      const std::string type = Py_TYPE(array.ptr())->tp_name;
+      throw Error("out", type, "out = a " + type + " object, not a writable, C-contiguous buffer" + valid);
+    }
+    const std::string format = view.format ? view.format : "B";
+    const std::string got = shape_text(view.shape, static_cast<std::size_t>(view.ndim));
+    bool same = view.itemsize == 8 && (format == "d" || format == "=d" || format == "<d") &&
+                static_cast<std::size_t>(view.ndim) == shape.size();
+    std::size_t i = 0;
+    for (const std::size_t n : shape) same = same && i < static_cast<std::size_t>(view.ndim) && view.shape[i++] == static_cast<Py_ssize_t>(n);
+    data_ = static_cast<double*>(view.buf);
+    PyBuffer_Release(&view);
+    if (!same) throw Error("out", got, "out has shape " + got + " and format '" + format + "'" + valid);
+    object_ = array;
+  }
+
   nb::object object_;
   double* data_ = nullptr;
 };
 
 using Input = nb::ndarray<const double, nb::c_contig, nb::device::cpu>;
 
-Array new_array(std::initializer_list<std::size_t> shape) { return Array(shape); }
 
 /// The states of one argument: an (N, 9) array or one (9,) state. Checks the shape and that every
 /// value is finite, with the CLI's message ("q = nan (value 5 of 9) must be a finite number";
@@ -206,11 +245,11 @@ class ReleaseForBatch {
 Eigen::Map<const Vector9<double>> state(const States& s, std::size_t k) { return Eigen::Map<const Vector9<double>>(s.data + 9 * k); }
 
 /// A (9,) or (N, 9) result for `s`.
-Array vectors_like(const States& s) { return s.batch ? new_array({s.count, 9}) : new_array({9}); }
+Array vectors_like(const States& s, const Out& out) { return s.batch ? Array({s.count, 9}, out) : Array({9}, out); }
 
-Array mass_matrix(const Robot& r, const Input& q_in) {
+Array mass_matrix(const Robot& r, const Input& q_in, const Out& into) {
   const States q = states(q_in, "q");
-  Array out = q.batch ? new_array({q.count, 9, 9}) : new_array({9, 9});
+  Array out = q.batch ? Array({q.count, 9, 9}, into) : Array({9, 9}, into);
   double* o = out.data();
   const ReleaseForBatch release(q.count);
   for (std::size_t k = 0; k < q.count; ++k) {
@@ -221,9 +260,9 @@ Array mass_matrix(const Robot& r, const Input& q_in) {
   return out;
 }
 
-Array gravity_forces(const Robot& r, const Input& q_in) {
+Array gravity_forces(const Robot& r, const Input& q_in, const Out& into) {
   const States q = states(q_in, "q");
-  Array out = vectors_like(q);
+  Array out = vectors_like(q, into);
   double* o = out.data();
   const ReleaseForBatch release(q.count);
   for (std::size_t k = 0; k < q.count; ++k) {
@@ -235,10 +274,10 @@ Array gravity_forces(const Robot& r, const Input& q_in) {
 }
 
 /// C(q, q̇) q̇ + G(q): what the motors and the ground must supply at zero acceleration.
-Array bias_forces(const Robot& r, const Input& q_in, const Input& qd_in) {
+Array bias_forces(const Robot& r, const Input& q_in, const Input& qd_in, const Out& into) {
   const States q = states(q_in, "q");
   const States qd = states(qd_in, "qd", q.count, q.batch, true);
-  Array out = vectors_like(q);
+  Array out = vectors_like(q, into);
   double* o = out.data();
   const ReleaseForBatch release(q.count);
   for (std::size_t k = 0; k < q.count; ++k) {
@@ -250,11 +289,11 @@ Array bias_forces(const Robot& r, const Input& q_in, const Input& qd_in) {
 }
 
 /// H q̈ + C q̇ + G, the generalized forces of the motion without contact.
-Array inverse_dynamics(const Robot& r, const Input& q_in, const Input& qd_in, const Input& qdd_in) {
+Array inverse_dynamics(const Robot& r, const Input& q_in, const Input& qd_in, const Input& qdd_in, const Out& into) {
   const States q = states(q_in, "q");
   const States qd = states(qd_in, "qd", q.count, q.batch, true);
   const States qdd = states(qdd_in, "qdd", q.count, q.batch, true);
-  Array out = vectors_like(q);
+  Array out = vectors_like(q, into);
   double* o = out.data();
   const ReleaseForBatch release(q.count);
   for (std::size_t k = 0; k < q.count; ++k) {
@@ -275,7 +314,7 @@ FootContact foot_contact(const std::string& name, const char* key) {
 
 /// q̈ from the six joint torques and the feet's contacts (the KKT system of forward_dynamics).
 Array forward(const Robot& r, const Input& q_in, const Input& qd_in, nb::ndarray<const double, nb::c_contig, nb::device::cpu> tau_in,
-              const std::string& left, const std::string& right) {
+              const std::string& left, const std::string& right, const Out& into) {
   const States q = states(q_in, "q");
   const States qd = states(qd_in, "qd", q.count, q.batch, true);
   const bool tau_ok = q.batch ? (tau_in.ndim() == 2 && tau_in.shape(0) == q.count && tau_in.shape(1) == 6)
@@ -286,7 +325,7 @@ Array forward(const Robot& r, const Input& q_in, const Input& qd_in, nb::ndarray
   const double* tau = tau_in.data();
   require_finite(tau, q.count, 6, "tau", q.batch);
   const ContactState contacts{foot_contact(left, "left"), foot_contact(right, "right")};
-  Array out = vectors_like(q);
+  Array out = vectors_like(q, into);
   double* o = out.data();
   DynamicsStatus failed = DynamicsStatus::ok;
   std::size_t failed_at = 0;
@@ -334,7 +373,7 @@ struct Table {
     std::size_t c = 0;
     for (const std::string& name : names) {
       if (name == "phase" || name == "support") continue;
-      Array column = new_array({rows});
+      Array column({rows});
       double* o = column.data();
       for (std::size_t k = 0; k < rows; ++k) o[k] = values[k * numbers + c];
       columns[name.c_str()] = column.object();
@@ -552,6 +591,16 @@ struct type_caster<biped7::python::Array> {
     return a.object().inc_ref();
   }
 };
+template <>
+struct type_caster<biped7::python::Out> {
+  NB_TYPE_CASTER(biped7::python::Out, const_name("numpy.typing.NDArray[numpy.float64]"))  // the stub adds "| None"
+  // Anything: the function checks it and says what is wrong in biped7's words.
+  bool from_python(handle src, uint8_t, cleanup_list*) noexcept {
+    value.array = borrow(src);
+    return true;
+  }
+  static handle from_cpp(const biped7::python::Out& o, rv_policy, cleanup_list*) noexcept { return o.array.inc_ref(); }
+};
 }  // namespace nanobind::detail
 
 NB_MODULE(_biped7, m) {
@@ -585,17 +634,19 @@ NB_MODULE(_biped7, m) {
 // Docstrings are literals: nanobind keeps the pointer.
 #define BIPED7_STATES                                                                            \
   " q, qd, qdd: (9,) float arrays [base_x, base_z [m], base_pitch, the six joints in joint_names " \
-  "order [rad]] and their rates, or (N, 9) for N states at once, the loop in C++."
-  m.def("mass_matrix", &biped7::python::mass_matrix, nb::arg("model"), nb::arg("q"),
+  "order [rad]] and their rates, or (N, 9) for N states at once, the loop in C++. out: an array of "  \
+  "the result's shape to write it into (float64, C-contiguous), returned; by default a new one."
+  const auto out = nb::arg("out") = nb::none();
+  m.def("mass_matrix", &biped7::python::mass_matrix, nb::arg("model"), nb::arg("q"), out,
         "H(q) of the floating-base model: (9, 9), or (N, 9, 9)." BIPED7_STATES);
-  m.def("gravity", &biped7::python::gravity_forces, nb::arg("model"), nb::arg("q"),
+  m.def("gravity", &biped7::python::gravity_forces, nb::arg("model"), nb::arg("q"), out,
         "G(q) at the model's gravity: (9,), or (N, 9)." BIPED7_STATES);
-  m.def("bias", &biped7::python::bias_forces, nb::arg("model"), nb::arg("q"), nb::arg("qd"),
+  m.def("bias", &biped7::python::bias_forces, nb::arg("model"), nb::arg("q"), nb::arg("qd"), out,
         "C(q, qd) qd + G(q): (9,), or (N, 9)." BIPED7_STATES);
-  m.def("inverse", &biped7::python::inverse_dynamics, nb::arg("model"), nb::arg("q"), nb::arg("qd"), nb::arg("qdd"),
+  m.def("inverse", &biped7::python::inverse_dynamics, nb::arg("model"), nb::arg("q"), nb::arg("qd"), nb::arg("qdd"), out,
         "H(q) qdd + C(q, qd) qd + G(q), the generalized forces without contact: (9,), or (N, 9)." BIPED7_STATES);
   m.def("forward", &biped7::python::forward, nb::arg("model"), nb::arg("q"), nb::arg("qd"), nb::arg("tau"), nb::arg("left") = "flat",
-        nb::arg("right") = "flat",
+        nb::arg("right") = "flat", out,
         "qdd from the six joint torques tau ((6,) or (N, 6), joint_names order [N m]) with each foot "
         "'free', 'flat', 'heel' or 'toe' on the ground (its point held): (9,), or (N, 9)." BIPED7_STATES);
   m.def("walk", &biped7::python::walk, nb::arg("model"), nb::arg("config"), nb::arg("detail"));

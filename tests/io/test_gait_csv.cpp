@@ -278,18 +278,8 @@ TEST(GaitCsv, NumbersWithoutTheTextAreTheTextReadBack) {
     const std::vector<std::string> f =
         split_csv_line(text.substr(text.find('\n') + 1, text.size() - text.find('\n') - 2));
     std::vector<double> numbers(gait_csv_number_count());
-    ASSERT_EQ(numbers.size() + 2, f.size());
     gait_csv_numbers(row, numbers.data());
-    std::size_t k = 0;
-    for (std::size_t c = 0; c < f.size(); ++c) {
-      if (c == 2 || c == 3) continue;  // phase, support
-      const double read = f[c].empty() ? std::numeric_limits<double>::quiet_NaN() : std::strtod(f[c].c_str(), nullptr);
-      std::uint64_t a, b;
-      std::memcpy(&a, &read, 8);
-      std::memcpy(&b, &numbers[k], 8);
-      EXPECT_EQ(a, b) << gait_csv_columns()[c] << " = '" << f[c] << "', numbers: " << numbers[k];
-      ++k;
-    }
+    testing::expect_fields_read_back_to(f, numbers, gait_csv_columns());
   }
 }
 

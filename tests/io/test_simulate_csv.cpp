@@ -5,9 +5,7 @@
 // the true θ beside the estimate); the Lyapunov column is empty when the controller has none.
 #include <cmath>
 #include <cstdio>
-#include <cstdint>
 #include <cstdlib>
-#include <cstring>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -231,18 +229,8 @@ TEST(SimulateCsv, NumbersWithoutTheTextAreTheTextReadBack) {
     ASSERT_EQ(lines.size(), 2u);
     const std::vector<std::string> f = split_csv_line(lines[1]);
     std::vector<double> numbers(simulation_csv_number_count());
-    ASSERT_EQ(numbers.size() + 2, f.size());
     simulation_csv_numbers(row, theta_true, numbers.data());
-    std::size_t k = 0;
-    for (std::size_t c = 0; c < f.size(); ++c) {
-      if (c == 2 || c == 3) continue;  // phase, support
-      const double read = f[c].empty() ? std::numeric_limits<double>::quiet_NaN() : std::strtod(f[c].c_str(), nullptr);
-      std::uint64_t a, b;
-      std::memcpy(&a, &read, 8);
-      std::memcpy(&b, &numbers[k], 8);
-      EXPECT_EQ(a, b) << simulation_csv_columns()[c] << " = '" << f[c] << "', numbers: " << numbers[k];
-      ++k;
-    }
+    testing::expect_fields_read_back_to(f, numbers, simulation_csv_columns());
   }
 }
 

@@ -1,10 +1,7 @@
 """biped7 from Python: the walk's arrays against the CLI's CSV, bit for bit; the batched dynamics
 against the C++ results (the CLI's `dynamics`, %.17g) and against each other (forward after
 inverse); bad inputs raising the documented exception with the CLI's message."""
-import csv
 import math
-import threading
-import time
 
 import numpy as np
 import pytest
@@ -12,6 +9,7 @@ import pytest
 import biped7
 from biped7 import dynamics
 from biped7.errors import Error, InfeasibleError, InvalidInputError
+from helpers import read_csv, runs_without_the_gil, same_bits
 
 SHORT_WALK = {"terrain": [{"type": "level", "steps": 3}]}
 
@@ -19,25 +17,6 @@ SHORT_WALK = {"terrain": [{"type": "level", "steps": 3}]}
 @pytest.fixture(scope="module")
 def model():
     return biped7.load_model()
-
-
-def read_csv(path):
-    """The CLI's gait CSV as columns of exact doubles (NaN for an empty cell) or strings."""
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    header, body = rows[0], rows[1:]
-    columns = {}
-    for i, name in enumerate(header):
-        cells = [r[i] for r in body]
-        if name in ("phase", "support"):
-            columns[name] = np.array(cells)
-        else:
-            columns[name] = np.array([float(c) if c else math.nan for c in cells])
-    return header, columns
-
-
-def same_bits(a, b):
-    return a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes()
 
 
 @pytest.mark.parametrize("detail", [False, True])
@@ -219,22 +198,7 @@ def test_errors_are_one_family():
 
 
 def test_the_walk_releases_the_gil(model):
-    # While a walk runs in another thread, this one keeps counting.
-    done = threading.Event()
-    def walk():
-        biped7.walk(model, {"terrain": [{"type": "level", "steps": 10}]})
-        done.set()
-    thread = threading.Thread(target=walk)
-    start = time.perf_counter()
-    thread.start()
-    ticks = 0
-    while not done.is_set():
-        ticks += 1
-        time.sleep(0)
-    thread.join()
-    elapsed = time.perf_counter() - start
-    assert elapsed > 0.02, "the walk was too short to tell"
-    assert ticks > 1000, f"{ticks} ticks in {elapsed:.3f} s: the walk held the GIL"
+    runs_without_the_gil(lambda: biped7.walk(model, {"terrain": [{"type": "level", "steps": 10}]}))
 
 
 def test_to_pandas_keeps_the_csv_order(model):
@@ -266,3 +230,37 @@ def test_the_public_functions_are_annotated_and_documented(function):
     for name, parameter in signature.parameters.items():
         assert parameter.annotation is not inspect.Parameter.empty, f"{function.__name__}({name})"
     assert function.__doc__ and len(function.__doc__) > 80
+
+
+def test_out_receives_the_result_bit_for_bit_and_is_returned(model):
+    rng = np.random.default_rng(5)
+    q, qd, qdd = (rng.uniform(-0.5, 0.5, (20, 9)) + [0, 0.8, 0, 0, 0, 0, 0, 0, 0] for _ in range(3))
+    tau = rng.uniform(-10, 10, (20, 6))
+    for call, shape in [(lambda out: dynamics.mass_matrix(model, q, out=out), (20, 9, 9)),
+                        (lambda out: dynamics.gravity(model, q, out=out), (20, 9)),
+                        (lambda out: dynamics.bias(model, q, qd, out=out), (20, 9)),
+                        (lambda out: dynamics.inverse(model, q, qd, qdd, out=out), (20, 9)),
+                        (lambda out: dynamics.forward(model, q, qd, tau, "flat", "free", out=out), (20, 9))]:
+        fresh = call(None)
+        out = np.full(shape, np.nan)
+        assert call(out) is out
+        assert same_bits(out, fresh)
+
+
+@pytest.mark.parametrize("out, message", [
+    (np.zeros((3, 9, 9)), r"out has shape \(3, 9, 9\) and format 'd': must be a writable, C-contiguous float64 array of shape \(4, 9, 9\)"),
+    (np.zeros((4, 9, 9), dtype=np.float32), r"out has shape \(4, 9, 9\) and format 'f'"),
+    (np.zeros((4, 9, 18))[:, :, ::2], "out = a numpy.ndarray object, not a writable, C-contiguous buffer"),
+    ([0.0] * 324, "out = a list object, not a writable, C-contiguous buffer"),
+])
+def test_a_bad_out_is_refused_naming_what_is_valid(model, out, message):
+    q = np.tile([0, 0.8, 0, 0, 0, 0, 0, 0, 0.0], (4, 1))
+    with pytest.raises(InvalidInputError, match=message):
+        dynamics.mass_matrix(model, q, out=out)
+
+
+def test_a_read_only_out_is_refused(model):
+    out = np.zeros((9, 9))
+    out.flags.writeable = False
+    with pytest.raises(InvalidInputError, match="out = a numpy.ndarray object, not a writable"):
+        dynamics.mass_matrix(model, np.array([0, 0.8, 0, 0, 0, 0, 0, 0, 0.0]), out=out)

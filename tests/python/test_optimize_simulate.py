@@ -3,15 +3,13 @@ dict and pickle read back to the same YAML; the simulation's arrays equal the CL
 bit, overrides included; the optimum is the CLI's YAML, text for text; bad options and
 infeasible problems raise the documented exception with the CLI's message."""
 import pickle
-import threading
-import time
 
 import numpy as np
 import pytest
 
 import biped7
 from biped7.errors import InfeasibleError, InvalidInputError
-from test_module import read_csv, same_bits
+from helpers import read_csv, runs_without_the_gil, same_bits
 
 SHORT_SIMULATION = "terrain: [{type: level, steps: 2}]\ncontrol: {controller: adaptive, kp: 300}\n"
 
@@ -59,11 +57,6 @@ def test_a_model_pickles_with_its_urdf(model):
     assert same_bits(biped7.dynamics.mass_matrix(again, q), biped7.dynamics.mass_matrix(model, q))
 
 
-def read_simulation_csv(path):
-    header, columns = read_csv(path)
-    return header, columns
-
-
 @pytest.mark.parametrize("overrides, args", [
     ({}, []),
     ({"controller": "computed-torque", "mass_error": 0.3}, ["--controller", "computed-torque", "--mass-error", "0.3"]),
@@ -72,7 +65,7 @@ def test_simulation_arrays_equal_the_cli_csv_bit_for_bit(model, run_cli, tmp_pat
     (tmp_path / "s.yaml").write_text(SHORT_SIMULATION)
     status, _, err = run_cli("simulate", "-q", "--config", "s.yaml", "-o", "sim.csv", *args)
     assert status == 0, err
-    header, expected = read_simulation_csv(tmp_path / "sim.csv")
+    header, expected = read_csv(tmp_path / "sim.csv")
     run = biped7.simulate(model, biped7.load_config(tmp_path / "s.yaml"), **overrides)
     assert run.columns == header
     assert sorted(run.keys()) == sorted(header)
@@ -131,22 +124,7 @@ def test_a_bad_control_key_raises_the_clis_message(model, run_cli, tmp_path):
 
 
 def test_the_simulation_releases_the_gil(model):
-    done = threading.Event()
-    def simulate():
-        biped7.simulate(model, {"terrain": [{"type": "level", "steps": 4}]})
-        done.set()
-    thread = threading.Thread(target=simulate)
-    start = time.perf_counter()
-    thread.start()
-    ticks = 0
-    while not done.is_set():
-        ticks += 1
-        time.sleep(0)
-    thread.join()
-    elapsed = time.perf_counter() - start
-    assert elapsed > 0.02, "the simulation was too short to tell"
-    # Held, the GIL would let this thread tick only between the calls that build the result.
-    assert ticks > 100, f"{ticks} ticks in {elapsed:.3f} s: the simulation held the GIL"
+    runs_without_the_gil(lambda: biped7.simulate(model, {"terrain": [{"type": "level", "steps": 4}]}))
 
 
 # A short local optimization: COBYLA from the start (balanced hip), two steps, coarse sampling.
