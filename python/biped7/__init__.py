@@ -116,7 +116,8 @@ def _config_from_yaml(text: str) -> Config:
 
 def load_config(path: Optional[PathLike] = None) -> Config:
     """The configuration of the YAML file at `path` (biped7-cli --config), validated; the
-    defaults (the chapter's Table 1 walk) without a path."""
+    defaults (the chapter's Table 1 walk) without a path. The control: section is validated
+    too, as biped7-cli simulate and optimize do (walk reads only the gait)."""
     if path is None:
         return Config(_biped7.default_config())
     return Config(_biped7.load_config(os.fspath(path)))
