@@ -20,18 +20,17 @@ void require_a_file_name(CLI::Option* option, const std::string& name, const std
   });
 }
 
-// The option's text as a number, if the whole of it is one.
-bool parse_number(const std::string& text, double& value) {
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return !text.empty() && end == text.c_str() + text.size();
-}
-
 std::string with_unit(const std::string& number, const std::string& unit) {
   return unit.empty() ? number : number + " " + unit;
 }
 
 }  // namespace
+
+bool parse_number(const std::string& text, double& value) {
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return !text.empty() && end == text.c_str() + text.size();
+}
 
 CLI::Validator number_between(double lower, double upper, const std::string& unit, bool lower_included) {
   const std::string range = (lower_included ? "between " : "above ") + format_value(lower) + " and " +

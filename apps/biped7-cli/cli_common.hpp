@@ -34,6 +34,9 @@ void add_common_options(CLI::App& command, CommonOptions& options, bool with_out
 /// lower <= value when `lower_included`), its message the shortest numbers and the unit, e.g.
 /// "--rate: 0 Hz must lie between 1 and 1000 Hz" (CLI11's own ranges print every digit of
 /// the largest double).
+/// `text` as a whole number text (strtod's syntax, nothing left over); false if it is not one.
+bool parse_number(const std::string& text, double& value);
+
 CLI::Validator number_between(double lower, double upper, const std::string& unit, bool lower_included = true);
 
 /// A check for a positive finite number, e.g. "--stick-period: -1 s must be a positive number".

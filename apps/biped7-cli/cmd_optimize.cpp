@@ -29,15 +29,10 @@ struct OptimizeOptions : CommonOptions {
   bool quiet = false;
 };
 
-double parse_number(const std::string& text, const std::string& spec) {
-  std::size_t used = 0;
+// One end of a --bounds interval.
+double bound(const std::string& text, const std::string& spec) {
   double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size())
+  if (!parse_number(text, value))
     throw Error("--bounds", spec,
                 "--bounds = '" + spec + "': '" + text + "' is not a number; write VARIABLE=LOWER:UPPER, e.g. x_ed=0.1:0.3");
   return value;
@@ -58,8 +53,8 @@ void parse_bounds(const std::vector<std::string>& specs, OptimizeSettings& setti
                     "hip_height_min, hip_height_max, torso_pitch)");
       const DesignVariable v = parse_design_variable(spec.substr(0, eq));
       VariableBounds& b = settings.bounds[static_cast<std::size_t>(v)];
-      b.lower = parse_number(spec.substr(eq + 1, colon - eq - 1), spec);
-      b.upper = parse_number(spec.substr(colon + 1), spec);
+      b.lower = bound(spec.substr(eq + 1, colon - eq - 1), spec);
+      b.upper = bound(spec.substr(colon + 1), spec);
     }
   }
 }

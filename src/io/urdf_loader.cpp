@@ -9,6 +9,7 @@
 #include <cstring>
 #include <cstdio>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <mutex>
 #include <set>
@@ -192,16 +193,19 @@ bool finite_numbers(const std::string& text, int count) {
 // "nan". The numbers of every link's and joint's <mass>, <origin>, <inertia>, <axis> and
 // <limit> are checked here, so that the message says what the file says.
 void check_number_texts(const std::string& xml, const std::string& source) {
-  struct Numbers {
-    const char* element;
-    const char* attribute;
+  struct Attribute {
+    const char* name;
     int count;
   };
-  static constexpr Numbers numbers[] = {
-      {"origin", "xyz", 3},   {"origin", "rpy", 3},   {"axis", "xyz", 3},     {"inertia", "ixx", 1},
-      {"inertia", "ixy", 1},  {"inertia", "ixz", 1},  {"inertia", "iyy", 1},  {"inertia", "iyz", 1},
-      {"inertia", "izz", 1},  {"limit", "lower", 1},  {"limit", "upper", 1},  {"limit", "effort", 1},
-      {"limit", "velocity", 1}};
+  struct Numbers {
+    const char* element;
+    std::initializer_list<Attribute> attributes;
+  };
+  static const Numbers numbers[] = {
+      {"origin", {{"xyz", 3}, {"rpy", 3}}},
+      {"axis", {{"xyz", 3}}},
+      {"inertia", {{"ixx", 1}, {"ixy", 1}, {"ixz", 1}, {"iyy", 1}, {"iyz", 1}, {"izz", 1}}},
+      {"limit", {{"lower", 1}, {"upper", 1}, {"effort", 1}, {"velocity", 1}}}};
   for (const char* kind : {"link", "joint"}) {
     for (const Element& owner : elements(xml, kind)) {
       const std::string name = xml_text(attribute(owner.tag, "name"));
@@ -214,14 +218,15 @@ void check_number_texts(const std::string& xml, const std::string& source) {
                         source + ": " + who + ": mass = " + (value.empty() ? "missing" : value) + " kg, " +
                             mass_range_text());
         }
-      for (const Numbers& n : numbers)
-        for (const Element& e : elements(owner.body, n.element)) {
-          const std::string value = xml_text(attribute(e.tag, n.attribute));
-          if (value.empty() || finite_numbers(value, n.count)) continue;  // absent: urdfdom's default
-          throw Error(std::string(kind) + " " + name + " " + n.element + " " + n.attribute, value,
-                      source + ": " + who + ": <" + n.element + " " + n.attribute + "=\"" + value + "\"> must be " +
-                          (n.count == 1 ? std::string("a finite number") : std::to_string(n.count) + " finite numbers"));
-        }
+      for (const Numbers& n : numbers)  // each kind of element found once in the body
+        for (const Element& e : elements(owner.body, n.element))
+          for (const Attribute& a : n.attributes) {
+            const std::string value = xml_text(attribute(e.tag, a.name));
+            if (value.empty() || finite_numbers(value, a.count)) continue;  // absent: urdfdom's default
+            throw Error(std::string(kind) + " " + name + " " + n.element + " " + a.name, value,
+                        source + ": " + who + ": <" + n.element + " " + a.name + "=\"" + value + "\"> must be " +
+                            (a.count == 1 ? std::string("a finite number") : std::to_string(a.count) + " finite numbers"));
+          }
     }
   }
 }
