@@ -1,7 +1,7 @@
 """The Python module's tests: run by ctest (python_module) against the module of a CMake build
 with BIPED7_BUILD_PYTHON=ON, or by `pytest tests/python` after `pip install .`. The checks against
-biped7-cli need its path in BIPED7_CLI (ctest sets it) or biped7-cli on PATH; without it they
-are skipped, saying so."""
+biped7-cli need it: its path in BIPED7_CLI (ctest sets it), biped7-cli on PATH, or the README's
+quick-start build, build/release/biped7-cli; without it they are skipped, saying so."""
 import os
 import shutil
 import subprocess
@@ -11,9 +11,12 @@ import pytest
 
 @pytest.fixture(scope="session")
 def cli():
-    path = os.environ.get("BIPED7_CLI") or shutil.which("biped7-cli")
+    quick_start = os.path.join(os.path.dirname(__file__), "..", "..", "build", "release", "biped7-cli")
+    path = os.environ.get("BIPED7_CLI") or shutil.which("biped7-cli") or \
+        (os.path.abspath(quick_start) if os.access(quick_start, os.X_OK) else None)
     if not path:
-        pytest.skip("biped7-cli not found (set BIPED7_CLI): the comparisons with the CLI need it")
+        pytest.skip("biped7-cli not found (set BIPED7_CLI, or build it: README quick start): the comparisons "
+                    "with the CLI need it")
     return path
 
 
