@@ -278,8 +278,12 @@ def optimize(model: Model, config: ConfigLike = None, objective: str = "knee-pea
     constraints, with the CLI's messages. Runs without the GIL."""
     pairs = {}
     for name, interval in (bounds or {}).items():
-        lower, upper = interval
-        pairs[str(name)] = (float(lower), float(upper))
+        try:
+            lower, upper = interval
+            pairs[str(name)] = (float(lower), float(upper))
+        except (TypeError, ValueError):
+            raise InvalidInputError(f"bounds[{name!r}] = {interval!r}: must be (lower, upper), two numbers "
+                                    "[m or rad], e.g. bounds={'x_ed': (0.1, 0.3)}", "bounds", repr(interval)) from None
     start = _config(config)
     raw = _biped7.optimize(model, start._native, str(objective), float(min_margin), str(algorithm), pairs,
                            bool(torso_pitch), bool(joint_limits), float(search_period))

@@ -174,3 +174,9 @@ def test_bad_optimize_options_raise_the_clis_message(model, run_cli, tmp_path, a
     with pytest.raises(error) as e:
         biped7.optimize(model, tmp_path / "o.yaml", **options, **kwargs)
     assert str(e.value) == cli_message(err)
+
+
+@pytest.mark.parametrize("bounds", [{"x_ed": 0.3}, {"x_ed": (0.1, "high")}, {"x_ed": (0.1, 0.2, 0.3)}])
+def test_a_bound_that_is_not_two_numbers_names_the_form(model, bounds):
+    with pytest.raises(InvalidInputError, match=r"bounds\['x_ed'\] = .*: must be \(lower, upper\), two numbers"):
+        biped7.optimize(model, bounds=bounds)
