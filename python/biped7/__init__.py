@@ -7,7 +7,7 @@ the closed-loop simulation as calls, with the CLI's validation and error texts
 
     import biped7
     model = biped7.load_model()                  # the bundled robot
-    config = biped7.config_from_dict({"step_length": 0.4, "terrain": [{"type": "level", "steps": 6}]})
+    config = biped7.config_from_dict({"step_length": 0.48, "terrain": [{"type": "level", "steps": 6}]})
     gait = biped7.walk(model, config)            # gait["t"], gait["tau_left_knee"], ...
     print(gait.summary.min_margin)
     H = biped7.dynamics.mass_matrix(model, q)    # q: (9,) or (N, 9)

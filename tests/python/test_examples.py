@@ -53,3 +53,18 @@ def test_sweep_hip_height(tmp_path):
         assert "matplotlib is not installed" in r.stdout
     else:
         assert (tmp_path / "knee_torque_vs_hip_height.png").stat().st_size > 10_000
+
+
+def test_the_readmes_python_example_runs(tmp_path):
+    pytest.importorskip("dask.distributed", reason="dask.distributed not installed (pip install .[sweep])")
+    with open(os.path.join(EXAMPLES, "..", "README.md")) as f:
+        readme = f.read()
+    snippet = readme.split("```python\n", 1)[1].split("```", 1)[0]
+    script = tmp_path / "readme_example.py"
+    # Its q is any state; Dask's worker processes import the script, hence the guard.
+    script.write_text("import numpy as np\nq = np.array([0, 0.8, 0, 0, 0.3, 0, 0, 0.3, 0.0])\n"
+                      "if __name__ == '__main__':\n" + "".join(f"    {line}\n" for line in snippet.splitlines()) +
+                      "    print(best.after.knee_peak, run.steps[2].rms_error, list(table['feasible']))\n")
+    r = subprocess.run([sys.executable, str(script)], cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert r.stdout.strip().endswith("[True, True]")
