@@ -3,6 +3,7 @@
 // (python/biped7) names and documents the API; this file binds the library's own functions,
 // with the same validation and error texts as biped7-cli, and releases the GIL around every
 // call that runs longer than a sample.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -115,10 +116,13 @@ struct Out {
   nb::object array;
 };
 
-std::string shape_text(const Py_ssize_t* shape, std::size_t ndim) {
+/// An array's shape as NumPy prints it: "(9,)", "(4, 9, 9)".
+template <class Extents>
+std::string shape_text(const Extents& extents) {
   std::string text = "(";
-  for (std::size_t i = 0; i < ndim; ++i) text += (i ? ", " : "") + std::to_string(shape[i]);
-  return text + (ndim == 1 ? ",)" : ")");
+  std::size_t n = 0;
+  for (const auto extent : extents) text += (n++ ? ", " : "") + std::to_string(extent);
+  return text + (n == 1 ? ",)" : ")");
 }
 
 /// A result array of `shape`: the caller's `out`, checked, or a new float64 NumPy array made by
@@ -155,10 +159,7 @@ class Array {
  private:
   // The caller's array, if it is float64, C-contiguous, writable and of `shape`.
   void use(std::initializer_list<std::size_t> shape, const nb::object& array) {
-    std::string expected = "(";
-    for (const std::size_t n : shape) expected += (expected.size() > 1 ? ", " : "") + std::to_string(n);
-    expected += shape.size() == 1 ? ",)" : ")";
-    const std::string valid = ": must be a writable, C-contiguous float64 array of shape " + expected;
+    const std::string valid = ": must be a writable, C-contiguous float64 array of shape " + shape_text(shape);
     Py_buffer view;
     if (PyObject_GetBuffer(array.ptr(), &view, PyBUF_WRITABLE | PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) != 0) {
       PyErr_Clear();
@@ -166,11 +167,11 @@ class Array {
       throw Error("out", type, "out = a " + type + " object, not a writable, C-contiguous buffer" + valid);
     }
     const std::string format = view.format ? view.format : "B";
-    const std::string got = shape_text(view.shape, static_cast<std::size_t>(view.ndim));
-    bool same = view.itemsize == 8 && (format == "d" || format == "=d" || format == "<d") &&
-                static_cast<std::size_t>(view.ndim) == shape.size();
-    std::size_t i = 0;
-    for (const std::size_t n : shape) same = same && i < static_cast<std::size_t>(view.ndim) && view.shape[i++] == static_cast<Py_ssize_t>(n);
+    const std::vector<Py_ssize_t> extents(view.shape, view.shape + view.ndim);
+    const std::string got = shape_text(extents);
+    const bool same = view.itemsize == 8 && (format == "d" || format == "=d" || format == "<d") &&
+                      std::equal(extents.begin(), extents.end(), shape.begin(), shape.end(),
+                                 [](Py_ssize_t a, std::size_t b) { return a == static_cast<Py_ssize_t>(b); });
     data_ = static_cast<double*>(view.buf);
     PyBuffer_Release(&view);
     if (!same) throw Error("out", got, "out has shape " + got + " and format '" + format + "'" + valid);
@@ -216,9 +217,9 @@ States states(const Input& a, const char* name, std::size_t expected_count = 0, 
     s.count = a.shape(0);
     s.batch = true;
   } else {
-    std::string shape = "(";
-    for (std::size_t i = 0; i < a.ndim(); ++i) shape += (i ? ", " : "") + std::to_string(a.shape(i));
-    shape += a.ndim() == 1 ? ",)" : ")";
+    std::vector<std::size_t> extents;
+    for (std::size_t i = 0; i < a.ndim(); ++i) extents.push_back(a.shape(i));
+    const std::string shape = shape_text(extents);
     throw Error(name, shape, std::string(name) + " has shape " + shape + ": must be (9,) or (N, 9)");
   }
   if (check_count && (s.count != expected_count || s.batch != expected_batch))
