@@ -33,6 +33,38 @@ void BM_Simulate10Steps(benchmark::State& state) {
 }
 BENCHMARK(BM_Simulate10Steps)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The two plants on the balanced gait (the default walk, 10 steps at 1 kHz, RK4), computed
+// torque with the exact model (on the contact plant a 30 % mass error loses the robot in its
+// first step, docs/reproduction.md): the stepping alone, the plan set up outside the timing
+// (target: the contact plant at least 100× real time). Arg 0: held, 1: contact.
+void BM_Simulate10StepsPlant(benchmark::State& state) {
+  const biped7::Model model = biped7::load_model(BIPED7_BENCH_URDF);
+  biped7::GaitParams gait;
+  gait.terrain[0].steps = 10;
+  biped7::SimulationOptions options;
+  options.controller = biped7::ControllerKind::computed_torque;
+  options.plant = state.range(0) == 0 ? biped7::PlantKind::held : biped7::PlantKind::contact;
+  double simulated = 0;
+  biped7::SimulationRow row;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto sim = std::make_unique<biped7::Simulation>(model, gait, options);
+    state.ResumeTiming();
+    while (!sim->done())
+      if (sim->step(row) != biped7::SimulationStatus::ok) state.SkipWithError("simulation stopped");
+    state.PauseTiming();
+    if (sim->result().fall != biped7::FallCause::none) state.SkipWithError("the robot fell");
+    simulated = row.time;
+    sim.reset();
+    state.ResumeTiming();
+  }
+  state.SetLabel(biped7::to_string(options.plant));
+  state.counters["simulated_s"] = simulated;
+  state.counters["x_real_time"] =
+      benchmark::Counter(simulated * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Simulate10StepsPlant)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // One control period alone (references, controller, contact check, RK4, events), adaptive, over
 // whole walks.
 void BM_SimulateControlStep(benchmark::State& state) {

@@ -2,6 +2,7 @@
 // as a CSV, with a summary per step on standard error and progress when that is a terminal.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -26,8 +27,8 @@ struct SimulateOptions : CommonOptions {
 
 std::string summary_text(const SimulationResult& r) {
   char line[512];
-  std::snprintf(line, sizeof line, "simulate: %s controller, %zu steps, %.3f s, %zu control instants\n",
-                to_string(r.controller), r.steps.size() - 1, r.duration, r.samples);
+  std::snprintf(line, sizeof line, "simulate: %s controller, %s plant, %zu steps, %.3f s, %zu control instants\n",
+                to_string(r.controller), to_string(r.plant), r.steps.size() - 1, r.duration, r.samples);
   std::string out = line;
   for (const StepSummary& s : r.steps) {
     std::snprintf(line, sizeof line,
@@ -46,11 +47,38 @@ std::string summary_text(const SimulationResult& r) {
     if (s.cop_outside_samples > 0)
       out += "; a flat foot's centre of pressure is off its sole at " + std::to_string(s.cop_outside_samples) +
              " instants";
+    if (r.plant == PlantKind::contact) {
+      // The contacts against the plan's (contact_plant.hpp): offsets in ms.
+      std::string offsets;
+      for (std::size_t k = 0; k < planned_contact_count; ++k)
+        if (!std::isnan(s.contact_offset[k])) {
+          std::snprintf(line, sizeof line, "%s%s %+.1f ms", offsets.empty() ? "" : ", ",
+                        to_string(static_cast<PlannedContact>(k)), 1e3 * s.contact_offset[k]);
+          offsets += line;
+        }
+      if (!offsets.empty()) out += "; contacts against the plan: " + offsets;
+      if (s.missed_contacts > 0) out += "; " + std::to_string(s.missed_contacts) + " planned contact changes missed";
+      if (s.unplanned_contacts > 0) out += "; " + std::to_string(s.unplanned_contacts) + " unplanned";
+      if (std::isfinite(s.least_normal_force)) {
+        std::snprintf(line, sizeof line, "; least normal force %.1f N", s.least_normal_force);
+        out += line;
+      }
+      if (s.slip_distance > 0) {
+        std::snprintf(line, sizeof line, "; slid %.3g m", s.slip_distance);
+        out += line;
+      }
+      if (s.fell) out += "; FELL";
+    }
     out += "\n";
   }
-  std::snprintf(line, sizeof line, "work of the joint torques %.6g J, impact losses %.6g J\n", r.work,
-                r.impact_energy_lost);
+  std::snprintf(line, sizeof line, "work of the joint torques %.6g J, impact losses %.6g J, friction losses %.6g J\n",
+                r.work, r.impact_energy_lost, r.friction_energy_lost);
   out += line;
+  if (r.fall != FallCause::none) {
+    std::snprintf(line, sizeof line, "fell at t = %.4f s in step %d: %s; the CSV ends there\n", r.fall_time, r.fall_step,
+                  to_string(r.fall));
+    out += line;
+  }
   return out;
 }
 

@@ -176,13 +176,16 @@ def _config(config: ConfigLike) -> Config:
 
 class _Columns(dict):
     """Columns keyed by a CSV's column names, as NumPy arrays: float64 for the numbers (NaN
-    where the CSV's cell is empty), str for `phase` and `support`; `columns` holds the names in
-    the CSV's order."""
+    where the CSV's cell is empty), str for `phase`, `support` and the simulation's
+    `contact_left` and `contact_right`; `columns` holds the names in the CSV's order."""
 
     def __init__(self, raw):
         columns = dict(raw["columns"])
         columns["phase"] = np.array(["double", "single"])[raw["phase_single"]]
         columns["support"] = np.array(["left", "right"])[raw["support_right"]]
+        for side in ("left", "right"):
+            if "contact_" + side in raw:  # FootContact's codes: free, flat, heel, toe
+                columns["contact_" + side] = np.array(["none", "flat", "heel", "toe"])[raw["contact_" + side]]
         super().__init__(columns)
         self.columns = list(raw["names"])
 

@@ -352,13 +352,16 @@ Array forward(const Robot& r, const Input& q_in, const Input& qd_in, nb::ndarray
   return out;
 }
 
-/// A table's columns as Python receives them: the numbers row by row in column order (phase and
-/// support left out, as the CSVs' *_numbers give them), and phase and support as codes.
+/// A table's columns as Python receives them: the numbers row by row in column order (phase,
+/// support and the simulation's contact_<side> left out, as the CSVs' *_numbers give them), and
+/// those words as codes.
 struct Table {
   std::vector<std::string> names;
   std::size_t numbers = 0;  // per row
   std::vector<double> values;
   std::vector<std::uint8_t> single_support, right_support;
+  bool has_contacts = false;  // the simulation's table: contact_<side> codes (FootContact values)
+  std::vector<std::uint8_t> contact_left, contact_right;
 
   void add_row(Phase phase, Side support) {
     values.resize(values.size() + numbers);
@@ -366,14 +369,19 @@ struct Table {
     right_support.push_back(support == Side::right);
   }
   double* last_row() { return values.data() + values.size() - numbers; }
+  void add_contacts(const ContactState& c) {
+    contact_left.push_back(static_cast<std::uint8_t>(c.left));
+    contact_right.push_back(static_cast<std::uint8_t>(c.right));
+  }
 
-  /// {"columns": {name: float64 array}, "names", "phase_single", "support_right"}.
+  /// {"columns": {name: float64 array}, "names", "phase_single", "support_right"} and, for the
+  /// simulation, "contact_left", "contact_right" (FootContact codes).
   nb::dict to_python() const {
     const std::size_t rows = single_support.size();
     nb::dict columns;
     std::size_t c = 0;
     for (const std::string& name : names) {
-      if (name == "phase" || name == "support") continue;
+      if (name == "phase" || name == "support" || name == "contact_left" || name == "contact_right") continue;
       Array column({rows});
       double* o = column.data();
       for (std::size_t k = 0; k < rows; ++k) o[k] = values[k * numbers + c];
@@ -391,6 +399,10 @@ struct Table {
     result["names"] = names;
     result["phase_single"] = codes(single_support);
     result["support_right"] = codes(right_support);
+    if (has_contacts) {
+      result["contact_left"] = codes(contact_left);
+      result["contact_right"] = codes(contact_right);
+    }
     return result;
   }
 };
@@ -542,12 +554,14 @@ nb::dict simulate(const Robot& robot, const Config& config, const std::optional<
   Table table;
   table.names = simulation_csv_columns();
   table.numbers = simulation_csv_number_count();
+  table.has_contacts = true;
   const BaseParameterVector<double> theta_true = floating_base_base_parameters(robot.model);
   SimulationResult r;
   {
     nb::gil_scoped_release release;
     r = run_simulation(robot.model, config.gait, options, [&](const SimulationRow& row) {
       table.add_row(row.phase, row.support);
+      table.add_contacts(row.contacts);
       simulation_csv_numbers(row, theta_true, table.last_row());
     });
   }

@@ -174,6 +174,12 @@ class Parser {
                "control.controller", n,
                {{"adaptive", ControllerKind::adaptive}, {"computed-torque", ControllerKind::computed_torque}});
          }},
+        {"plant",
+         [&](const YAML::Node& n) {
+           o.plant = choice<PlantKind>("control.plant", n, {{"contact", PlantKind::contact}, {"held", PlantKind::held}});
+         }},
+        num("friction", o.friction),
+        num("fall_pitch", o.fall_pitch),
         num("control_period", o.control_period),
         {"substeps", [&](const YAML::Node& n) { o.substeps = whole_number("control.substeps", n); }},
         num("kp", o.gains.kp),
@@ -416,6 +422,9 @@ std::string to_yaml(const SimulationOptions& o) {
   };
   out << "control:\n";
   out << "  controller: " << to_string(o.controller) << "\n";
+  out << "  plant: " << to_string(o.plant) << "\n";
+  line("friction", o.friction, "Coulomb friction coefficient (contact plant)");
+  line("fall_pitch", o.fall_pitch, "[rad] torso pitch taken as a fall (contact plant)");
   line("control_period", o.control_period, "[s]");
   out << "  substeps: " << o.substeps << "  # RK4 steps per control period\n";
   line("kp", o.gains.kp, "computed torque K_p [1/s^2]");

@@ -37,6 +37,12 @@ void visit_cells(const SimulationRow& row, const BaseParameterVector<double>& th
   std::isnan(row.lyapunov) ? empty() : number(row.lyapunov);
   number(row.work);
   number(row.impact_loss);
+  number(row.friction_loss);
+  for (std::size_t s = 0; s < 2; ++s) {
+    word(contact_name(s == 0 ? row.contacts.left : row.contacts.right));
+    number(row.normal_force[s]);
+    number(row.tangential_force[s]);
+  }
 }
 
 }  // namespace
@@ -53,7 +59,9 @@ std::vector<std::string> simulation_csv_columns() {
     c.push_back(std::string("theta_") + k);
     c.push_back(std::string("theta_") + k + "_true");
   }
-  for (const char* e : {"lyapunov", "work", "impact_loss"}) c.push_back(e);
+  for (const char* e : {"lyapunov", "work", "impact_loss", "friction_loss"}) c.push_back(e);
+  for (const char* side : {"left", "right"})
+    for (const char* e : {"contact_", "fn_", "ft_"}) c.push_back(std::string(e) + side);
   return c;
 }
 
@@ -88,7 +96,7 @@ void SimulationCsvWriter::write(const SimulationRow& row) {
   std::fwrite(buffer_.data(), 1, static_cast<std::size_t>(at - buffer_.data()), stream_);
 }
 
-std::size_t simulation_csv_number_count() { return simulation_csv_columns().size() - 2; }
+std::size_t simulation_csv_number_count() { return simulation_csv_columns().size() - 4; }
 
 void simulation_csv_numbers(const SimulationRow& row, const BaseParameterVector<double>& theta_true,
                             double* out) noexcept {

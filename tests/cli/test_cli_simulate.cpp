@@ -25,6 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 using biped7::testing::CliRun;
 
@@ -59,7 +60,7 @@ TEST(CliSimulate, WritesTheCsvAndASummaryPerStep) {
   const auto rows = read_csv(out);
   ASSERT_GT(rows.size(), 2u);
   const std::vector<std::string>& head = rows[0];
-  ASSERT_EQ(head.size(), 4u + 6 * 4 + 22 * 2 + 3);
+  ASSERT_EQ(head.size(), 4u + 6 * 4 + 22 * 2 + 10);
   EXPECT_EQ(head[0], "t");
   EXPECT_EQ(head[3], "support");
   EXPECT_EQ(head[4], "q_left_hip");
@@ -83,10 +84,43 @@ TEST(CliSimulate, WritesTheCsvAndASummaryPerStep) {
   EXPECT_EQ(std::stod(rows.back()[0]), 2.7);
   // Full precision: the reference of the first row is the plan's angle, not a rounded one.
   EXPECT_GT(rows[1][column(head, "q_left_knee_ref")].size(), 10u);
-  EXPECT_THAT(r.err, HasSubstr("simulate: adaptive controller, 2 steps"));
+  EXPECT_THAT(r.err, HasSubstr("simulate: adaptive controller, held plant, 2 steps"));
   EXPECT_THAT(r.err, HasSubstr("step  0: rms error"));
   EXPECT_THAT(r.err, HasSubstr("step  2: rms error"));
   EXPECT_THAT(r.err, HasSubstr("left heel strike"));
+}
+
+// plant: contact: the robot on real feet. The balanced gait walks: the CSV's contact columns
+// follow the feet (both flat at the start, the rear foot on its toe in double support), the
+// summary compares the contacts with the plan's. Table 1's unbalanced gait falls: status 0, the
+// fall on standard error, and the CSV up to it.
+TEST(CliSimulate, ContactPlantWalksTheBalancedGaitAndReportsTheUnbalancedOnesFall) {
+  const fs::path cfg = cli.dir() / "contact.yaml";
+  write_file(cfg, "terrain: [{type: level, steps: 2}]\ncontrol: {controller: computed-torque, plant: contact}\n");
+  const fs::path out = cli.dir() / "contact.csv";
+  const CliRun r = cli("simulate --config " + cfg.string() + " --output " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = read_csv(out);
+  const std::vector<std::string>& head = rows[0];
+  const std::size_t left = column(head, "contact_left"), right = column(head, "contact_right");
+  EXPECT_EQ(rows[1][left], "flat");
+  EXPECT_EQ(rows[1][right], "flat");
+  EXPECT_EQ(rows[801][left], "toe");  // t = 0.8 s: step 0's double support, the rear (left) foot turning
+  EXPECT_GT(std::stod(rows[1][column(head, "fn_left")]), 100.0);
+  EXPECT_EQ(std::stod(rows.back()[0]), 2.7);
+  EXPECT_THAT(r.err, HasSubstr("computed-torque controller, contact plant"));
+  EXPECT_THAT(r.err, HasSubstr("contacts against the plan: heel strike"));
+  EXPECT_THAT(r.err, Not(HasSubstr("fell")));
+
+  write_file(cfg, "hip_motion: huang\nterrain: [{type: level, steps: 2}]\n"
+                  "control: {controller: computed-torque, plant: contact}\n");
+  const CliRun fall = cli("simulate --config " + cfg.string() + " --output " + out.string());
+  ASSERT_EQ(fall.status, 0) << fall.err;
+  EXPECT_THAT(fall.err, HasSubstr("fell at t = 0.90"));
+  EXPECT_THAT(fall.err, HasSubstr("in step 0"));
+  const auto fallen = read_csv(out);
+  EXPECT_LT(std::stod(fallen.back()[0]), 1.0);
+  EXPECT_GT(std::stod(fallen.back()[0]), 0.9);
 }
 
 TEST(CliSimulate, ComputedTorqueFromTheYaml) {

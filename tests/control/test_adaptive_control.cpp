@@ -129,7 +129,11 @@ TEST(AdaptiveControl, OnThePlanTheReferenceIsThePlanAndTheTorquesItsInverseDynam
     rnea<double, 9>(tree, s.q, s.qd, s.qdd, b);
     ContactConstraints<double> cc;
     contact_constraints(par, h.segment.contacts, s.q, s.qd, cc);
-    EXPECT_LT(rel(tau, least_norm_split(cc, b).tau), 1e-11) << "t = " << s.plan.time;
+    if (cc.rows == 3) {
+      EXPECT_LT(rel(tau, least_norm_split(cc, b).tau), 1e-11) << "t = " << s.plan.time;
+    } else {
+      EXPECT_LT(testing::split_residual(cc, b, tau), 1e-11) << "t = " << s.plan.time;
+    }
     ++checked;
   }
   EXPECT_EQ(checked, 3 * static_cast<int>(contact_schedule(walk().plan()).size()));
@@ -187,7 +191,11 @@ TEST(AdaptiveControl, ControlLawIsTheRegressorForceMinusTheInertialDamping) {
     crba<double, 9>(heavy_tree, q, H0);
     const Vector9<double> b =
         witness_reference_forces<9>(light_tree, q, qd, qd_r, qdd_r) - gains.kd * (H0 * sl.s());
-    EXPECT_LT(rel(tau, least_norm_split(cc, b).tau), 1e-12) << "t = " << h.sample.plan.time << " rows " << cc.rows;
+    if (cc.rows == 3) {
+      EXPECT_LT(rel(tau, least_norm_split(cc, b).tau), 1e-12) << "t = " << h.sample.plan.time;
+    } else {
+      EXPECT_LT(testing::split_residual(cc, b, tau), 1e-12) << "t = " << h.sample.plan.time << " rows " << cc.rows;
+    }
     EXPECT_GT(sl.s().norm(), 0.1);  // off the plan: the damping term is there
   }
   EXPECT_EQ(single, 2 * 2);

@@ -5,8 +5,9 @@
 // exact model, the plant's forward dynamics obeys the closed-loop equation ë + K_v ė + K_p e = 0 of
 // the file comment, and an initial error follows that equation's analytic solution. The pieces:
 // the lift meets the optimality conditions of the nearest admissible motion, constraint_jdot is
-// the rate of the Jacobian by central differences, split_generalized_force is the least-norm split
-// of any force, and hold_feet refuses contacts that cannot hold the base.
+// the rate of the Jacobian by central differences, split_generalized_force is the cheapest split
+// that real feet can give (sampled against every feasible one), and hold_feet refuses contacts
+// that cannot hold the base.
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -102,8 +103,13 @@ TEST(Controller, ComputedTorqueOnThePlanIsItsInverseDynamics) {
     rnea<double, 9>(tree, s.q, s.qd, s.qdd, b);
     ContactConstraints<double> cc;
     contact_constraints(par, c, s.q, s.qd, cc);
-    const testing::WitnessSplit w = least_norm_split(cc, b);
-    EXPECT_LT(rel(tau, w.tau), 1e-11) << "t = " << s.plan.time << " rows " << cc.rows;
+    // One flat foot: the split is unique (the least-norm witness); more rows: some contact
+    // forces supply the rest (which ones is split_generalized_force's test).
+    if (cc.rows == 3) {
+      EXPECT_LT(rel(tau, least_norm_split(cc, b).tau), 1e-11) << "t = " << s.plan.time;
+    } else {
+      EXPECT_LT(testing::split_residual(cc, b, tau), 1e-11) << "t = " << s.plan.time << " rows " << cc.rows;
+    }
     if (h.segment.phase == Phase::single_support) {
       // The pinned stance chain (pivot: the sole point; foot flat on level ground: q0 = 0).
       const Side stance = h.segment.support;
@@ -274,27 +280,109 @@ TEST(Controller, ConstraintJdotIsTheRateOfTheJacobian) {
   }
 }
 
-// Any generalized force b: the contact multipliers are the least-norm solution of J_bᵀ λ = b_b
-// (no squeeze between the feet) and τ supplies the rest, Sᵀτ + Jᵀλ = b.
-TEST(Controller, SplitGeneralizedForceIsTheLeastNormSplit) {
+// The torque split at the plan's holds, for the generalized force the plan needs there and for
+// random ones: Sᵀτ + Jᵀλ = b always; with one flat foot λ is the unique solution of J_bᵀ λ = b_b
+// (the least-norm witness); with more rows, whenever λ keeps every point of the feet pushing and
+// every foot's force inside 0.8 of the friction cone (the conditions, recomputed here from the
+// feet's heel, toe and sole points), no split that supplies b_b and keeps them costs less in the
+// squared sum of the point forces: 2000 random feasible moves along the null space of J_bᵀ, each
+// costed from the point forces recomputed here, are none of them cheaper.
+TEST(Controller, SplitGeneralizedForceIsTheCheapestSplitThatRealFeetGive) {
   std::mt19937 rng(43);
-  std::uniform_real_distribution<double> u(-500, 500);
-  for (const PlannedHold& h : planned_holds(walk(), {0.5})) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double mu = 1.0;
+  int checked_double = 0;
+  for (const PlannedHold& h : planned_holds(walk(), {0.2, 0.5, 0.8})) {
     HeldFeet<double> held;
     ASSERT_EQ(hold_feet(walk().dynamics(), h.segment.contacts, h.sample.q, h.sample.qd, held), ControlStatus::ok);
-    Vector9<double> b;
-    for (Eigen::Index i = 0; i < 9; ++i) b(i) = u(rng);
-    Vector6<double> tau;
-    RowVector lambda;
-    split_generalized_force(held, b, tau, lambda);
-    const testing::WitnessSplit w = least_norm_split(held.c, b);
-    ASSERT_EQ(lambda.size(), held.c.rows);
-    EXPECT_LT((lambda - w.lambda).cwiseAbs().maxCoeff(), 1e-9 * b.norm()) << "rows " << held.c.rows;
-    EXPECT_LT((tau - w.tau).cwiseAbs().maxCoeff(), 1e-9 * b.norm()) << "rows " << held.c.rows;
-    Vector9<double> supplied = held.c.jacobian.transpose() * lambda;
-    supplied.tail<6>() += tau;
-    EXPECT_LT((supplied - b).cwiseAbs().maxCoeff(), 1e-9 * b.norm());
+    DynamicsTerms<double> terms;
+    dynamics_terms(walk().dynamics(), h.sample.q, h.sample.qd, terms);
+    const Vector9<double> planned = terms.H * h.sample.qdd + terms.cqd + terms.G;
+    for (int trial = 0; trial < 3; ++trial) {
+      Vector9<double> b = planned;
+      if (trial > 0)
+        for (Eigen::Index i = 0; i < 9; ++i) b(i) += 50 * u(rng);
+      Vector6<double> tau;
+      RowVector lambda;
+      split_generalized_force(held, b, tau, lambda, mu);
+      ASSERT_EQ(lambda.size(), held.c.rows);
+      Vector9<double> supplied = held.c.jacobian.transpose() * lambda;
+      supplied.tail<6>() += tau;
+      EXPECT_LT((supplied - b).cwiseAbs().maxCoeff(), 1e-9 * b.norm());
+      if (held.c.rows == 3) {
+        const testing::WitnessSplit w = least_norm_split(held.c, b);
+        EXPECT_LT((lambda - w.lambda).cwiseAbs().maxCoeff(), 1e-9 * b.norm());
+        continue;
+      }
+      // The point forces of a split, foot by foot in row order: a flat foot's tangential force
+      // and heel and toe normal forces, a point contact's (x, z) force.
+      const auto point_forces = [&](const Eigen::VectorXd& l, std::vector<double>& normals, std::vector<double>& all,
+                                    std::vector<std::pair<double, double>>& feet) {
+        normals.clear();
+        all.clear();
+        feet.clear();
+        Eigen::Index r = 0;
+        for (Side side : {Side::left, Side::right}) {
+          const FootContact f = side == Side::left ? h.segment.contacts.left : h.segment.contacts.right;
+          if (f == FootContact::free) continue;
+          const FootKinematics<double>& fk = held.feet[static_cast<std::size_t>(side)];
+          if (f == FootContact::flat) {
+            const Eigen::Vector2d heel(fk.position(0), fk.position(1)), toe(fk.position(2), fk.position(3)),
+                sole(fk.position(4), fk.position(5));
+            const Eigen::Vector2d t = (toe - heel).normalized(), n(-t.y(), t.x());
+            const double a_h = (heel - sole).dot(t), a_t = (toe - sole).dot(t);
+            const Eigen::Vector2d force(l(r), l(r + 1));
+            const double fn = n.dot(force), ft = t.dot(force);
+            const double f_toe = (-l(r + 2) - a_h * fn) / (a_t - a_h);
+            normals.insert(normals.end(), {fn - f_toe, f_toe});
+            all.insert(all.end(), {ft, fn - f_toe, f_toe});
+            feet.emplace_back(fn, ft);
+            r += 3;
+          } else {
+            normals.push_back(l(r + 1));
+            all.insert(all.end(), {l(r), l(r + 1)});
+            feet.emplace_back(l(r + 1), l(r));
+            r += 2;
+          }
+        }
+      };
+      std::vector<double> normals, all;
+      std::vector<std::pair<double, double>> feet;
+      const auto feasible = [&](const Eigen::VectorXd& l, double floor, double tolerance) {
+        point_forces(l, normals, all, feet);
+        for (double f : normals)
+          if (f < floor - tolerance) return false;
+        for (const auto& [fn, ft] : feet)
+          if (std::abs(ft) > 0.8 * mu * fn + tolerance) return false;
+        return true;
+      };
+      const auto cost = [&](const Eigen::VectorXd& l) {
+        point_forces(l, normals, all, feet);
+        double c = 0;
+        for (double f : all) c += f * f;
+        return c;
+      };
+      const Eigen::VectorXd found = lambda;
+      // The points keep 2 % of the load each where they can (point_load_margin), else zero.
+      point_forces(found, normals, all, feet);
+      const double margin = 0.02 * std::abs(b(1)) / static_cast<double>(normals.size());
+      const double tolerance = 1e-6 * b.norm();
+      const double floor = feasible(found, margin, tolerance) ? margin : 0.0;
+      if (!feasible(found, floor, tolerance)) continue;  // nothing keeps the feet on the ground
+      ++checked_double;
+      const Eigen::MatrixXd jbt = held.c.jacobian.leftCols(3).transpose();
+      const Eigen::MatrixXd null = Eigen::FullPivLU<Eigen::MatrixXd>(jbt).kernel();
+      const double c0 = cost(found);
+      for (int k = 0; k < 2000; ++k) {
+        Eigen::VectorXd z(null.cols());
+        for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = u(rng);
+        const Eigen::VectorXd other = found + (k % 2 ? 1.0 : 20.0) * null * z;
+        if (!feasible(other, floor, 0)) continue;
+        EXPECT_GE(cost(other), c0 * (1 - 1e-9)) << "rows " << held.c.rows;
+      }
+    }
   }
+  EXPECT_GT(checked_double, 10);
 }
 
 }  // namespace

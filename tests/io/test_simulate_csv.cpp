@@ -101,6 +101,10 @@ SimulationRow random_row(std::mt19937& rng) {
   row.lyapunov = v();
   row.work = v();
   row.impact_loss = v();
+  row.friction_loss = v();
+  row.contacts = {FootContact::toe, FootContact::flat};
+  row.normal_force = {v(), v()};
+  row.tangential_force = {v(), v()};
   row.q(4) = std::numeric_limits<double>::denorm_min();
   row.tau(2) = -std::numeric_limits<double>::max();
   row.theta(5) = 1e-300;
@@ -117,7 +121,7 @@ TEST(SimulateCsv, BaseParameterNamesFollowTheGeneratedLayout) {
 }
 
 // t, step, phase, support; q_J, qd_J, q_J_ref, tau_J per joint; theta_K, theta_K_true per base
-// parameter; lyapunov, work, impact_loss.
+// parameter; lyapunov, work, impact_loss, friction_loss; contact, fn, ft per foot.
 TEST(SimulateCsv, ColumnsAreTheDocumentedList) {
   std::vector<std::string> expected = {"t", "step", "phase", "support"};
   for (const char* j : typed_joints)
@@ -128,9 +132,11 @@ TEST(SimulateCsv, ColumnsAreTheDocumentedList) {
     expected.push_back("theta_" + name);
     expected.push_back("theta_" + name + "_true");
   }
-  for (const char* c : {"lyapunov", "work", "impact_loss"}) expected.push_back(c);
+  for (const char* c : {"lyapunov", "work", "impact_loss", "friction_loss", "contact_left", "fn_left", "ft_left",
+                        "contact_right", "fn_right", "ft_right"})
+    expected.push_back(c);
   EXPECT_EQ(simulation_csv_columns(), expected);
-  EXPECT_EQ(expected.size(), 4u + 6 * 4 + 22 * 2 + 3);
+  EXPECT_EQ(expected.size(), 4u + 6 * 4 + 22 * 2 + 10);
 }
 
 TEST(SimulateCsv, HeaderComesFirstAndEveryRowHasItsFieldCount) {
@@ -191,6 +197,9 @@ TEST(SimulateCsv, NumbersReadBackExactlyInTheirNamedColumns) {
   EXPECT_EQ(number("lyapunov"), row.lyapunov);
   EXPECT_EQ(number("work"), row.work);
   EXPECT_EQ(number("impact_loss"), row.impact_loss);
+  EXPECT_EQ(number("friction_loss"), row.friction_loss);
+  EXPECT_EQ(number("fn_left"), row.normal_force[0]);
+  EXPECT_EQ(number("ft_right"), row.tangential_force[1]);
 }
 
 // Computed torque has no Lyapunov function (NaN in the row): an empty field, the columns after it
@@ -210,9 +219,16 @@ TEST(SimulateCsv, LyapunovIsEmptyWithoutOne) {
   EXPECT_EQ(f[1], "0");
   EXPECT_EQ(f[2], "double");
   EXPECT_EQ(f[3], "right");
-  EXPECT_EQ(f[n - 3], "");
-  EXPECT_EQ(std::strtod(f[n - 2].c_str(), nullptr), row.work);
-  EXPECT_EQ(std::strtod(f[n - 1].c_str(), nullptr), row.impact_loss);
+  EXPECT_EQ(f[n - 10], "");
+  EXPECT_EQ(std::strtod(f[n - 9].c_str(), nullptr), row.work);
+  EXPECT_EQ(std::strtod(f[n - 8].c_str(), nullptr), row.impact_loss);
+  EXPECT_EQ(std::strtod(f[n - 7].c_str(), nullptr), row.friction_loss);
+  EXPECT_EQ(f[n - 6], "toe");
+  EXPECT_EQ(std::strtod(f[n - 5].c_str(), nullptr), row.normal_force[0]);
+  EXPECT_EQ(std::strtod(f[n - 4].c_str(), nullptr), row.tangential_force[0]);
+  EXPECT_EQ(f[n - 3], "flat");
+  EXPECT_EQ(std::strtod(f[n - 2].c_str(), nullptr), row.normal_force[1]);
+  EXPECT_EQ(std::strtod(f[n - 1].c_str(), nullptr), row.tangential_force[1]);
 }
 
 // The numbers without the text (what the Python module hands out) are the text read back, bit

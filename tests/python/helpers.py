@@ -8,6 +8,10 @@ import time
 import numpy as np
 
 
+# The CSVs' columns of words; every other column is numbers.
+WORD_COLUMNS = ("phase", "support", "contact_left", "contact_right")
+
+
 def read_csv(path):
     """The CLI's CSV (a walk's or a simulation's) as columns of exact doubles (NaN for an empty cell) or strings."""
     with open(path, newline="") as f:
@@ -16,7 +20,7 @@ def read_csv(path):
     columns = {}
     for i, name in enumerate(header):
         cells = [r[i] for r in body]
-        if name in ("phase", "support"):
+        if name in WORD_COLUMNS:
             columns[name] = np.array(cells)
         else:
             columns[name] = np.array([float(c) if c else math.nan for c in cells])

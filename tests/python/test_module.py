@@ -9,7 +9,7 @@ import pytest
 import biped7
 from biped7 import dynamics
 from biped7.errors import Error, InfeasibleError, InvalidInputError
-from helpers import read_csv, runs_without_the_gil, same_bits
+from helpers import WORD_COLUMNS, read_csv, runs_without_the_gil, same_bits
 
 SHORT_WALK = {"terrain": [{"type": "level", "steps": 3}]}
 
@@ -30,7 +30,7 @@ def test_walk_arrays_equal_the_cli_csv_bit_for_bit(model, run_cli, tmp_path, det
     assert gait.columns == header
     assert sorted(gait.keys()) == sorted(header)
     for name in header:
-        if name in ("phase", "support"):
+        if name in WORD_COLUMNS:
             assert list(gait[name]) == list(expected[name]), name
         else:
             assert gait[name].dtype == np.float64

@@ -9,7 +9,7 @@ import pytest
 
 import biped7
 from biped7.errors import InfeasibleError, InvalidInputError
-from helpers import read_csv, runs_without_the_gil, same_bits
+from helpers import WORD_COLUMNS, read_csv, runs_without_the_gil, same_bits
 
 SHORT_SIMULATION = "terrain: [{type: level, steps: 2}]\ncontrol: {controller: adaptive, kp: 300}\n"
 
@@ -70,7 +70,7 @@ def test_simulation_arrays_equal_the_cli_csv_bit_for_bit(model, run_cli, tmp_pat
     assert run.columns == header
     assert sorted(run.keys()) == sorted(header)
     for name in header:
-        if name in ("phase", "support"):
+        if name in WORD_COLUMNS:
             assert list(run[name]) == list(expected[name]), name
         else:
             assert same_bits(run[name], expected[name]), name

@@ -81,4 +81,14 @@ inline WitnessSplit least_norm_split(const ContactConstraints<double>& c, const 
   return w;
 }
 
+/// How far the torques τ are from supplying b with some contact forces: the residual of the
+/// least-squares Jᵀ λ = b − Sᵀ τ, relative to |b| (zero when some λ does).
+inline double split_residual(const ContactConstraints<double>& c, const Vector9<double>& b, const Vector6<double>& tau) {
+  Vector9<double> rest = b;
+  rest.tail<6>() -= tau;
+  const Eigen::MatrixXd jt = c.jacobian.transpose();
+  const Eigen::VectorXd lambda = jt.colPivHouseholderQr().solve(rest);
+  return (jt * lambda - rest).norm() / b.norm();
+}
+
 }  // namespace biped7::testing

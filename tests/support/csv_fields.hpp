@@ -21,14 +21,20 @@ inline std::vector<std::string> split_csv_line(const std::string& line) {
   return fields;
 }
 
-/// Expects the numeric fields of one row (all but the phase and support columns 2 and 3) to read
-/// back to `numbers`, bit for bit, an empty field as NaN; `columns` names them in messages.
+/// Whether a CSV column holds words (the phase, the support foot, a simulation's foot contacts).
+inline bool is_word_column(const std::string& name) {
+  return name == "phase" || name == "support" || name == "contact_left" || name == "contact_right";
+}
+
+/// Expects the numeric fields of one row (all but its word columns) to read back to `numbers`,
+/// bit for bit, an empty field as NaN; `columns` names the fields.
 inline void expect_fields_read_back_to(const std::vector<std::string>& fields, const std::vector<double>& numbers,
                                        const std::vector<std::string>& columns) {
-  ASSERT_EQ(numbers.size() + 2, fields.size());
+  ASSERT_EQ(columns.size(), fields.size());
   std::size_t k = 0;
   for (std::size_t c = 0; c < fields.size(); ++c) {
-    if (c == 2 || c == 3) continue;  // phase, support
+    if (is_word_column(columns[c])) continue;
+    ASSERT_LT(k, numbers.size());
     const double read =
         fields[c].empty() ? std::numeric_limits<double>::quiet_NaN() : std::strtod(fields[c].c_str(), nullptr);
     std::uint64_t a, b;
@@ -37,6 +43,7 @@ inline void expect_fields_read_back_to(const std::vector<std::string>& fields, c
     EXPECT_EQ(a, b) << columns[c] << " = '" << fields[c] << "', numbers: " << numbers[k];
     ++k;
   }
+  EXPECT_EQ(k, numbers.size());
 }
 
 }  // namespace biped7::testing

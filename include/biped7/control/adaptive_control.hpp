@@ -102,7 +102,7 @@ class SlotineLiController {
     Vector9<Scalar> b;
     b.noalias() = y_ * theta_;
     b.noalias() -= (Scalar(gains_.kd) * H0) * s_;
-    split_generalized_force(held_, b, tau, lambda_);
+    split_generalized_force(held_, b, tau, lambda_, Scalar(gains_.friction));
     // θ̂̇ = −Γ Yᵀ s.
     BaseParameterVector<Scalar> yts;
     yts.noalias() = y_.transpose() * s_;

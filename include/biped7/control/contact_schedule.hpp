@@ -97,4 +97,31 @@ std::vector<ScheduleSegment> contact_schedule(const GaitPlan<Scalar>& plan) {
   return s;
 }
 
+/// A change of contact of the plan: a point of a foot that reaches the ground or leaves it at
+/// the start of a segment of the schedule.
+struct PlannedContactChange {
+  double time = 0;  ///< [s]
+  int step = 0;
+  Side side = Side::left;
+  FootPoint point = FootPoint::heel;  ///< heel or toe
+  bool made = true;                   ///< reaches the ground (else leaves it)
+};
+
+/// The changes of contact between consecutive segments of a schedule, in time order: a flat
+/// foot has its heel and toe on the ground, a foot on its heel or toe that point only.
+inline std::vector<PlannedContactChange> contact_changes(const std::vector<ScheduleSegment>& schedule) {
+  const auto on = [](FootContact f, FootPoint p) {
+    return f == FootContact::flat || (p == FootPoint::heel ? f == FootContact::heel : f == FootContact::toe);
+  };
+  std::vector<PlannedContactChange> out;
+  for (std::size_t i = 1; i < schedule.size(); ++i)
+    for (Side side : {Side::left, Side::right})
+      for (FootPoint p : {FootPoint::heel, FootPoint::toe}) {
+        const bool before = on(side == Side::left ? schedule[i - 1].contacts.left : schedule[i - 1].contacts.right, p);
+        const bool after = on(side == Side::left ? schedule[i].contacts.left : schedule[i].contacts.right, p);
+        if (before != after) out.push_back({schedule[i].begin, schedule[i].step, side, p, after});
+      }
+  return out;
+}
+
 }  // namespace biped7

@@ -9,6 +9,10 @@
 /// ```yaml
 /// control:
 ///   controller: adaptive    # or computed-torque
+///   plant: held             # the feet held on the plan's schedule, or contact: unilateral feet
+///                           # with friction (contact_plant.hpp)
+///   friction: 1.0           # Coulomb friction coefficient of the contact plant
+///   fall_pitch: 1.0         # [rad] torso pitch from upright taken as a fall
 ///   control_period: 0.001   # [s] (1 kHz)
 ///   substeps: 1             # RK4 steps per control period
 ///   kp: 400                 # computed torque K_p [1/s^2]
@@ -40,6 +44,14 @@ inline const char* to_string(ControllerKind kind) noexcept {
   return kind == ControllerKind::adaptive ? "adaptive" : "computed-torque";
 }
 
+/// The plant the controller acts on: the feet held on the plan's schedule (plant.hpp), or
+/// unilateral feet with friction that touch, tip, slide and lift as the forces say
+/// (contact_plant.hpp).
+enum class PlantKind : int { contact = 0, held = 1 };
+
+/// "contact" or "held", as in the YAML.
+inline const char* to_string(PlantKind kind) noexcept { return kind == PlantKind::contact ? "contact" : "held"; }
+
 /// Gains of both controllers (controller.hpp, adaptive_control.hpp).
 struct ControlGains {
   // Computed torque (acceleration units: the model normalizes the inertia).
@@ -55,6 +67,9 @@ struct ControlGains {
   /// square per inertia), so that γ is the relative rate at which parameter k moves per joule of
   /// work its term does against s.
   double gamma = 1;
+  /// The ground's friction coefficient that the controllers' torque split keeps the feet's
+  /// forces within (controller.hpp; the simulation sets it to SimulationOptions::friction).
+  double friction = 1.0;
   /// Keep θ̂ within physical bounds (total mass and the lumped pitch inertias non-negative) by
   /// projection after each update.
   bool projection = true;
@@ -70,6 +85,9 @@ struct StateError {
 /// Everything that defines a simulation besides the robot and the gait.
 struct SimulationOptions {
   ControllerKind controller = ControllerKind::adaptive;
+  PlantKind plant = PlantKind::held;
+  double friction = 1.0;    ///< Coulomb friction coefficient μ of the contact plant
+  double fall_pitch = 1.0;  ///< [rad] the contact plant's robot has fallen when |torso pitch| exceeds it
   ControlGains gains{};
   double control_period = 0.001;  ///< controller period [s] (1 kHz)
   int substeps = 1;               ///< RK4 steps per control period (integrator rate = substeps / period)
@@ -114,6 +132,11 @@ inline void validate(const SimulationOptions& o) {
   if (o.substeps < 1 || o.substeps > 1000)
     throw Error("substeps", std::to_string(o.substeps),
                 "substeps = " + std::to_string(o.substeps) + " must be a whole number from 1 to 1000");
+  non_negative("friction", o.friction, "");
+  positive("fall_pitch", o.fall_pitch, " rad");
+  if (o.fall_pitch > 1.5707963267948966)
+    throw Error("fall_pitch", format_value(o.fall_pitch),
+                "fall_pitch = " + format_value(o.fall_pitch) + " rad must be at most pi/2 (1.5708 rad)");
   const ControlGains& g = o.gains;
   non_negative("kp", g.kp, " 1/s^2");
   non_negative("kv", g.kv, " 1/s");

@@ -26,10 +26,14 @@
 /// - **Torques**: the model's generalized force b (9) that the motion needs must be supplied by
 ///   Sᵀ τ + Jᵀ λ. The base rows J_bᵀ λ = b_b fix the contact forces when J_b is square (single
 ///   support); in double support the internal (squeeze) force is free and the controller takes
-///   the least-norm λ = J_b (J_bᵀ J_b)⁻¹ b_b, i.e. no squeeze: the feet's normal forces then
-///   follow the lever rule of the ZMP. τ = b_j − J_jᵀ λ. The internal force changes the contact
-///   forces only, never the motion (Nᵀ Jᵀ = 0 on the admissible motions), and the plant's
-///   contact forces are whatever holds the feet (simulate.hpp reports any that would pull).
+///   the λ that a real foot can give: measured as forces at the feet's points (heel and toe of a
+///   flat foot, the one point of a foot on its heel or toe), the least squared sum of forces
+///   that keeps every point pushing on the ground with a margin (split_generalized_force): no
+///   squeeze, each flat foot's centre of pressure near its middle, and a foot that would have to
+///   pull unloaded to zero instead. τ = b_j − J_jᵀ λ. The internal force changes the contact
+///   forces only, never the motion (Nᵀ Jᵀ = 0 on the admissible motions); on the held plant the
+///   contact forces are whatever holds the feet (simulate.hpp reports any that would pull), on
+///   the contact plant a point that would pull lifts.
 ///
 /// ## Computed torque (the baseline)
 ///   q̈_cmd,j = q̈_d − K_v (q̇ − q̇_d) − K_p (q − q_d),   q̈_cmd = lift(q̈_cmd,j; J q̈ = −J̇ q̇),
@@ -38,6 +42,7 @@
 ///
 /// Per-control-step functions are noexcept, allocate nothing and report failure by status.
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 
@@ -84,6 +89,13 @@ struct HeldFeet {
   ContactConstraints<Scalar> c;         ///< J (rows × 9) and J̇ q̇
   Eigen::Matrix<Scalar, 3, 3> jbtjb;    ///< J_bᵀ J_b
   Eigen::LLT<Eigen::Matrix<Scalar, 3, 3>> jbtjb_llt;
+  /// The torque split's metric and conditions (split_generalized_force): W⁻¹ = M Mᵀ (rows ×
+  /// rows), M the map from the forces at the feet's points to the rows; and the normal force
+  /// at each point as a row on λ (heel then toe of a flat foot, left foot first), and each
+  /// held foot's total normal and tangential force as rows on λ (left first).
+  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> w_inv;
+  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 4, 6> point_normal;
+  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 2, 6> foot_normal, foot_tangent;
   /// Double support (rows m > 3): U, an orthonormal basis of the complement of range(J_b)
   /// (m × (m − 3)); B = Uᵀ J_j, the conditions a joint motion must meet to be admissible; and
   /// B Bᵀ factorized.
@@ -91,6 +103,57 @@ struct HeldFeet {
   Eigen::Matrix<Scalar, Eigen::Dynamic, 6, 0, 3, 6> b;
   Eigen::LLT<Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>> bbt_llt;
 };
+
+/// hold_feet's W⁻¹ and point normal rows. A foot on one point has its (x, z) force there (M = I)
+/// and its normal taken as the vertical; a flat foot's rows (f_x, f_z, n_y) at its sole point
+/// are the force along its sole and the normal forces at heel and toe, n the sole's normal and
+/// a_h, a_t the heel's and toe's offsets along the sole from the sole point: f = f_t t +
+/// (f_heel + f_toe) n and n_y = −(a_h f_heel + a_t f_toe) (the pitch row's multiplier is the
+/// moment Σ (∂p/∂θ)·f of the point forces), so M has columns (t; 0), (n; −a_h), (n; −a_t).
+template <class Scalar>
+void split_metric(HeldFeet<Scalar>& out) noexcept {
+  using std::sqrt;
+  const int m = out.c.rows;
+  out.w_inv.setIdentity(m, m);
+  int points = 0;
+  for (FootContact f : {out.contacts.left, out.contacts.right})
+    points += f == FootContact::flat ? 2 : (f == FootContact::free ? 0 : 1);
+  out.point_normal.setZero(points, m);
+  const int feet = (out.contacts.left != FootContact::free) + (out.contacts.right != FootContact::free);
+  out.foot_normal.setZero(feet, m);
+  out.foot_tangent.setZero(feet, m);
+  int r0 = 0, k = 0, foot = 0;
+  for (Side side : {Side::left, Side::right}) {
+    const FootContact f = side == Side::left ? out.contacts.left : out.contacts.right;
+    if (f == FootContact::free) continue;
+    if (f == FootContact::flat) {
+      const Eigen::Matrix<Scalar, 6, 1>& p = out.feet[static_cast<std::size_t>(side)].position;
+      const Vector2<Scalar> heel(p(0), p(1)), toe(p(2), p(3)), sole(p(4), p(5));
+      const Vector2<Scalar> d = toe - heel;
+      const Vector2<Scalar> t = d / sqrt(d.squaredNorm());
+      const Vector2<Scalar> n(-t.y(), t.x());
+      const Scalar a_h = (heel - sole).dot(t), a_t = (toe - sole).dot(t);
+      Eigen::Matrix<Scalar, 3, 3> map;
+      map << t.x(), n.x(), n.x(), t.y(), n.y(), n.y(), Scalar(0), -a_h, -a_t;
+      out.w_inv.template block<3, 3>(r0, r0) = map * map.transpose();
+      // f_toe = (−n_y − a_h f_n) / (a_t − a_h), f_heel = f_n − f_toe, f_n = n·(f_x, f_z).
+      const Eigen::Matrix<Scalar, 1, 3> normal(n.x(), n.y(), Scalar(0));
+      const Eigen::Matrix<Scalar, 1, 3> toe_row = (-a_h * normal - Eigen::Matrix<Scalar, 1, 3>(Scalar(0), Scalar(0), Scalar(1))) / (a_t - a_h);
+      out.point_normal.block(k, r0, 1, 3) = normal - toe_row;
+      out.point_normal.block(k + 1, r0, 1, 3) = toe_row;
+      out.foot_normal.block(foot, r0, 1, 2) = n.transpose();
+      out.foot_tangent.block(foot, r0, 1, 2) = t.transpose();
+      k += 2;
+    } else {
+      out.point_normal(k, r0 + 1) = Scalar(1);
+      out.foot_normal(foot, r0 + 1) = Scalar(1);
+      out.foot_tangent(foot, r0) = Scalar(1);
+      k += 1;
+    }
+    ++foot;
+    r0 += constraint_count(f);
+  }
+}
 
 /// The constraints of the held feet at (q, q̇) and the factorizations of the lift and the torque
 /// split. Fails if no foot is held or J_b has rank < 3.
@@ -109,6 +172,7 @@ ControlStatus hold_feet(const FloatingBaseParameters<Scalar>& par, const Contact
   out.jbtjb.noalias() = out.c.jacobian.leftCols(3).transpose() * out.c.jacobian.leftCols(3);
   out.jbtjb_llt.compute(out.jbtjb);
   if (out.jbtjb_llt.info() != Eigen::Success) return ControlStatus::singular_constraints;
+  split_metric(out);
   // With three rows (a flat foot) J_b is square and the lift is direct (see lift).
   if (m == 3) return ControlStatus::ok;
   // x_b is fixed by x_j through J_b's range; the rest of J x = rhs, projected on U, is what the
@@ -175,13 +239,108 @@ void constraint_jdot(const FloatingBaseParameters<Scalar>& par, const ContactSta
   out = Scalar(0.25) * (cp.jdot_qd - cm.jdot_qd);
 }
 
-/// The joint torques τ (6) and least-norm contact multipliers λ that supply the generalized
-/// force b (9): J_bᵀ λ = b_b, τ = b_j − J_jᵀ λ (see the file comment).
+/// The share of the load each point of the feet keeps at least, while the load can be shared so,
+/// and the share of the friction coefficient a foot's force may use (split_generalized_force).
+inline constexpr double point_load_margin = 0.02;
+inline constexpr double friction_use = 0.8;
+
+/// The joint torques τ (6) and contact multipliers λ that supply the generalized force b (9):
+/// J_bᵀ λ = b_b, τ = b_j − J_jᵀ λ (see the file comment). With one flat foot λ is unique; with
+/// more rows, of the λ that supply b_b the one of least λᵀ W λ (hold_feet's metric: the squared
+/// sum of the point forces) whose point normal forces are each at least point_load_margin of
+/// the vertical load over the points and whose feet's forces stay within friction_use of the
+/// friction cone |f_t| ≤ μ f_n; failing that, the same with the points at zero; failing that
+/// (the ZMP outside the feet) the least λᵀ W λ. A convex QP with at most eight inequalities,
+/// solved by enumerating their active sets (as many as the free rows, at most three): each is
+/// an equality-constrained least squares, and the cheapest feasible one is the optimum. No
+/// allocation.
+/// \param friction the ground's friction coefficient μ that the split assumes
 template <class Scalar>
 void split_generalized_force(const HeldFeet<Scalar>& held, const Vector9<Scalar>& b, Vector6<Scalar>& tau,
-                             Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1>& lambda) noexcept {
-  const Eigen::Matrix<Scalar, 3, 1> y = held.jbtjb_llt.solve(Eigen::Matrix<Scalar, 3, 1>(b.template head<3>()));
-  lambda.noalias() = held.c.jacobian.leftCols(3) * y;
+                             Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1>& lambda,
+                             const Scalar& friction = Scalar(1)) noexcept {
+  using std::abs;
+  const int m = held.c.rows;
+  const Eigen::Matrix<Scalar, 3, 1> bb = b.template head<3>();
+  if (m == 3) {
+    const Eigen::Matrix<Scalar, 3, 1> y = held.jbtjb_llt.solve(bb);
+    lambda.noalias() = held.c.jacobian.leftCols(3) * y;
+  } else {
+    using Rows = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+    using Vec = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1>;
+    // The inequalities g λ ≥ h: the points' normal forces, then each foot's two cone edges.
+    const int points = static_cast<int>(held.point_normal.rows()), feet = static_cast<int>(held.foot_normal.rows());
+    const int k = points + 2 * feet;
+    Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 6> g(k, m);
+    g.topRows(points) = held.point_normal;
+    const Scalar mu = Scalar(friction_use) * friction;
+    for (int f = 0; f < feet; ++f) {
+      g.row(points + 2 * f) = mu * held.foot_normal.row(f) - held.foot_tangent.row(f);
+      g.row(points + 2 * f + 1) = mu * held.foot_normal.row(f) + held.foot_tangent.row(f);
+    }
+    const Scalar load = abs(bb(1)), tolerance = Scalar(1e-9) * (load + Scalar(1));
+    Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 8, 1> h(k);
+    // The least λᵀ W λ with J_bᵀ λ = b_b and g_i λ = h_i for i in `active`; false if those
+    // conditions are dependent or (when checked) another inequality fails.
+    const auto candidate = [&](const int* active, int count, bool check, Vec& out, Scalar& cost) {
+      const int rows = 3 + count;
+      Rows e(rows, m);
+      Vec rhs(rows);
+      e.topRows(3) = held.c.jacobian.leftCols(3).transpose();
+      rhs.head(3) = bb;
+      for (int i = 0; i < count; ++i) {
+        e.row(3 + i) = g.row(active[i]);
+        rhs(3 + i) = h(active[i]);
+      }
+      const Rows y = held.w_inv * e.transpose();
+      const Eigen::LLT<Rows> s(Rows(e * y));
+      if (s.info() != Eigen::Success || !(s.rcond() > Scalar(1e-12))) return false;
+      const Vec x = s.solve(rhs);
+      out.noalias() = y * x;
+      cost = rhs.dot(x);
+      if (check)
+        for (int i = 0; i < k; ++i)
+          if (g.row(i).dot(out) < h(i) - tolerance) return false;
+      return true;
+    };
+    bool found = false;
+    Vec trial(m);
+    int active[3] = {0, 0, 0};
+    const int most = std::min(m - 3, 3);
+    for (const Scalar floor : {Scalar(point_load_margin) * load / Scalar(points > 0 ? points : 1), Scalar(0)}) {
+      h.setZero();
+      h.head(points).setConstant(floor);
+      Scalar best(0), cost(0);
+      const auto consider = [&](int count) {
+        if (candidate(active, count, true, trial, cost) && (!found || cost < best)) {
+          best = cost;
+          lambda = trial;
+          found = true;
+        }
+      };
+      // The unconstrained least first: if it is feasible it is the optimum. Then every active
+      // set of at most `most` inequalities.
+      consider(0);
+      if (found) break;
+      for (int a = 0; a < k && most >= 1; ++a) {
+        active[0] = a;
+        consider(1);
+        for (int c = a + 1; c < k && most >= 2; ++c) {
+          active[1] = c;
+          consider(2);
+          for (int d = c + 1; d < k && most >= 3; ++d) {
+            active[2] = d;
+            consider(3);
+          }
+        }
+      }
+      if (found) break;
+    }
+    if (!found) {
+      Scalar cost(0);
+      candidate(active, 0, false, lambda, cost);
+    }
+  }
   tau = b.template tail<6>();
   tau.noalias() -= held.c.jacobian.rightCols(6).transpose() * lambda;
 }
@@ -206,7 +365,7 @@ class ComputedTorqueController {
     lift(held_, a, -held_.c.jdot_qd, qdd_cmd);
     Vector9<Scalar> b;
     generalized_forces(model_, q, qd, qdd_cmd, b);
-    split_generalized_force(held_, b, tau, lambda_);
+    split_generalized_force(held_, b, tau, lambda_, Scalar(gains_.friction));
     return ControlStatus::ok;
   }
 

@@ -146,17 +146,19 @@ inline void check_contacts(const Model& model, const ScheduleSegment& seg, Simul
     const auto s = static_cast<std::size_t>(side);
     const FootContact f = side == Side::left ? seg.contacts.left : seg.contacts.right;
     row.normal_force[s] = 0;
+    row.tangential_force[s] = 0;
     row.pulls[s] = false;
     row.cop_outside[s] = false;
     if (f == FootContact::free) continue;
     const Vector2<double> force(row.lambda(r), row.lambda(r + 1));
     const Vector2<double>& n = seg.normal[s];
+    const Vector2<double> tangent(n.y(), -n.x());
     row.normal_force[s] = force.dot(n);
+    row.tangential_force[s] = force.dot(tangent);
     row.pulls[s] = row.normal_force[s] < 0;
     if (f == FootContact::flat) {
       // Centre of pressure at d along the ground from the sole point: the moment of the force
       // there about the sole point is n_y = d (t_z f_x − t_x f_z), t the ground tangent.
-      const Vector2<double> tangent(n.y(), -n.x());
       const double arm = tangent.y() * force.x() - tangent.x() * force.y();
       const double n_y = row.lambda(r + 2);
       const Leg& leg = model.leg(side);

@@ -6,8 +6,15 @@
 /// its parts:
 /// - control/contact_schedule.hpp: which feet the ground holds, and how, between the plan's
 ///   events (heel strike, foot flat);
-/// - control/plant.hpp: the true model with those feet held, integrated by RK4, the impacts at
-///   the events and the unilateral checks of the contact forces;
+/// - control/plant.hpp: the held plant (`plant: held`): the true model with those feet held,
+///   integrated by RK4, the impacts at the events and the unilateral checks of the contact forces;
+/// - control/contact_plant.hpp: the contact plant (`plant: contact`): unilateral feet
+///   with friction whose contacts follow from the forces, touchdowns located in time, falls. The
+///   controllers hold the points that the feet's sensors find on the ground and that the plan
+///   keeps there (a point the plan lifts is not held, so that the controller can lift it; one
+///   the plan puts down is held once it has landed); when these leave the joints unable to hold
+///   the base (one point on the ground, or none), the controller assumes the contacts its plan
+///   expects. A fall ends the run: its row is the last;
 /// - control/model_error.hpp: the controller's model with wrong masses, and the state errors
 ///   added during the run;
 /// - control/simulation_result.hpp: the rows, the per-step summaries and the result.
@@ -26,6 +33,7 @@
 #include <Eigen/Core>
 
 #include "biped7/control/adaptive_control.hpp"
+#include "biped7/control/contact_plant.hpp"
 #include "biped7/control/contact_schedule.hpp"
 #include "biped7/control/control_config.hpp"
 #include "biped7/control/controller.hpp"
@@ -44,6 +52,23 @@
 
 namespace biped7 {
 
+/// The points on the ground in both `a` and `b`, foot by foot (a flat foot has its heel and toe).
+inline ContactState common_points(const ContactState& a, const ContactState& b) noexcept {
+  const auto common = [](FootContact x, FootContact y) {
+    if (x == FootContact::flat) return y;
+    if (y == FootContact::flat) return x;
+    return x == y ? x : FootContact::free;
+  };
+  return {common(a.left, b.left), common(a.right, b.right)};
+}
+
+/// The controllers' gains, their torque split assuming the ground's friction coefficient.
+inline ControlGains gains_assuming_friction(const SimulationOptions& o) noexcept {
+  ControlGains g = o.gains;
+  g.friction = o.friction;
+  return g;
+}
+
 /// A closed-loop simulation: built once (plan, schedule, models, controller), then stepped one
 /// control period at a time without allocation.
 class Simulation {
@@ -56,6 +81,8 @@ class Simulation {
   const SimulationOptions& options() const noexcept { return options_; }
   const FloatingBaseParameters<double>& truth() const noexcept { return truth_; }
   const FloatingBaseParameters<double>& estimate() const noexcept { return estimate_; }
+  /// The contact plant (its state is the simulation's when options().plant is contact).
+  const ContactPlant& contact_plant() const noexcept { return plant_; }
   /// Number of rows (control instants, the end of the walk included).
   std::size_t sample_count() const noexcept { return times_.size(); }
   bool done() const noexcept { return k_ >= times_.size(); }
@@ -76,8 +103,11 @@ class Simulation {
   SimulationStatus reference(double t, JointReference<double>& ref) noexcept;
   Vector9<double> planned_acceleration() const noexcept;
   Vector9<double> base_and_joints(const Vector6<double>& j, int order) const noexcept;
-  SimulationStatus control(const ScheduleSegment& seg, const JointReference<double>& mid,
-                           SimulationRow& row) noexcept;
+  SimulationStatus control(const ContactState& sensed, const ContactState& planned,
+                           const JointReference<double>& mid, SimulationRow& row) noexcept;
+  SimulationStatus advance_contact(double t, const Vector6<double>& tau, const ContactSolution& settled) noexcept;
+  void contact_events() noexcept;
+  bool uses_contact_plant() const noexcept { return options_.plant == PlantKind::contact; }
   SimulationStatus advance(double t, const Vector6<double>& tau, const Vector9<double>& qdd_now) noexcept;
   void apply_event() noexcept;
   void apply_state_errors(double t, const ScheduleSegment& seg) noexcept;
@@ -90,6 +120,11 @@ class Simulation {
   SampleTimes times_;  // the control instants
   std::vector<ScheduleSegment> schedule_;
   FloatingBaseParameters<double> truth_, estimate_;
+  ContactPlant plant_;
+  std::vector<PlannedContactChange> planned_changes_;
+  std::vector<bool> matched_;  // planned_changes_ that the plant made
+  double slip_so_far_ = 0;     // the plant's slip distance at the last row
+  bool fallen_ = false;
   ComputedTorqueController<double> computed_torque_;
   SlotineLiController<double> adaptive_;
   std::vector<StateError> errors_;  // those applied have time −2
@@ -113,13 +148,17 @@ inline Simulation::Simulation(const Model& model, const GaitParams& gait, const 
       truth_(FloatingBaseParameters<double>::from_model(model, gait.gravity)),
       estimate_(FloatingBaseParameters<double>::from_model(model_with_mass_error(model, options.mass_error),
                                                            gait.gravity)),
-      computed_torque_(estimate_, options.gains),
-      adaptive_(estimate_, options.gains, model.leg(Side::left).thigh_length()),
+      plant_(model, truth_, plan_.terrain(), options.friction, options.fall_pitch),
+      planned_changes_(contact_changes(schedule_)),
+      matched_(planned_changes_.size(), false),
+      computed_torque_(estimate_, gains_assuming_friction(options)),
+      adaptive_(estimate_, gains_assuming_friction(options), model.leg(Side::left).thigh_length()),
       errors_(options.state_errors) {
   period_ = options.control_period;
   h_ = period_ / options.substeps;
   end_ = times_.duration();
   result_.controller = options.controller;
+  result_.plant = options.plant;
   result_.theta_true = truth_.theta;
   result_.theta_initial = estimate_.theta;
   result_.duration = end_;
@@ -138,15 +177,16 @@ inline Simulation::Simulation(const Model& model, const GaitParams& gait, const 
   q_ = base_and_joints(ref.q, 0);
   qd_ = base_and_joints(ref.qd, 1);
   anchor();
+  plant_.reset(q_, qd_, schedule_.front().contacts);
 }
 
 inline SimulationStatus Simulation::step(SimulationRow& row) noexcept {
   if (done()) return SimulationStatus::done;
-  const double t = times_[k_];
+  const double t = fallen_ ? plant_.fall_time() : times_[k_];
   row.time = t;
   while (segment_ + 1 < schedule_.size() && schedule_[segment_ + 1].begin <= t + 1e-9 * period_) {
     ++segment_;
-    apply_event();
+    if (!uses_contact_plant()) apply_event();
   }
   const ScheduleSegment& seg = schedule_[segment_];
   SimulationStatus st = reference(t, row.ref);
@@ -167,36 +207,73 @@ inline SimulationStatus Simulation::step(SimulationRow& row) noexcept {
   row.step = seg.step;
   row.phase = seg.phase;
   row.support = seg.support;
-  row.contacts = seg.contacts;
+  row.contacts = uses_contact_plant() ? plant_.mode().state() : seg.contacts;
   row.q = q_;
   row.qd = qd_;
-  st = control(seg, mid, row);
+  st = control(uses_contact_plant() ? common_points(row.contacts, seg.contacts) : seg.contacts, seg.contacts, mid, row);
   if (st != SimulationStatus::ok) return st;
-  // The plant's contact forces now, and the unilateral checks.
+  StepSummary& summary = result_.steps[static_cast<std::size_t>(seg.step)];
   ForwardDynamicsResult<double> fd;
-  if (forward_dynamics(truth_, seg.contacts, q_, qd_, row.tau, fd) != DynamicsStatus::ok)
-    return SimulationStatus::dynamics_failed;
-  row.lambda = fd.lambda;
-  detail::check_contacts(model_, seg, row);
-  row.work = work_;
-  row.impact_loss = result_.impact_energy_lost;
+  ContactSolution settled;
+  if (uses_contact_plant()) {
+    // The contact plant settles its contacts under the new torques (lift-offs happen here); the
+    // row reports the contacts and forces it holds over the coming period.
+    plant_.clear_events();
+    if (plant_.settle(t, row.tau, settled) != DynamicsStatus::ok) return SimulationStatus::dynamics_failed;
+    row.contacts = plant_.mode().state();
+    row.lambda.resize(0);
+    for (std::size_t s = 0; s < 2; ++s) {
+      const bool touching = plant_.mode().feet[s].contact() != FootContact::free;
+      row.normal_force[s] = touching ? settled.feet[s].normal : 0.0;
+      row.tangential_force[s] = touching ? settled.feet[s].tangential : 0.0;
+      row.pulls[s] = row.cop_outside[s] = false;  // unilateral by construction
+      if (touching) summary.least_normal_force = std::min(summary.least_normal_force, row.normal_force[s]);
+    }
+    row.work = plant_.work();
+    row.impact_loss = plant_.impact_loss();
+    row.friction_loss = plant_.friction_loss();
+    const double slip = plant_.slip_distance()[0] + plant_.slip_distance()[1];
+    summary.slip_distance += slip - slip_so_far_;
+    slip_so_far_ = slip;
+  } else {
+    // The plant's contact forces now, and the unilateral checks.
+    if (forward_dynamics(truth_, seg.contacts, q_, qd_, row.tau, fd) != DynamicsStatus::ok)
+      return SimulationStatus::dynamics_failed;
+    row.lambda = fd.lambda;
+    detail::check_contacts(model_, seg, row);
+    row.work = work_;
+    row.impact_loss = result_.impact_energy_lost;
+    row.friction_loss = 0;
+  }
   row.max_error = (q_.tail<6>() - row.ref.q).cwiseAbs().maxCoeff();
-  detail::add_to_step_summary(row, truth_.theta, result_.steps[static_cast<std::size_t>(seg.step)]);
+  detail::add_to_step_summary(row, truth_.theta, summary);
   ++result_.samples;
   ++k_;
+  if (fallen_) k_ = times_.size();  // the fall's row is the last
   if (done()) {
-    record_drift(segment_);
+    if (uses_contact_plant()) {
+      contact_events();  // the lift-offs of the last settle
+      result_.impact_energy_lost = plant_.impact_loss();
+      result_.friction_energy_lost = plant_.friction_loss();
+      result_.duration = t;
+    } else {
+      record_drift(segment_);
+    }
     result_.theta_final = row.theta;
-    result_.work = work_;
+    result_.work = row.work;
     return SimulationStatus::ok;
   }
-  // The first RK4 stage at the current state is the forward dynamics just computed.
-  return advance(t, row.tau, fd.qdd);
+  // The first RK4 stage at the current state is the dynamics just computed.
+  return uses_contact_plant() ? advance_contact(t, row.tau, settled) : advance(t, row.tau, fd.qdd);
 }
 
 inline void Simulation::finish() noexcept {
-  if (!finished_)
-    for (StepSummary& s : result_.steps) detail::finish_step_summary(s);
+  if (finished_) return;
+  for (StepSummary& s : result_.steps) detail::finish_step_summary(s);
+  if (uses_contact_plant())
+    for (std::size_t i = 0; i < planned_changes_.size(); ++i)
+      if (!matched_[i] && planned_changes_[i].time <= result_.duration)
+        ++result_.steps[static_cast<std::size_t>(planned_changes_[i].step)].missed_contacts;
   finished_ = true;
 }
 
@@ -232,16 +309,20 @@ inline Vector9<double> Simulation::base_and_joints(const Vector6<double>& j, int
 // The controller's torques at the state predicted half a period ahead (q_ctrl_, q̇_ctrl_) and
 // the reference there, with the θ̂ they use; for Slotine–Li also its Lyapunov function
 // V = ½ sᵀ H s + ½ θ̃ᵀ Γ⁻¹ θ̃ (control/adaptive_control.hpp), H the true inertia.
-inline SimulationStatus Simulation::control(const ScheduleSegment& seg, const JointReference<double>& mid,
-                                            SimulationRow& row) noexcept {
-  ControlStatus cs;
-  if (options_.controller == ControllerKind::adaptive) {
-    row.theta = adaptive_.theta();
-    cs = adaptive_.compute(seg.contacts, q_ctrl_, qd_ctrl_, mid, period_, row.tau);
-  } else {
+// `sensed` are the contacts the controller is told of; if they cannot hold the base (a single
+// point or no foot on the ground), the `planned` ones.
+inline SimulationStatus Simulation::control(const ContactState& sensed, const ContactState& planned,
+                                            const JointReference<double>& mid, SimulationRow& row) noexcept {
+  const auto compute = [&](const ContactState& contacts) {
+    if (options_.controller == ControllerKind::adaptive) {
+      row.theta = adaptive_.theta();
+      return adaptive_.compute(contacts, q_ctrl_, qd_ctrl_, mid, period_, row.tau);
+    }
     row.theta = computed_torque_.theta();
-    cs = computed_torque_.compute(seg.contacts, q_ctrl_, qd_ctrl_, mid, row.tau);
-  }
+    return computed_torque_.compute(contacts, q_ctrl_, qd_ctrl_, mid, row.tau);
+  };
+  ControlStatus cs = compute(sensed);
+  if (cs != ControlStatus::ok) cs = compute(planned);
   if (cs != ControlStatus::ok) return SimulationStatus::controller_failed;
   if (options_.controller == ControllerKind::adaptive) {
     Matrix9<double> H;
@@ -278,6 +359,69 @@ inline SimulationStatus Simulation::advance(double t, const Vector6<double>& tau
   return SimulationStatus::ok;
 }
 
+// The contact plant over one control period from t; a fall ends the run at the next row.
+inline SimulationStatus Simulation::advance_contact(double t, const Vector6<double>& tau,
+                                                    const ContactSolution& settled) noexcept {
+  const PlantStatus ps = plant_.advance(t, times_[k_] - t, options_.substeps, tau, &settled);
+  contact_events();
+  q_ = plant_.q();
+  qd_ = plant_.qd();
+  if (ps == PlantStatus::dynamics_failed) return SimulationStatus::dynamics_failed;
+  if (ps == PlantStatus::fell) {
+    fallen_ = true;
+    result_.fall = plant_.fall();
+    result_.fall_time = plant_.fall_time();
+    std::size_t seg = segment_;
+    while (seg + 1 < schedule_.size() && schedule_[seg + 1].begin <= result_.fall_time) ++seg;
+    result_.fall_step = schedule_[seg].step;
+    result_.steps[static_cast<std::size_t>(result_.fall_step)].fell = true;
+    return SimulationStatus::ok;
+  }
+  if (!q_.allFinite() || !qd_.allFinite() || qd_.cwiseAbs().maxCoeff() > 1e3) return SimulationStatus::diverged;
+  return SimulationStatus::ok;
+}
+
+// The contact plant's events since its last clear_events(), against the plan's changes of
+// contact: each is matched to the nearest unmatched planned change of the same point (made or
+// lost) within half a step's time and its offset goes to that step's summary; any other is
+// unplanned and counted in the current step. Touchdowns add their impact to the summary.
+inline void Simulation::contact_events() noexcept {
+  const double window = 0.5 * plan_.params().cycle_time;
+  for (std::size_t i = 0; i < plant_.event_count(); ++i) {
+    const ContactEvent& e = plant_.events()[i];
+    std::size_t best = planned_changes_.size();
+    for (std::size_t j = 0; j < planned_changes_.size(); ++j) {
+      const PlannedContactChange& p = planned_changes_[j];
+      if (matched_[j] || p.side != e.side || p.point != e.point || p.made != e.made ||
+          std::abs(p.time - e.time) > window)
+        continue;
+      if (best == planned_changes_.size() ||
+          std::abs(p.time - e.time) < std::abs(planned_changes_[best].time - e.time))
+        best = j;
+    }
+    StepSummary* s = &result_.steps[static_cast<std::size_t>(schedule_[segment_].step)];
+    if (best < planned_changes_.size()) {
+      matched_[best] = true;
+      const PlannedContactChange& p = planned_changes_[best];
+      s = &result_.steps[static_cast<std::size_t>(p.step)];
+      const PlannedContact kind = p.made ? (p.point == FootPoint::heel ? PlannedContact::heel_strike : PlannedContact::foot_flat)
+                                         : (p.point == FootPoint::heel ? PlannedContact::heel_lift : PlannedContact::toe_off);
+      s->contact_offset[static_cast<std::size_t>(kind)] = e.time - p.time;
+    } else {
+      ++s->unplanned_contacts;
+    }
+    if (e.made && e.point == FootPoint::heel) {
+      s->struck = true;
+      s->striking = e.side;
+      s->heel_speed = e.speed;
+      s->strike_energy_lost += e.energy_lost;
+    } else if (e.made) {
+      s->flat_energy_lost += e.energy_lost;
+    }
+  }
+  plant_.clear_events();
+}
+
 // The event that begins segment_: the drift of the segment that ends now is recorded, the
 // impact applied (control/plant.hpp), and the new segment's contacts held where they are.
 inline void Simulation::apply_event() noexcept {
@@ -289,11 +433,19 @@ inline void Simulation::apply_event() noexcept {
 }
 
 // Adds the state errors due at t (the first control instant at or after their time).
+// On the contact plant the feet are kept where its contacts are now.
 inline void Simulation::apply_state_errors(double t, const ScheduleSegment& seg) noexcept {
   for (StateError& e : errors_) {
     if (e.time > t + 0.5 * period_ || e.time < -1) continue;
     e.time = -2;  // applied
-    if (!detail::add_state_error(truth_, seg.contacts, anchor_, e, q_, qd_)) return;
+    if (uses_contact_plant()) {
+      const ContactState held = plant_.mode().state();
+      detail::held_contact_positions(truth_, held, q_, anchor_);
+      if (!detail::add_state_error(truth_, held, anchor_, e, q_, qd_)) return;
+      plant_.set_state(q_, qd_);
+    } else if (!detail::add_state_error(truth_, seg.contacts, anchor_, e, q_, qd_)) {
+      return;
+    }
   }
 }
 

@@ -8,10 +8,12 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "biped7/control/contact_plant.hpp"
 #include "biped7/control/control_config.hpp"
 #include "biped7/control/controller.hpp"
 #include "biped7/model/contact_state.hpp"
@@ -60,13 +62,31 @@ struct SimulationRow {
   /// The plant's contact multipliers at this instant under tau (contact_constraints row order).
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> lambda;
   std::array<double, 2> normal_force{};  ///< ground normal force on each foot [N] (0 in the air)
+  std::array<double, 2> tangential_force{};  ///< and along the ground, forward [N]
   std::array<bool, 2> pulls{};           ///< that foot's normal force is negative
   std::array<bool, 2> cop_outside{};     ///< a flat foot's centre of pressure is off its sole
   double lyapunov = 0;     ///< ½ sᵀ H s + ½ θ̃ᵀ Γ⁻¹ θ̃ (adaptive; NaN for computed torque) [J]
   double work = 0;         ///< ∫ τᵀ q̇_j dt from t = 0 [J]
   double impact_loss = 0;  ///< kinetic energy lost in the impacts so far [J]
+  double friction_loss = 0;  ///< energy dissipated by the contacts' friction so far (contact plant) [J]
   double max_error = 0;    ///< max_j |q_j − q_d,j| [rad]
 };
+
+/// The plan's changes of contact, as the contact plant's summary compares them: the front foot's
+/// heel strike, its toe coming down (foot flat), the rear foot's heel lifting and its toe off.
+enum class PlannedContact : int { heel_strike = 0, foot_flat = 1, heel_lift = 2, toe_off = 3 };
+inline constexpr std::size_t planned_contact_count = 4;
+
+/// "heel strike", "foot flat", "heel lift", "toe off".
+inline const char* to_string(PlannedContact c) noexcept {
+  switch (c) {
+    case PlannedContact::heel_strike: return "heel strike";
+    case PlannedContact::foot_flat: return "foot flat";
+    case PlannedContact::heel_lift: return "heel lift";
+    case PlannedContact::toe_off: return "toe off";
+  }
+  return "?";
+}
 
 /// What one step of the simulated walk comes to (the CLI prints one line per step).
 struct StepSummary {
@@ -91,6 +111,16 @@ struct StepSummary {
   int pull_samples = 0;         ///< instants with a contact pulling on the ground
   int cop_outside_samples = 0;  ///< instants with a flat foot's centre of pressure off its sole
   double max_constraint_drift = 0;  ///< largest drift of a held contact from where it was held, at the ends of the step's phases [m, rad]
+  // The contact plant's (NaN / 0 for the held plant):
+  /// When the plan's contact changes of the step happened, less their planned instant [s]
+  /// (PlannedContact order; NaN: not planned in this step, or missed).
+  std::array<double, planned_contact_count> contact_offset{
+      {std::nan(""), std::nan(""), std::nan(""), std::nan("")}};
+  int missed_contacts = 0;     ///< planned contact changes that did not happen
+  int unplanned_contacts = 0;  ///< contacts made or lost that the plan does not have
+  double slip_distance = 0;    ///< how far the feet slid [m]
+  double least_normal_force = std::numeric_limits<double>::infinity();  ///< least normal force on a foot on the ground [N]
+  bool fell = false;           ///< the robot fell in this step
 };
 
 /// The whole run.
@@ -104,6 +134,11 @@ struct SimulationResult {
   double duration = 0;               ///< [s]
   double impact_energy_lost = 0;     ///< [J]
   double work = 0;                   ///< ∫ τᵀ q̇_j dt [J]
+  double friction_energy_lost = 0;   ///< dissipated by sliding feet (contact plant) [J]
+  PlantKind plant = PlantKind::held;
+  FallCause fall = FallCause::none;  ///< why the robot fell (contact plant), or none
+  double fall_time = 0;              ///< [s]
+  int fall_step = 0;
 };
 
 namespace detail {

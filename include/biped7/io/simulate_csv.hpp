@@ -5,7 +5,10 @@
 /// (actual), `q_J_ref` (planned) and `tau_J` (applied), then `theta_K, theta_K_true` for each
 /// base parameter K of the floating base (base_parameter_names: the estimate used at that
 /// instant and the truth), then the extra columns `lyapunov` (J; empty for computed torque),
-/// `work` (J, ∫ τᵀ q̇ dt) and `impact_loss` (J, so far). Numbers in shortest round-trip form.
+/// `work` (J, ∫ τᵀ q̇ dt), `impact_loss` and `friction_loss` (J, so far), and for each foot, left
+/// then right, `contact_<side>` (none, flat, heel or toe: the plant's contact over the coming
+/// period), `fn_<side>` and `ft_<side>` (N: the ground's force on the foot along its normal and
+/// forward along it). Numbers in shortest round-trip form.
 
 #include <array>
 #include <cstdio>
@@ -32,10 +35,11 @@ static_assert(generated::floating_base::base_param::right_foot_inertia + 1 == co
 /// The column names, in order.
 std::vector<std::string> simulation_csv_columns();
 
-/// The number of numeric columns of simulation_csv_columns(): all but phase and support.
+/// The number of numeric columns of simulation_csv_columns(): all but phase, support and the two
+/// contact_<side>.
 std::size_t simulation_csv_number_count();
 
-/// The numbers of `row` in the order of simulation_csv_columns(), phase and support left out, as
+/// The numbers of `row` in the order of simulation_csv_columns(), the words left out, as
 /// the CSV reads back: 0 for -0, NaN for the empty `lyapunov` cell of computed torque. For
 /// callers that want the CSV's values without its text (the Python module); `out` holds
 /// simulation_csv_number_count() values.

@@ -16,6 +16,11 @@ enum class FootContact : int {
   toe = 3,   ///< pivoting about the toe point, which is fixed (2 constraints)
 };
 
+/// "none", "flat", "heel" or "toe", as the simulation CSV's contact_<side> columns write it.
+inline constexpr const char* contact_name(FootContact c) noexcept {
+  return c == FootContact::flat ? "flat" : (c == FootContact::heel ? "heel" : (c == FootContact::toe ? "toe" : "none"));
+}
+
 /// The point of the foot that a contact holds: its heel or toe, or for a flat foot its sole
 /// point (with the foot's pitch).
 inline constexpr FootPoint contact_point(FootContact c) noexcept {

@@ -147,6 +147,41 @@ class Terrain {
     return best;
   }
 
+  /// The ground's upward unit normal at `x`: that of the sloped or level edge whose height is
+  /// height(x) (at a riser, the tread at its top); the end pieces are extended.
+  Vector2<Scalar> normal(const Scalar& x) const noexcept {
+    using std::sqrt;
+    const std::size_t n = vertices_.size();
+    const Vector2<Scalar>* best_a = &vertices_[0];
+    const Vector2<Scalar>* best_b = &vertices_[1];
+    if (x >= vertices_.back().x()) {
+      best_a = &vertices_[n - 2];
+      best_b = &vertices_[n - 1];
+    } else if (x > vertices_.front().x()) {
+      bool found = false;
+      Scalar best(0);
+      // As in height(): the first edge that reaches x, then those that start at or before it.
+      const auto reaches = std::lower_bound(vertices_.begin() + 1, vertices_.end(), x,
+                                            [](const Vector2<Scalar>& v, const Scalar& at) { return v.x() < at; });
+      for (auto i = static_cast<std::size_t>(reaches - vertices_.begin()) - 1; i + 1 < n; ++i) {
+        const Vector2<Scalar>& a = vertices_[i];
+        const Vector2<Scalar>& b = vertices_[i + 1];
+        if (a.x() > x) break;
+        if (!(b.x() > a.x()) || x > b.x()) continue;
+        const Scalar z = a.y() + (b.y() - a.y()) * (x - a.x()) / (b.x() - a.x());
+        if (!found || z > best) {
+          best = z;
+          best_a = &a;
+          best_b = &b;
+        }
+        found = true;
+      }
+    }
+    const Vector2<Scalar> d = *best_b - *best_a;
+    const Scalar length = sqrt(d.x() * d.x() + d.y() * d.y());
+    return Vector2<Scalar>(-d.y() / length, d.x() / length);
+  }
+
   /// The vertical gaps of a straight sole from `heel` to `toe` (world, heel.x < toe.x) above
   /// the ground, in [m]: at the heel, at the toe, and the least over the sole, which also
   /// counts every ground vertex between them (a stair nosing under the foot). Negative where
