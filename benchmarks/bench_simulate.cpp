@@ -1,6 +1,7 @@
 // The closed-loop simulation: 10 steps of the Table 1 walk at 1 kHz control with RK4
-// (one integration step per control period), under each controller with a 30 % mass error, plan
-// and setup included, rows discarded (the CSV is the CLI's business); reported as the ratio of
+// (one integration step per control period), under each controller with a 30 % mass error on
+// the held plant (on real feet that error loses the robot in step 0), plan and setup included,
+// rows discarded (the CSV is the CLI's business); reported as the ratio of
 // simulated to computing time (target: at least 200× real time).
 #include <memory>
 
@@ -16,6 +17,7 @@ void BM_Simulate10Steps(benchmark::State& state) {
   biped7::GaitParams gait;
   gait.terrain[0].steps = 10;
   biped7::SimulationOptions options;
+  options.plant = biped7::PlantKind::held;
   options.controller = state.range(0) == 0 ? biped7::ControllerKind::adaptive : biped7::ControllerKind::computed_torque;
   options.mass_error.fill(0.3);
   double simulated = 0;
@@ -66,12 +68,13 @@ void BM_Simulate10StepsPlant(benchmark::State& state) {
 BENCHMARK(BM_Simulate10StepsPlant)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // One control period alone (references, controller, contact check, RK4, events), adaptive, over
-// whole walks.
+// whole walks, on the held plant.
 void BM_SimulateControlStep(benchmark::State& state) {
   const biped7::Model model = biped7::load_model(BIPED7_BENCH_URDF);
   biped7::GaitParams gait;
   gait.terrain[0].steps = 20;
   biped7::SimulationOptions options;
+  options.plant = biped7::PlantKind::held;
   options.mass_error.fill(0.3);
   auto sim = std::make_unique<biped7::Simulation>(model, gait, options);
   biped7::SimulationRow row;

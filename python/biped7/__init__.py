@@ -322,13 +322,25 @@ class StepSummary:
     pull_samples: int            # instants with a contact pulling on the ground
     cop_outside_samples: int     # instants with a flat foot's centre of pressure off its sole
     max_constraint_drift: float  # [m, rad]
+    # The contact plant's (plant: contact): when each planned contact change happened against
+    # the plan [s], keyed "heel strike", "foot flat", "heel lift", "toe off" (NaN: none in this
+    # step, or missed); changes missed and unplanned; how far the feet slid [m]; the least
+    # normal force on a foot on the ground [N] (inf: none); whether the robot fell in the step.
+    contact_offset: dict
+    missed_contacts: int
+    unplanned_contacts: int
+    slip_distance: float
+    least_normal_force: float
+    fell: bool
 
 
 class SimulationResult(_Columns):
     """The closed-loop run's columns, keyed by the simulation CSV's column names
     (docs/conventions.md), as NumPy arrays; `steps` the StepSummary of each step; `controller`,
-    `duration` [s], `samples`, `work` and `impact_energy_lost` [J]; the base parameters
-    `theta_true`, `theta_initial` and `theta_final` as dicts by name."""
+    `plant`, `duration` [s], `samples`, `work`, `impact_energy_lost` and `friction_energy_lost`
+    [J]; on the contact plant `fall` (why the robot fell, or None), `fall_time` [s] and
+    `fall_step` (None without a fall); the base parameters `theta_true`, `theta_initial` and
+    `theta_final` as dicts by name."""
 
     def __init__(self, raw):
         super().__init__(raw)
@@ -338,6 +350,11 @@ class SimulationResult(_Columns):
         self.samples = raw["samples"]
         self.work = raw["work"]
         self.impact_energy_lost = raw["impact_energy_lost"]
+        self.friction_energy_lost = raw["friction_energy_lost"]
+        self.plant = raw["plant"]
+        self.fall = raw["fall"]
+        self.fall_time = raw["fall_time"]
+        self.fall_step = raw["fall_step"]
         names = raw["base_parameter_names"]
         self.theta_true = dict(zip(names, raw["theta_true"]))
         self.theta_initial = dict(zip(names, raw["theta_initial"]))
@@ -347,7 +364,7 @@ class SimulationResult(_Columns):
 def simulate(model: Model, config: ConfigLike = None, controller: Optional[str] = None,
              mass_error: Optional[float] = None) -> SimulationResult:
     """The closed-loop simulation of biped7-cli simulate: the configuration's control:
-    section, with `controller` (adaptive or computed-torque) and `mass_error` (every link's
+    section, with `controller` (adaptive, computed-torque or feedforward-pd) and `mass_error` (every link's
     relative mass error in the controller's model) overriding it as --controller and
     --mass-error do. Raises InvalidInputError or InfeasibleError with the CLI's messages.
     Runs without the GIL."""

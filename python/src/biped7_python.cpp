@@ -537,6 +537,16 @@ nb::dict step_dict(const StepSummary& s) {
   d["pull_samples"] = s.pull_samples;
   d["cop_outside_samples"] = s.cop_outside_samples;
   d["max_constraint_drift"] = s.max_constraint_drift;
+  // The contact plant's: offsets of the planned contact changes (NaN where none), by kind.
+  nb::dict offsets;
+  for (std::size_t k = 0; k < s.contact_offset.size(); ++k)
+    offsets[to_string(static_cast<PlannedContact>(k))] = s.contact_offset[k];
+  d["contact_offset"] = offsets;
+  d["missed_contacts"] = s.missed_contacts;
+  d["unplanned_contacts"] = s.unplanned_contacts;
+  d["slip_distance"] = s.slip_distance;
+  d["least_normal_force"] = s.least_normal_force;
+  d["fell"] = s.fell;
   return d;
 }
 
@@ -574,6 +584,11 @@ nb::dict simulate(const Robot& robot, const Config& config, const std::optional<
   d["samples"] = r.samples;
   d["work"] = r.work;
   d["impact_energy_lost"] = r.impact_energy_lost;
+  d["friction_energy_lost"] = r.friction_energy_lost;
+  d["plant"] = to_string(r.plant);
+  d["fall"] = r.fall == FallCause::none ? nb::none() : nb::object(nb::str(to_string(r.fall)));
+  d["fall_time"] = r.fall == FallCause::none ? nb::none() : nb::object(nb::float_(r.fall_time));
+  d["fall_step"] = r.fall == FallCause::none ? nb::none() : nb::object(nb::int_(r.fall_step));
   d["theta_true"] = list(r.theta_true);
   d["theta_initial"] = list(r.theta_initial);
   d["theta_final"] = list(r.theta_final);

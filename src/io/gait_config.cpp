@@ -156,6 +156,14 @@ class Parser {
     return v;
   }
 
+  // One number for every joint, or a list of six.
+  std::array<double, joint_count> joint_gains(const std::string& key, const YAML::Node& node) const {
+    if (!node.IsScalar()) return joint_list(key, node);
+    std::array<double, joint_count> v{};
+    v.fill(number(key, node));
+    return v;
+  }
+
   // The control: section (control_config.hpp).
   SimulationOptions control(const YAML::Node& node) const {
     SimulationOptions o;
@@ -172,7 +180,9 @@ class Parser {
          [&](const YAML::Node& n) {
            o.controller = choice<ControllerKind>(
                "control.controller", n,
-               {{"adaptive", ControllerKind::adaptive}, {"computed-torque", ControllerKind::computed_torque}});
+               {{"adaptive", ControllerKind::adaptive},
+                {"computed-torque", ControllerKind::computed_torque},
+                {"feedforward-pd", ControllerKind::feedforward_pd}});
          }},
         {"plant",
          [&](const YAML::Node& n) {
@@ -187,6 +197,8 @@ class Parser {
         num("lambda", o.gains.lambda),
         num("kd", o.gains.kd),
         num("gamma", o.gains.gamma),
+        {"pd_kp", [&](const YAML::Node& n) { o.gains.pd_kp = joint_gains("control.pd_kp", n); }},
+        {"pd_kd", [&](const YAML::Node& n) { o.gains.pd_kd = joint_gains("control.pd_kd", n); }},
         {"projection", [&](const YAML::Node& n) { o.gains.projection = flag("control.projection", n); }},
         {"mass_error",
          [&](const YAML::Node& n) {
@@ -432,6 +444,8 @@ std::string to_yaml(const SimulationOptions& o) {
   line("lambda", o.gains.lambda, "Slotine-Li Lambda [1/s]");
   line("kd", o.gains.kd, "Slotine-Li K_D = kd H0(q) [1/s]");
   line("gamma", o.gains.gamma, "adaptation gain [1/J]");
+  out << "  pd_kp: " << list(o.gains.pd_kp) << "  # feed-forward + PD K_P per joint [N*m/rad]\n";
+  out << "  pd_kd: " << list(o.gains.pd_kd) << "  # feed-forward + PD K_D per joint [N*m*s/rad]\n";
   out << "  projection: " << (o.gains.projection ? "true" : "false") << "\n";
   out << "  mass_error: {";
   for (std::size_t i = 0; i < link_count; ++i)

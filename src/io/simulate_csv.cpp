@@ -24,6 +24,8 @@ void visit_cells(const SimulationRow& row, const BaseParameterVector<double>& th
   integer(row.step);
   word(phase_name(row.phase));
   word(side_name(row.support));
+  for (Eigen::Index i = 0; i < 3; ++i) number(row.q(i));
+  for (Eigen::Index i = 0; i < 3; ++i) number(row.qd(i));
   for (Eigen::Index j = 0; j < 6; ++j) {
     number(row.q(3 + j));
     number(row.qd(3 + j));
@@ -48,7 +50,8 @@ void visit_cells(const SimulationRow& row, const BaseParameterVector<double>& th
 }  // namespace
 
 std::vector<std::string> simulation_csv_columns() {
-  std::vector<std::string> c = {"t", "step", "phase", "support"};
+  std::vector<std::string> c = {"t",      "step",   "phase",      "support", "base_x",
+                                "base_z", "base_pitch", "base_xd", "base_zd",  "base_pitchd"};
   for (const char* j : joint_names) {
     c.push_back(std::string("q_") + j);
     c.push_back(std::string("qd_") + j);

@@ -51,7 +51,8 @@ std::size_t column(const std::vector<std::string>& head, const std::string& name
 
 TEST(CliSimulate, WritesTheCsvAndASummaryPerStep) {
   const fs::path cfg = cli.dir() / "two_steps.yaml";
-  write_file(cfg, "terrain: [{type: level, steps: 2}]\ncontrol: {controller: computed-torque}\n");
+  // The held plant: with a 30 % mass error real feet would lose the robot in step 0.
+  write_file(cfg, "terrain: [{type: level, steps: 2}]\ncontrol: {controller: computed-torque, plant: held}\n");
   const fs::path out = cli.dir() / "sim.csv";
   // The flags override the YAML's controller and mass error.
   const CliRun r = cli("simulate --config " + cfg.string() + " --controller adaptive --mass-error 0.3 --output " +
@@ -60,18 +61,23 @@ TEST(CliSimulate, WritesTheCsvAndASummaryPerStep) {
   const auto rows = read_csv(out);
   ASSERT_GT(rows.size(), 2u);
   const std::vector<std::string>& head = rows[0];
-  ASSERT_EQ(head.size(), 4u + 6 * 4 + 22 * 2 + 10);
+  ASSERT_EQ(head.size(), 4u + 6 + 6 * 4 + 22 * 2 + 10);
   EXPECT_EQ(head[0], "t");
   EXPECT_EQ(head[3], "support");
-  EXPECT_EQ(head[4], "q_left_hip");
-  EXPECT_EQ(head[5], "qd_left_hip");
-  EXPECT_EQ(head[6], "q_left_hip_ref");
-  EXPECT_EQ(head[7], "tau_left_hip");
-  EXPECT_EQ(head[27], "tau_right_ankle");
-  EXPECT_EQ(head[28], "theta_total_mass");
-  EXPECT_EQ(head[29], "theta_total_mass_true");
-  EXPECT_EQ(head[71], "theta_right_foot_inertia_true");
-  EXPECT_EQ(head[72], "lyapunov");
+  EXPECT_EQ(head[4], "base_x");
+  EXPECT_EQ(head[9], "base_pitchd");
+  EXPECT_EQ(head[10], "q_left_hip");
+  EXPECT_EQ(head[11], "qd_left_hip");
+  EXPECT_EQ(head[12], "q_left_hip_ref");
+  EXPECT_EQ(head[13], "tau_left_hip");
+  EXPECT_EQ(head[33], "tau_right_ankle");
+  EXPECT_EQ(head[34], "theta_total_mass");
+  EXPECT_EQ(head[35], "theta_total_mass_true");
+  EXPECT_EQ(head[77], "theta_right_foot_inertia_true");
+  EXPECT_EQ(head[78], "lyapunov");
+  // The base starts where the plan does: the hip above the feet at the plan's height.
+  EXPECT_EQ(std::stod(rows[1][column(head, "base_pitch")]), 0.0);
+  EXPECT_GT(std::stod(rows[1][column(head, "base_z")]), 0.5);
   // The designed start (T_c − T_d) and 2 T_c + T_d: 2.7 s at 1 kHz, 2701 instants.
   EXPECT_EQ(rows.size(), 1 + 2701u);
   for (std::size_t i = 1; i < rows.size(); ++i) ASSERT_EQ(rows[i].size(), head.size()) << "row " << i;
@@ -163,7 +169,7 @@ TEST(CliSimulate, BadFlags) {
   write_file(out, "precious\n");
   CliRun r = cli("simulate --controller pid --output " + out.string());
   EXPECT_EQ(r.status, 3) << r.err;  // a bad value, like every other
-  EXPECT_THAT(r.err, HasSubstr("--controller: pid not in {adaptive,computed-torque}"));
+  EXPECT_THAT(r.err, HasSubstr("--controller: pid not in {adaptive,computed-torque,feedforward-pd}"));
   r = cli("simulate --mass-error -1.5 --output " + out.string());
   EXPECT_EQ(r.status, 3) << r.err;
   EXPECT_THAT(r.err, HasSubstr("--mass-error = -1.5 must be a finite number greater than -1"));

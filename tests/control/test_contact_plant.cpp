@@ -342,4 +342,37 @@ TEST(ContactPlantWalk, UnbalancedGaitTipsWhereItsZmpLeavesTheSole) {
   EXPECT_EQ(rows.back().time, r.fall_time);
 }
 
+// The energy books over whole walks on real feet, every touchdown and slip included: at every
+// row the work of the torques equals the change of mechanical energy (the witness's kinetic and
+// potential energies of the row's state) plus the impact and friction losses so far, to 1e-6 of
+// the energy that went through the books (the work, the losses and the largest change of
+// energy). The balanced gait under the plan's torques with a PD (it walks, through eight
+// touchdowns), and Table 1's gait (its stance foot tips and the robot falls), at four RK4 steps
+// per period as a stiff fall needs.
+TEST(ContactPlantWalk, WorkEqualsEnergyChangePlusLossesOverWholeWalks) {
+  const PlanarTree<9> tree = make_floating_base_tree(table1_model(), g);
+  for (HipMotion hip : {HipMotion::balanced, HipMotion::huang}) {
+    GaitParams gait;
+    gait.hip_motion = hip;
+    SimulationOptions o = on_contact(ControllerKind::feedforward_pd);
+    o.substeps = 4;
+    double e0 = std::nan(""), worst = 0, scale = 0, impact = 0, friction = 0;
+    const SimulationResult r = run_simulation(table1_model(), gait, o, [&](const SimulationRow& row) {
+      const double e = kinetic_energy<double, 9>(tree, row.q, row.qd) + potential_energy<double, 9>(tree, row.q);
+      if (std::isnan(e0)) e0 = e;
+      worst = std::max(worst, std::abs(row.work - (e - e0) - row.impact_loss - row.friction_loss));
+      scale = std::max({scale, std::abs(row.work), std::abs(e - e0), row.impact_loss + row.friction_loss});
+      impact = row.impact_loss;
+      friction = row.friction_loss;
+    });
+    const char* name = hip == HipMotion::huang ? "Table 1's gait" : "the balanced gait";
+    EXPECT_EQ(r.fall != FallCause::none, hip == HipMotion::huang) << name;
+    if (hip == HipMotion::balanced) {
+      EXPECT_GT(impact, 0) << name;  // Table 1's falls before a touchdown
+    }
+    EXPECT_GE(friction, 0) << name;
+    EXPECT_LT(worst, 1e-6 * scale) << name << ": worst " << worst << " J of " << scale << " J";
+  }
+}
+
 }  // namespace

@@ -1,6 +1,7 @@
 // The control: section of the gait YAML (control_config.hpp): every key read, the defaults, the
 // gait parser accepting the section (so that walk reads the same files), and every bad case of
 // the shared table rejected with its one-line message by both parsers.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@ TEST(ControlConfig, DefaultsWithoutTheSection) {
   const SimulationOptions o = parse_control_config("step_length: 0.5\n", "gait.yaml");
   const SimulationOptions d;
   EXPECT_EQ(o.controller, ControllerKind::adaptive);
+  EXPECT_EQ(o.plant, PlantKind::contact);  // real feet unless the file asks for held ones
   EXPECT_EQ(o.control_period, d.control_period);
   EXPECT_EQ(o.substeps, 1);
   EXPECT_EQ(o.gains.kd, d.gains.kd);
@@ -33,6 +35,9 @@ TEST(ControlConfig, ReadsEveryKey) {
       "step_length: 0.55\n"
       "control:\n"
       "  controller: computed-torque\n"
+      "  plant: held\n"
+      "  friction: 0.6\n"
+      "  fall_pitch: 0.8\n"
       "  control_period: 0.0005\n"
       "  substeps: 4\n"
       "  kp: 900\n"
@@ -41,6 +46,8 @@ TEST(ControlConfig, ReadsEveryKey) {
       "  kd: 80\n"
       "  gamma: 0.5\n"
       "  projection: false\n"
+      "  pd_kp: [1, 2, 3, 4, 5, 6]\n"
+      "  pd_kd: 7\n"
       "  mass_error: {torso: 0.3, right_foot: -0.2}\n"
       "  initial_error: {q: [0.01, 0.02, 0.03, 0.04, 0.05, 0.06], qd: [1, 0, 0, 0, 0, -1]}\n";
   const SimulationOptions o = parse_control_config(yaml, "gait.yaml");
@@ -53,6 +60,11 @@ TEST(ControlConfig, ReadsEveryKey) {
   EXPECT_EQ(o.gains.kd, 80);
   EXPECT_EQ(o.gains.gamma, 0.5);
   EXPECT_FALSE(o.gains.projection);
+  EXPECT_EQ(o.plant, PlantKind::held);
+  EXPECT_EQ(o.friction, 0.6);
+  EXPECT_EQ(o.fall_pitch, 0.8);
+  EXPECT_EQ(o.gains.pd_kp, (std::array<double, joint_count>{1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(o.gains.pd_kd, (std::array<double, joint_count>{7, 7, 7, 7, 7, 7}));
   EXPECT_EQ(o.mass_error[0], 0.3);
   EXPECT_EQ(o.mass_error[6], -0.2);
   EXPECT_EQ(o.mass_error[1], 0);
@@ -97,6 +109,11 @@ INSTANTIATE_TEST_SUITE_P(BadInputs, ControlConfigErrors, ::testing::ValuesIn(con
 
 void expect_same(const SimulationOptions& a, const SimulationOptions& b) {
   EXPECT_EQ(a.controller, b.controller);
+  EXPECT_EQ(a.plant, b.plant);
+  EXPECT_EQ(a.friction, b.friction);
+  EXPECT_EQ(a.fall_pitch, b.fall_pitch);
+  EXPECT_EQ(a.gains.pd_kp, b.gains.pd_kp);
+  EXPECT_EQ(a.gains.pd_kd, b.gains.pd_kd);
   EXPECT_EQ(a.control_period, b.control_period);
   EXPECT_EQ(a.substeps, b.substeps);
   EXPECT_EQ(a.gains.kp, b.gains.kp);
@@ -122,7 +139,17 @@ TEST(ControlConfig, ToYamlReadsBackToTheSameOptions) {
   changed.controller = ControllerKind::computed_torque;
   changed.control_period = 0.0005;
   changed.substeps = 3;
-  changed.gains = {123.5, 7.25, 0.1 + 0.2, 55, 1.0 / 3.0, false};
+  changed.plant = PlantKind::held;
+  changed.friction = 0.7;
+  changed.fall_pitch = 0.1 + 0.2;
+  changed.gains.kp = 123.5;
+  changed.gains.kv = 7.25;
+  changed.gains.lambda = 0.1 + 0.2;
+  changed.gains.kd = 55;
+  changed.gains.gamma = 1.0 / 3.0;
+  changed.gains.projection = false;
+  changed.gains.pd_kp = {1.0 / 3.0, 2, 3, 4, 5, 6};
+  changed.gains.pd_kd = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
   for (std::size_t i = 0; i < link_count; ++i) changed.mass_error[i] = -0.1 * static_cast<double>(i) + 0.05;
   StateError initial;
   initial.q = {0.02, 0, -0.01, 0, 0, 1e-3};

@@ -42,8 +42,11 @@ GaitParams level_walk(int steps) {
   return g;
 }
 
+// The held plant's options: this file tests the controllers with the feet held on the plan's
+// schedule (test_contact_plant.cpp has the real feet).
 SimulationOptions with(ControllerKind kind, double mass_error = 0, double period = 0.001) {
   SimulationOptions o;
+  o.plant = PlantKind::held;
   o.controller = kind;
   o.mass_error.fill(mass_error);
   o.control_period = period;

@@ -120,10 +120,11 @@ TEST(SimulateCsv, BaseParameterNamesFollowTheGeneratedLayout) {
   }
 }
 
-// t, step, phase, support; q_J, qd_J, q_J_ref, tau_J per joint; theta_K, theta_K_true per base
+// t, step, phase, support; the base and its rates; q_J, qd_J, q_J_ref, tau_J per joint; theta_K, theta_K_true per base
 // parameter; lyapunov, work, impact_loss, friction_loss; contact, fn, ft per foot.
 TEST(SimulateCsv, ColumnsAreTheDocumentedList) {
-  std::vector<std::string> expected = {"t", "step", "phase", "support"};
+  std::vector<std::string> expected = {"t",      "step",       "phase",   "support", "base_x",
+                                       "base_z", "base_pitch", "base_xd", "base_zd", "base_pitchd"};
   for (const char* j : typed_joints)
     for (const std::string& c : {"q_" + std::string(j), "qd_" + std::string(j), "q_" + std::string(j) + "_ref",
                                  "tau_" + std::string(j)})
@@ -136,7 +137,7 @@ TEST(SimulateCsv, ColumnsAreTheDocumentedList) {
                         "contact_right", "fn_right", "ft_right"})
     expected.push_back(c);
   EXPECT_EQ(simulation_csv_columns(), expected);
-  EXPECT_EQ(expected.size(), 4u + 6 * 4 + 22 * 2 + 10);
+  EXPECT_EQ(expected.size(), 4u + 6 + 6 * 4 + 22 * 2 + 10);
 }
 
 TEST(SimulateCsv, HeaderComesFirstAndEveryRowHasItsFieldCount) {
@@ -183,6 +184,11 @@ TEST(SimulateCsv, NumbersReadBackExactlyInTheirNamedColumns) {
   EXPECT_EQ(field("step"), "7");
   EXPECT_EQ(field("phase"), "single");
   EXPECT_EQ(field("support"), "left");
+  const char* base[3] = {"base_x", "base_z", "base_pitch"};
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    EXPECT_EQ(number(base[i]), row.q(i)) << base[i];
+    EXPECT_EQ(number(std::string(base[i]) + "d"), row.qd(i)) << base[i];
+  }
   for (Eigen::Index j = 0; j < 6; ++j) {
     const std::string name = typed_joints[j];
     EXPECT_EQ(number("q_" + name), row.q(3 + j)) << name;

@@ -96,6 +96,34 @@ def test_the_simulation_summary_is_the_clis(model, run_cli, tmp_path):
     assert run.theta_true["total_mass"] == pytest.approx(model.total_mass, rel=1e-12)
 
 
+def test_the_contact_plants_summary_and_fall_are_the_clis(model, run_cli, tmp_path):
+    # Table 1's gait tips and falls on real feet: the fall and the contact fields of every step
+    # are the CLI's summary.
+    (tmp_path / "s.yaml").write_text("hip_motion: huang\ncontrol: {controller: feedforward-pd}\n")
+    status, _, err = run_cli("simulate", "--config", "s.yaml", "-o", "sim.csv")
+    assert status == 0, err
+    run = biped7.simulate(model, tmp_path / "s.yaml")
+    assert run.plant == "contact" and run.controller == "feedforward-pd"
+    assert run.fall is not None and run.fall_time == run["t"][-1]
+    assert f"fell at t = {run.fall_time:.4f} s in step {run.fall_step}: {run.fall}; the CSV ends there" in err
+    assert [s.fell for s in run.steps] == [s.step == run.fall_step for s in run.steps]
+    assert run.friction_energy_lost >= 0
+    assert f"friction losses {run.friction_energy_lost:.6g} J" in err
+    lines = [line for line in err.splitlines() if line.startswith("step ")]
+    for line, step in zip(lines, run.steps):
+        assert set(step.contact_offset) == {"heel strike", "foot flat", "heel lift", "toe off"}
+        for kind, offset in step.contact_offset.items():
+            assert (f"{kind} {1e3 * offset:+.1f} ms" in line) == (not np.isnan(offset)), (kind, line)
+        assert (f"; {step.unplanned_contacts} unplanned" in line) == (step.unplanned_contacts > 0)
+        assert (f"; {step.missed_contacts} planned contact changes missed" in line) == (step.missed_contacts > 0)
+        if np.isfinite(step.least_normal_force):
+            assert f"least normal force {step.least_normal_force:.1f} N" in line
+        assert (f"slid {step.slip_distance:.3g} m" in line) == (step.slip_distance > 0)
+    # The held plant has no fall and says so.
+    held = biped7.simulate(model, biped7.load_config(tmp_path / "s.yaml").replace(control={"plant": "held"}))
+    assert held.plant == "held" and held.fall is None and held.fall_time is None and held.fall_step is None
+
+
 @pytest.mark.parametrize("args, kwargs", [
     (["--mass-error", "-1"], {"mass_error": -1.0}),
     (["--mass-error", "nan"], {"mass_error": float("nan")}),
@@ -110,7 +138,7 @@ def test_bad_simulation_options_raise_the_clis_message(model, run_cli, tmp_path,
 
 
 def test_an_unknown_controller_names_the_valid_ones(model):
-    with pytest.raises(InvalidInputError, match="valid controllers are adaptive and computed-torque"):
+    with pytest.raises(InvalidInputError, match="valid controllers are adaptive, computed-torque and feedforward-pd"):
         biped7.simulate(model, {"terrain": [{"type": "level", "steps": 1}]}, controller="pid")
 
 

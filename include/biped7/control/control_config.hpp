@@ -8,9 +8,9 @@
 ///
 /// ```yaml
 /// control:
-///   controller: adaptive    # or computed-torque
-///   plant: held             # the feet held on the plan's schedule, or contact: unilateral feet
-///                           # with friction (contact_plant.hpp)
+///   controller: adaptive    # or computed-torque, or feedforward-pd
+///   plant: contact          # unilateral feet with friction (contact_plant.hpp), or held: the
+///                           # feet held on the plan's schedule (plant.hpp)
 ///   friction: 1.0           # Coulomb friction coefficient of the contact plant
 ///   fall_pitch: 1.0         # [rad] torso pitch from upright taken as a fall
 ///   control_period: 0.001   # [s] (1 kHz)
@@ -20,6 +20,8 @@
 ///   lambda: 20              # Slotine-Li Λ [1/s]
 ///   kd: 100                 # Slotine-Li damping K_D = kd Ĥ₀(q) [1/s]
 ///   gamma: 1                # adaptation gain γ [1/J]
+///   pd_kp: [2000, 2000, 2000, 2000, 2000, 2000]  # feed-forward + PD K_P per joint [N·m/rad] (or one number)
+///   pd_kd: [100, 50, 10, 100, 50, 10]            # feed-forward + PD K_D per joint [N·m·s/rad]
 ///   projection: true        # keep θ̂ within physical bounds
 ///   mass_error: 0.3         # every link, or per link: {torso: 0.3, left_thigh: -0.1, ...}
 ///   initial_error: {q: [0.02, 0, 0, 0, 0, 0], qd: [0, 0, 0, 0, 0, 0]}  # [rad], [rad/s]
@@ -36,12 +38,18 @@
 
 namespace biped7 {
 
-/// The two controllers.
-enum class ControllerKind : int { adaptive = 0, computed_torque = 1 };
+/// The three controllers: Slotine–Li adaptive control (adaptive_control.hpp), computed torque
+/// (controller.hpp), and the plan's torques with a joint PD (feedforward_pd.hpp).
+enum class ControllerKind : int { adaptive = 0, computed_torque = 1, feedforward_pd = 2 };
 
-/// "adaptive" or "computed-torque", as on the command line and in the YAML.
+/// "adaptive", "computed-torque" or "feedforward-pd", as on the command line and in the YAML.
 inline const char* to_string(ControllerKind kind) noexcept {
-  return kind == ControllerKind::adaptive ? "adaptive" : "computed-torque";
+  switch (kind) {
+    case ControllerKind::adaptive: return "adaptive";
+    case ControllerKind::computed_torque: return "computed-torque";
+    case ControllerKind::feedforward_pd: return "feedforward-pd";
+  }
+  return "?";
 }
 
 /// The plant the controller acts on: the feet held on the plan's schedule (plant.hpp), or
@@ -67,6 +75,13 @@ struct ControlGains {
   /// square per inertia), so that γ is the relative rate at which parameter k moves per joule of
   /// work its term does against s.
   double gamma = 1;
+  // Feed-forward + PD: τ = τ_plan + K_P (q_d − q) + K_D (q̇_d − q̇), joint_names order. Joint
+  // gains, not acceleration ones. K_P must exceed the gravity's toppling stiffness about the
+  // stance ankle (m g l, about 600 N·m/rad for the bundled robot), or the PD cannot hold the
+  // posture once the plant departs from the plan; K_D must stay small at the ankle, where a
+  // swinging foot's inertia is small (K_D T / I_foot < 2 at the control period T).
+  std::array<double, joint_count> pd_kp{2000, 2000, 2000, 2000, 2000, 2000};  ///< K_P [N·m/rad]
+  std::array<double, joint_count> pd_kd{100, 50, 10, 100, 50, 10};            ///< K_D [N·m·s/rad]
   /// The ground's friction coefficient that the controllers' torque split keeps the feet's
   /// forces within (controller.hpp; the simulation sets it to SimulationOptions::friction).
   double friction = 1.0;
@@ -85,7 +100,7 @@ struct StateError {
 /// Everything that defines a simulation besides the robot and the gait.
 struct SimulationOptions {
   ControllerKind controller = ControllerKind::adaptive;
-  PlantKind plant = PlantKind::held;
+  PlantKind plant = PlantKind::contact;
   double friction = 1.0;    ///< Coulomb friction coefficient μ of the contact plant
   double fall_pitch = 1.0;  ///< [rad] the contact plant's robot has fallen when |torso pitch| exceeds it
   ControlGains gains{};
@@ -108,11 +123,13 @@ inline void set_mass_error(SimulationOptions& o, double error) {
   o.mass_error.fill(error);
 }
 
-/// The controller of a command-line name, adaptive or computed-torque (--controller).
+/// The controller of a command-line name, adaptive, computed-torque or feedforward-pd (--controller).
 inline ControllerKind parse_controller(const std::string& name) {
   if (name == "adaptive") return ControllerKind::adaptive;
   if (name == "computed-torque") return ControllerKind::computed_torque;
-  throw Error("--controller", name, "--controller = '" + name + "': valid controllers are adaptive and computed-torque");
+  if (name == "feedforward-pd") return ControllerKind::feedforward_pd;
+  throw Error("--controller", name,
+              "--controller = '" + name + "': valid controllers are adaptive, computed-torque and feedforward-pd");
 }
 
 /// Throws biped7::Error naming the option, its value and the valid range.
@@ -143,6 +160,10 @@ inline void validate(const SimulationOptions& o) {
   non_negative("lambda", g.lambda, " 1/s");
   non_negative("kd", g.kd, " 1/s");
   non_negative("gamma", g.gamma, " 1/J");
+  for (std::size_t j = 0; j < joint_count; ++j) {
+    non_negative(std::string("pd_kp.") + joint_names[j], g.pd_kp[j], " N*m/rad");
+    non_negative(std::string("pd_kd.") + joint_names[j], g.pd_kd[j], " N*m*s/rad");
+  }
   for (std::size_t i = 0; i < link_count; ++i)
     if (!(o.mass_error[i] > -1) || !std::isfinite(o.mass_error[i])) {
       const std::string key = std::string("mass_error.") + link_names[i];

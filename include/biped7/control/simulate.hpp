@@ -2,7 +2,7 @@
 /// \file simulate.hpp
 /// Closed-loop simulation of the biped through the phases of the planned walk under a joint
 /// controller (control/controller.hpp: computed torque; control/adaptive_control.hpp:
-/// Slotine–Li), with the controller's model possibly wrong on purpose. The header to include;
+/// Slotine–Li; control/feedforward_pd.hpp: the plan's torques with a joint PD), with the controller's model possibly wrong on purpose. The header to include;
 /// its parts:
 /// - control/contact_schedule.hpp: which feet the ground holds, and how, between the plan's
 ///   events (heel strike, foot flat);
@@ -37,6 +37,7 @@
 #include "biped7/control/contact_schedule.hpp"
 #include "biped7/control/control_config.hpp"
 #include "biped7/control/controller.hpp"
+#include "biped7/control/feedforward_pd.hpp"
 #include "biped7/control/model_error.hpp"
 #include "biped7/control/plant.hpp"
 #include "biped7/control/simulation_result.hpp"
@@ -105,6 +106,8 @@ class Simulation {
   Vector9<double> base_and_joints(const Vector6<double>& j, int order) const noexcept;
   SimulationStatus control(const ContactState& sensed, const ContactState& planned,
                            const JointReference<double>& mid, SimulationRow& row) noexcept;
+  SimulationStatus feedforward_pd(const ContactState& planned, const JointReference<double>& mid,
+                                  SimulationRow& row) noexcept;
   SimulationStatus advance_contact(double t, const Vector6<double>& tau, const ContactSolution& settled) noexcept;
   void contact_events() noexcept;
   bool uses_contact_plant() const noexcept { return options_.plant == PlantKind::contact; }
@@ -127,6 +130,7 @@ class Simulation {
   bool fallen_ = false;
   ComputedTorqueController<double> computed_torque_;
   SlotineLiController<double> adaptive_;
+  FeedforwardPdController feedforward_pd_;
   std::vector<StateError> errors_;  // those applied have time −2
   GaitSample<double> sample_;
   JointMotion<double> joints_;
@@ -153,6 +157,7 @@ inline Simulation::Simulation(const Model& model, const GaitParams& gait, const 
       matched_(planned_changes_.size(), false),
       computed_torque_(estimate_, gains_assuming_friction(options)),
       adaptive_(estimate_, gains_assuming_friction(options), model.leg(Side::left).thigh_length()),
+      feedforward_pd_(estimate_, gains_assuming_friction(options)),
       errors_(options.state_errors) {
   period_ = options.control_period;
   h_ = period_ / options.substeps;
@@ -313,6 +318,7 @@ inline Vector9<double> Simulation::base_and_joints(const Vector6<double>& j, int
 // point or no foot on the ground), the `planned` ones.
 inline SimulationStatus Simulation::control(const ContactState& sensed, const ContactState& planned,
                                             const JointReference<double>& mid, SimulationRow& row) noexcept {
+  if (options_.controller == ControllerKind::feedforward_pd) return feedforward_pd(planned, mid, row);
   const auto compute = [&](const ContactState& contacts) {
     if (options_.controller == ControllerKind::adaptive) {
       row.theta = adaptive_.theta();
@@ -334,6 +340,18 @@ inline SimulationStatus Simulation::control(const ContactState& sensed, const Co
     row.lyapunov = std::numeric_limits<double>::quiet_NaN();
   }
   return SimulationStatus::ok;
+}
+
+// The plan's torques half a period ahead (on the plan's state and contacts there: mid is the
+// last reference evaluated, so sample_ holds its base) and the PD on the measured state against
+// the plan now (row.ref). The controller sees no contacts.
+inline SimulationStatus Simulation::feedforward_pd(const ContactState& planned, const JointReference<double>& mid,
+                                                   SimulationRow& row) noexcept {
+  row.theta = feedforward_pd_.theta();
+  row.lyapunov = std::numeric_limits<double>::quiet_NaN();
+  const ControlStatus cs = feedforward_pd_.compute(planned, base_and_joints(mid.q, 0), base_and_joints(mid.qd, 1), mid,
+                                                   q_, qd_, row.ref, row.tau);
+  return cs == ControlStatus::ok ? SimulationStatus::ok : SimulationStatus::controller_failed;
 }
 
 // Integrates from t to the next control instant under the held torque, through the events

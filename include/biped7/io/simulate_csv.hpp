@@ -1,7 +1,8 @@
 #pragma once
 /// \file simulate_csv.hpp
 /// The CSV of a closed-loop simulation (`biped7-cli simulate`), streamed row by row: `t, step,
-/// phase, support` (as in the gait CSV), for each URDF joint J (joint_names order) `q_J, qd_J`
+/// phase, support` (as in the gait CSV), the base `base_x, base_z, base_pitch` and their rates
+/// `base_xd, base_zd, base_pitchd` (actual), for each URDF joint J (joint_names order) `q_J, qd_J`
 /// (actual), `q_J_ref` (planned) and `tau_J` (applied), then `theta_K, theta_K_true` for each
 /// base parameter K of the floating base (base_parameter_names: the estimate used at that
 /// instant and the truth), then the extra columns `lyapunov` (J; empty for computed torque),
