@@ -2,11 +2,15 @@
 same planar tree, its base the torso with slides along x and z and a hinge about +y (biped7's
 q[0:3] = base_x, base_z, base_pitch), each revolute joint a hinge about its URDF axis, each
 link's mass, centre of mass and inertia as the URDF gives them, and each fixed child (the heel,
-the toe, the sole) a site. No geometry and no contacts yet: what it compares is the rigid-body
-dynamics. Test-only: biped7 never needs MuJoCo.
+the toe, the sole) a site. Without contacts (the default) that is all: what it compares is the
+rigid-body dynamics. With contacts (`--contacts`, or contacts=Contacts(...)): a level ground
+plane at z = 0, a small sphere on each foot's heel and toe (its lowest point on the point, along
+the foot's sole normal) that collides with the ground only, Coulomb friction on an elliptic
+cone, and a motor on each revolute joint (τ = ctrl). Test-only: biped7 never needs MuJoCo.
 
-    python tools/mujoco/urdf_to_mjcf.py urdf/biped7.urdf [GRAVITY] > biped7.xml
+    python tools/mujoco/urdf_to_mjcf.py urdf/biped7.urdf [GRAVITY] [--contacts] > biped7.xml
 """
+import dataclasses
 import sys
 import xml.etree.ElementTree as ET
 
@@ -30,8 +34,22 @@ def _origin(joint):
     return _numbers(origin, "xyz")
 
 
-def mjcf(urdf_path, gravity=9.81):
-    """The MJCF text of the URDF at `urdf_path` under gravity `gravity` [m/s^2] along -z."""
+@dataclasses.dataclass(frozen=True)
+class Contacts:
+    """The soft contacts of the feet with the ground. MuJoCo's contacts are soft: a contact's
+    force follows a spring-damper of time constant `timeconst` and damping ratio `dampratio`
+    (solref) on its penetration, so a point under load sinks a little and a touchdown takes
+    a few time constants instead of the rigid plant's instant impact."""
+    friction: float = 1.0       # Coulomb coefficient, as biped7's `friction`
+    radius: float = 0.002       # [m] of the heel and toe spheres
+    timestep: float = 0.0002    # [s] MuJoCo's integration step
+    timeconst: float = 0.002    # [s] solref's time constant (at least twice the step)
+    dampratio: float = 1.0      # solref's damping ratio (1: critically damped, no bounce)
+
+
+def mjcf(urdf_path, gravity=9.81, contacts=None):
+    """The MJCF text of the URDF at `urdf_path` under gravity `gravity` [m/s^2] along -z; with
+    `contacts` (a Contacts) also the ground, the feet's contact spheres and the joint motors."""
     robot = ET.parse(urdf_path).getroot()
     links = {link.get("name"): link for link in robot.findall("link")}
     children = {}
@@ -51,6 +69,24 @@ def mjcf(urdf_path, gravity=9.81):
         return [f'<inertial pos="{_text(_numbers(i.find("origin"), "xyz"))}" mass="{float(i.find("mass").get("value"))!r}" '
                 f'fullinertia="{_text(full)}"/>']
 
+    def foot_spheres(name):
+        # A foot is a link with fixed children *_heel and *_toe; each sphere's centre sits a
+        # radius above its point along the sole's normal (the heel-to-toe direction turned +90
+        # degrees about +y, up for a flat foot), so that the sphere touches where the point does.
+        fixed = {j.find("child").get("link"): _origin(j) for j in children.get(name, []) if j.get("type") == "fixed"}
+        heel = next((p for n, p in fixed.items() if n.endswith("heel")), None)
+        toe = next((p for n, p in fixed.items() if n.endswith("toe")), None)
+        if heel is None or toe is None:
+            return []
+        tx, tz = toe[0] - heel[0], toe[2] - heel[2]
+        norm = (tx * tx + tz * tz) ** 0.5
+        nx, nz = -tz / norm, tx / norm
+        r = contacts.radius
+        return [f'<geom name="{n}" type="sphere" size="{r!r}" pos="{_text([p[0] + r * nx, p[1], p[2] + r * nz])}" '
+                f'contype="1" conaffinity="0" condim="3" friction="{contacts.friction!r} 0 0" '
+                f'solref="{contacts.timeconst!r} {contacts.dampratio!r}"/>'
+                for n, p in fixed.items() if n.endswith("heel") or n.endswith("toe")]
+
     def body(name, joint, indent):
         position = _origin(joint) if joint is not None else [0.0, 0.0, 0.0]
         lines = [f'<body name="{name}" pos="{_text(position)}">']
@@ -61,6 +97,8 @@ def mjcf(urdf_path, gravity=9.81):
         else:
             lines.append(f'  <joint name="{joint.get("name")}" type="hinge" axis="{_text(_numbers(joint.find("axis"), "xyz"))}"/>')
         lines += ["  " + line for line in inertial(links[name])]
+        if contacts is not None:
+            lines += ["  " + line for line in foot_spheres(name)]
         for child in children.get(name, []):
             child_name = child.find("child").get("link")
             if child.get("type") == "fixed":
@@ -72,16 +110,29 @@ def mjcf(urdf_path, gravity=9.81):
         lines.append("</body>")
         return lines
 
+    option = f'gravity="0 0 {-float(gravity)!r}"'
+    if contacts is not None:
+        option += f' timestep="{contacts.timestep!r}" cone="elliptic"'
     lines = [f'<mujoco model="{robot.get("name", "biped7")}">',
              '  <compiler angle="radian" boundmass="0" boundinertia="0"/>',
-             f'  <option gravity="0 0 {-float(gravity)!r}"/>',
+             f'  <option {option}/>',
              "  <worldbody>"]
+    if contacts is not None:
+        lines.append('    <geom name="ground" type="plane" size="0 0 1" contype="0" conaffinity="1"/>')
     lines += ["    " + line for line in body(roots[0], None, "")]
-    lines += ["  </worldbody>", "</mujoco>"]
+    lines.append("  </worldbody>")
+    if contacts is not None:
+        revolute = [j.get("name") for j in robot.findall("joint") if j.get("type") in ("revolute", "continuous")]
+        lines.append("  <actuator>")
+        lines += [f'    <motor name="{j}" joint="{j}" gear="1" ctrllimited="false"/>' for j in revolute]
+        lines.append("  </actuator>")
+    lines.append("</mujoco>")
     return "\n".join(lines) + "\n"
 
 
 if __name__ == "__main__":
-    if len(sys.argv) not in (2, 3):
+    args = [a for a in sys.argv[1:] if a != "--contacts"]
+    if len(args) not in (1, 2):
         sys.exit(__doc__.strip().splitlines()[-1].strip())
-    sys.stdout.write(mjcf(sys.argv[1], float(sys.argv[2]) if len(sys.argv) == 3 else 9.81))
+    sys.stdout.write(mjcf(args[0], float(args[1]) if len(args) == 2 else 9.81,
+                          Contacts() if "--contacts" in sys.argv else None))
