@@ -279,6 +279,45 @@ TEST(ContactPlant, WorkEqualsEnergyChangePlusImpactAndFrictionLosses) {
   EXPECT_LT(worst, 1e-6 * scale) << "worst " << worst << " J of " << scale << " J";
 }
 
+// When one sliding foot sticks, the other slides on: the stop removes the stopping foot's slip
+// alone. Both feet flat and sliding forward, the left at 0.4 m/s and the right at 0.2 m/s (the
+// least-norm velocity with those slips that keeps every point on the ground), μ = 0.6, no
+// torques (the robot sags; both feet stay flat until the left one stops): the right foot stops
+// first, and the left foot, still moving, slides on and stops later by friction.
+TEST(ContactPlant, WhenOneFootSticksTheOtherSlidesOn) {
+  const Standing& s = standing();
+  ContactPlant plant = s.plant(0.6);
+  FootKinematics<double> fk[2];
+  Eigen::Matrix<double, 6, 9> rows;
+  Eigen::Matrix<double, 6, 1> rhs;
+  for (Side side : {Side::left, Side::right}) {
+    const auto i = static_cast<Eigen::Index>(side);
+    foot_kinematics(s.par, side, s.q, Vector9<double>::Zero(), fk[i]);
+    rows.row(3 * i) = fk[i].jacobian.row(1);      // heel z
+    rows.row(3 * i + 1) = fk[i].jacobian.row(3);  // toe z
+    rows.row(3 * i + 2) = fk[i].jacobian.row(4);  // sole x
+    rhs.segment<3>(3 * i) << 0, 0, side == Side::left ? 0.4 : 0.2;
+  }
+  const Vector9<double> qd = rows.completeOrthogonalDecomposition().solve(rhs);
+  ASSERT_LT((rows * qd - rhs).norm(), 1e-12);
+  plant.reset(s.q, qd, both_flat());
+  double right_stops = -1, left_stops = -1, left_speed_then = 0;
+  for (double t = 0; t < 0.2 && left_stops < 0; t += 0.001) {
+    ASSERT_EQ(plant.advance(t, 0.001, 4, Vector6<double>::Zero()), PlantStatus::ok) << "t = " << t;
+    ASSERT_EQ(plant.mode().state().left, FootContact::flat) << "t = " << t;
+    ASSERT_EQ(plant.mode().state().right, FootContact::flat) << "t = " << t;
+    if (right_stops < 0 && plant.mode().feet[1].slip == 0) {
+      right_stops = t;
+      foot_kinematics(s.par, Side::left, plant.q(), plant.qd(), fk[0]);
+      left_speed_then = (fk[0].jacobian.row(4) * plant.qd()).value();
+    }
+    if (left_stops < 0 && plant.mode().feet[0].slip == 0) left_stops = t;
+  }
+  ASSERT_GT(right_stops, 0);
+  EXPECT_GT(left_speed_then, 0.05) << "the left foot's speed as the right one stops at " << right_stops << " s";
+  EXPECT_GT(left_stops, right_stops + 0.01);
+}
+
 // ---- the closed loop on the contact plant ----------------------------------------------------
 
 SimulationOptions on_contact(ControllerKind kind, double mass_error = 0) {

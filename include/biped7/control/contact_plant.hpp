@@ -27,16 +27,18 @@
 /// - a released point still touching the ground that would accelerate into it is taken back;
 /// - a sticking foot whose tangential force leaves the friction cone (|f_t| > μ f_n) slides,
 ///   against the force that would have held it; a sliding foot whose slip stops or reverses
-///   sticks again (its remaining slip velocity, at most one step's worth, is removed by the
-///   impact map and counted in the impact losses).
+///   sticks again (its remaining slip velocity, at most one step's worth, is removed by an
+///   impact onto the new mode, which leaves a foot that still slides sliding, and is counted in
+///   the impact losses).
 /// The mode is then held over one RK4 step.
 ///
 /// ## Touchdown: events located in time
 /// A point in the air that ends an RK4 step below the ground has touched it inside the step: the
 /// instant is found by regula falsi (Illinois) on its height over the step (each trial a fresh RK4
-/// step from the step's start), the state is advanced to it, and the rigid inelastic impact of
-/// dynamics/impact.hpp stops every point then on the ground (sticking impacts); a point whose
-/// impulse would pull is left out of the impact and stays free. The energy lost is counted.
+/// step from the step's start), the state is advanced to it, and the rigid inelastic impact
+/// (dynamics/impact.hpp's map, here on the mode's own rows in the ground's frame) stops every
+/// point then on the ground (sticking impacts); a point whose impulse would pull is left out of
+/// the impact and stays free. The energy lost is counted.
 ///
 /// ## Falls
 /// The robot has fallen when a point of a link other than a foot (the torso's top, its hip, a
@@ -64,7 +66,6 @@
 
 #include "biped7/core/planar.hpp"
 #include "biped7/dynamics/dynamics.hpp"
-#include "biped7/dynamics/impact.hpp"
 #include "biped7/model/contact_state.hpp"
 #include "biped7/model/model.hpp"
 #include "biped7/motion/terrain.hpp"
@@ -501,8 +502,8 @@ inline DynamicsStatus ContactPlant::settle(double t, const Vector6<double>& tau,
 }
 
 // A sticking foot that moves along the ground (set in motion so, or pushed) slides; a sliding
-// foot whose slip velocity has stopped or reversed sticks: the impact map removes what is left of
-// its slip (and stops its normal motion), and the loss is counted.
+// foot whose slip velocity has stopped or reversed sticks: the impact onto the new mode removes
+// what is left of its slip (a foot that still slides keeps its own), and the loss is counted.
 inline void ContactPlant::update_slip(const std::array<GroundFrame, 2>& g, const FootKinematics<double> (&fk)[2]) noexcept {
   bool stop = false;
   for (std::size_t s = 0; s < 2; ++s) {
@@ -519,9 +520,9 @@ inline void ContactPlant::update_slip(const std::array<GroundFrame, 2>& g, const
   }
   if (!stop) return;
   Vector9<double> plus;
-  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> impulse;
+  std::array<FootForces, 2> impulses;
   double lost = 0;
-  if (impact_map(truth_, mode_.state(), q_, qd_, plus, impulse, lost)) {
+  if (impact(mode_, plus, impulses, lost)) {
     qd_ = plus;
     impact_loss_ += lost;
   }
