@@ -1,5 +1,6 @@
-// biped7-cli simulate: the closed-loop walk under the adaptive, computed-torque or feed-forward + PD controller,
-// as a CSV, with a summary per step on standard error and progress when that is a terminal.
+// biped7-cli simulate: the closed-loop walk under the adaptive, computed-torque or feed-forward +
+// PD controller, as a CSV, with a summary per step on standard error and progress when that is a
+// terminal.
 #include <unistd.h>
 
 #include <cmath>
@@ -93,7 +94,8 @@ void register_simulate_command(CLI::App& app) {
       "torques and the parameter estimates, and a summary per step on standard error. Gains, rates and "
       "model errors are set in the YAML's control: section (README)");
   add_common_options(*command, *options, true);
-  command->add_option("--controller", options->controller, "adaptive, computed-torque or feedforward-pd (default: the YAML's, else adaptive)")
+  command->add_option("--controller", options->controller,
+                      "adaptive, computed-torque or feedforward-pd (default: the YAML's, else adaptive)")
       ->check(CLI::IsMember({"adaptive", "computed-torque", "feedforward-pd"}));
   command->add_option("--mass-error", options->mass_error,
                       "Relative error of every link's mass and inertia in the controller's model, e.g. 0.3 "

@@ -364,9 +364,9 @@ class SimulationResult(_Columns):
 def simulate(model: Model, config: ConfigLike = None, controller: Optional[str] = None,
              mass_error: Optional[float] = None) -> SimulationResult:
     """The closed-loop simulation of biped7-cli simulate: the configuration's control:
-    section, with `controller` (adaptive, computed-torque or feedforward-pd) and `mass_error` (every link's
-    relative mass error in the controller's model) overriding it as --controller and
-    --mass-error do. Raises InvalidInputError or InfeasibleError with the CLI's messages.
+    section, with `controller` (adaptive, computed-torque or feedforward-pd) and `mass_error`
+    (every link's relative mass error in the controller's model) overriding it as --controller
+    and --mass-error do. Raises InvalidInputError or InfeasibleError with the CLI's messages.
     Runs without the GIL."""
     return SimulationResult(_biped7.simulate(model, _config(config)._native,
                                              None if controller is None else str(controller),

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gmock/gmock.h>
@@ -62,19 +63,12 @@ TEST(CliSimulate, WritesTheCsvAndASummaryPerStep) {
   ASSERT_GT(rows.size(), 2u);
   const std::vector<std::string>& head = rows[0];
   ASSERT_EQ(head.size(), 4u + 6 + 6 * 4 + 22 * 2 + 10);
-  EXPECT_EQ(head[0], "t");
-  EXPECT_EQ(head[3], "support");
-  EXPECT_EQ(head[4], "base_x");
-  EXPECT_EQ(head[9], "base_pitchd");
-  EXPECT_EQ(head[10], "q_left_hip");
-  EXPECT_EQ(head[11], "qd_left_hip");
-  EXPECT_EQ(head[12], "q_left_hip_ref");
-  EXPECT_EQ(head[13], "tau_left_hip");
-  EXPECT_EQ(head[33], "tau_right_ankle");
-  EXPECT_EQ(head[34], "theta_total_mass");
-  EXPECT_EQ(head[35], "theta_total_mass_true");
-  EXPECT_EQ(head[77], "theta_right_foot_inertia_true");
-  EXPECT_EQ(head[78], "lyapunov");
+  const std::pair<std::size_t, const char*> columns[] = {
+      {0, "t"},           {3, "support"},           {4, "base_x"},           {9, "base_pitchd"},
+      {10, "q_left_hip"}, {11, "qd_left_hip"},      {12, "q_left_hip_ref"},  {13, "tau_left_hip"},
+      {33, "tau_right_ankle"}, {34, "theta_total_mass"}, {35, "theta_total_mass_true"},
+      {77, "theta_right_foot_inertia_true"}, {78, "lyapunov"}};
+  for (const auto& [index, name] : columns) EXPECT_EQ(head[index], name) << "column " << index;
   // The base starts where the plan does: the hip above the feet at the plan's height.
   EXPECT_EQ(std::stod(rows[1][column(head, "base_pitch")]), 0.0);
   EXPECT_GT(std::stod(rows[1][column(head, "base_z")]), 0.5);

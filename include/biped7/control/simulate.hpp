@@ -2,8 +2,8 @@
 /// \file simulate.hpp
 /// Closed-loop simulation of the biped through the phases of the planned walk under a joint
 /// controller (control/controller.hpp: computed torque; control/adaptive_control.hpp:
-/// Slotine–Li; control/feedforward_pd.hpp: the plan's torques with a joint PD), with the controller's model possibly wrong on purpose. The header to include;
-/// its parts:
+/// Slotine–Li; control/feedforward_pd.hpp: the plan's torques with a joint PD), with the
+/// controller's model possibly wrong on purpose. The header to include; its parts:
 /// - control/contact_schedule.hpp: which feet the ground holds, and how, between the plan's
 ///   events (heel strike, foot flat);
 /// - control/plant.hpp: the held plant (`plant: held`): the true model with those feet held,
