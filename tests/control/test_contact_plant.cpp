@@ -51,6 +51,46 @@ ContactState both_flat() { return {FootContact::flat, FootContact::flat}; }
 // μ f_n against its slip. Random modes, torques and velocities that the contacts admit (the
 // points on the ground do not move along its normal, a sticking foot's not along it either), in
 // the standing pose with both feet on the ground.
+// The Schur complement's small solve, both branches (L D Lᵀ for the symmetric positive definite
+// complement, elimination with partial pivoting when a foot slides), against Eigen's full
+// pivoting LU on random systems of every size; and its refusal of redundant rows.
+TEST(ContactPlant, SmallSolveMatchesFullPivotingLuAndRefusesRedundantRows) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int n = 1; n <= 6; ++n)
+    for (int trial = 0; trial < 50; ++trial)
+      for (bool symmetric : {true, false}) {
+        Eigen::MatrixXd a(n, n);
+        for (Eigen::Index i = 0; i < n; ++i)
+          for (Eigen::Index j = 0; j < n; ++j) a(i, j) = u(rng);
+        if (symmetric) a = a * a.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
+        Eigen::VectorXd r(n);
+        for (Eigen::Index i = 0; i < n; ++i) r(i) = u(rng);
+        const Eigen::VectorXd expected = a.fullPivLu().solve(r);
+        Eigen::Matrix<double, 6, 6> m = Eigen::Matrix<double, 6, 6>::Constant(std::nan(""));
+        contact_detail::RowValues x = contact_detail::RowValues::Constant(std::nan(""));
+        m.topLeftCorner(n, n) = a;
+        if (symmetric) m.topLeftCorner(n, n).triangularView<Eigen::StrictlyUpper>().setConstant(std::nan(""));  // not read
+        x.head(n) = r;
+        ASSERT_TRUE(contact_detail::solve_small(m, x, n, symmetric)) << "n " << n;
+        const double scale = a.norm() * expected.norm() + r.norm();
+        EXPECT_LT((x.head(n) - expected).cwiseAbs().maxCoeff(), 1e-10 * (1 + expected.norm())) << "n " << n;
+        EXPECT_LT((a * x.head(n) - r).norm(), 1e-12 * scale) << "n " << n;
+      }
+  // A repeated row (two contact rows that are the same constraint) is singular either way.
+  for (bool symmetric : {true, false}) {
+    Eigen::Matrix<double, 3, 9> rows;
+    for (Eigen::Index i = 0; i < 2; ++i)
+      for (Eigen::Index j = 0; j < 9; ++j) rows(i, j) = u(rng);
+    rows.row(2) = rows.row(0);
+    Eigen::Matrix<double, 6, 6> m = Eigen::Matrix<double, 6, 6>::Zero();
+    m.topLeftCorner<3, 3>() = rows * rows.transpose();
+    if (!symmetric) m(0, 1) += 0.5, m(2, 1) += 0.5;  // still two equal rows
+    contact_detail::RowValues x = contact_detail::RowValues::Ones();
+    EXPECT_FALSE(contact_detail::solve_small(m, x, 3, symmetric)) << "symmetric " << symmetric;
+  }
+}
+
 TEST(ContactPlant, DynamicsBalanceNewtonEulerWithThePointForces) {
   const Standing& s = standing();
   const PlanarTree<9> tree = make_floating_base_tree(table1_model(), g);

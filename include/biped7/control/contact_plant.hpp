@@ -17,8 +17,8 @@
 /// and instead feels the kinetic friction −μ s f_n along t (s = ±1 the sign of its slip), which
 /// enters the equations through the normal row's force direction:
 ///   H q̈ + C q̇ + G = Sᵀ τ + Dᵀ λ,   A q̈ = −Ȧ q̇,   D = A + (−μ s) T (the sliding rows),
-/// a non-symmetric KKT system when a foot slides, solved by the Schur complement A H⁻¹ Dᵀ (full
-/// partial pivoting LU, at most 6×6).
+/// a non-symmetric KKT system when a foot slides, solved by the Schur complement A H⁻¹ Dᵀ
+/// (L D Lᵀ when no foot slides, Gaussian elimination with partial pivoting when one does; at most 6×6).
 ///
 /// ## The active set (solved at every integration step, not taken from the plan)
 /// Starting from the points in contact, the mode is corrected until it is consistent:
@@ -62,10 +62,10 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/LU>
 
 #include "biped7/core/planar.hpp"
 #include "biped7/dynamics/dynamics.hpp"
+#include "biped7/dynamics/ldlt.hpp"
 #include "biped7/model/contact_state.hpp"
 #include "biped7/model/model.hpp"
 #include "biped7/motion/terrain.hpp"
@@ -143,17 +143,16 @@ struct FootGeometry {
 
 namespace contact_detail {
 
-using Rows = Eigen::Matrix<double, Eigen::Dynamic, 9, 0, 6, 9>;
+// At most six rows (two flat feet): fixed-size storage, the first `rows` used.
+using Rows = Eigen::Matrix<double, 6, 9>;
+using RowValues = Eigen::Matrix<double, 6, 1>;
 using Column = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
 
 // The rows of `mode` in the ground frames (see the file comment): A (constraints), D (the
 // directions the multipliers push along) and Ȧ q̇; first[s] the first row of foot s (−1 free).
 inline int contact_rows(const ContactMode& mode, const std::array<GroundFrame, 2>& ground, double mu,
-                        const FootKinematics<double> (&feet)[2], Rows& a, Rows& d, Column& adot,
+                        const FootKinematics<double> (&feet)[2], Rows& a, Rows& d, RowValues& adot,
                         std::array<int, 2>& first) noexcept {
-  a.resize(6, 9);
-  d.resize(6, 9);
-  adot.resize(6);
   first = {-1, -1};
   int rows = 0;
   for (std::size_t s = 0; s < 2; ++s) {
@@ -190,6 +189,49 @@ inline int contact_rows(const ContactMode& mode, const std::array<GroundFrame, 2
   return rows;
 }
 
+// Solves the first n rows and columns of m x = r (n ≤ 6) in place: x in r's first n entries.
+// Symmetric (no foot slides, m = A H⁻¹ Aᵀ positive definite, lower triangle read): L D Lᵀ
+// (ldlt.hpp); otherwise Gaussian elimination with partial pivoting, written out because Eigen's
+// LU runs its general blocked code even at fixed size, several times slower at these sizes.
+// False if the system is singular: redundant rows leave a pivot at rounding level, so a pivot
+// below 1e-12 of the largest is the test.
+inline bool solve_small(Eigen::Matrix<double, 6, 6>& m, RowValues& r, int n, bool symmetric) noexcept {
+  if (symmetric) {
+    RowValues d_inv;
+    if (!dynamics_detail::ldlt_in_place<double, 6>(m, d_inv, n)) return false;
+    if (!dynamics_detail::pivots_above<double, 6>(d_inv, n, 1e-12)) return false;
+    dynamics_detail::forward_substitute<double, 6>(m, r, n);
+    r.head(n) = r.head(n).cwiseProduct(d_inv.head(n));
+    dynamics_detail::back_substitute<double, 6>(m, r, n);
+    return true;
+  }
+  double largest = 0, smallest = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < n; ++k) {
+    int p = k;
+    for (int i = k + 1; i < n; ++i)
+      if (std::abs(m(i, k)) > std::abs(m(p, k))) p = i;
+    if (p != k) {
+      for (int j = k; j < n; ++j) std::swap(m(k, j), m(p, j));
+      std::swap(r(k), r(p));
+    }
+    const double pivot = m(k, k);
+    largest = std::max(largest, std::abs(pivot));
+    smallest = std::min(smallest, std::abs(pivot));
+    for (int i = k + 1; i < n; ++i) {
+      const double f = m(i, k) / pivot;
+      for (int j = k + 1; j < n; ++j) m(i, j) -= f * m(k, j);
+      r(i) -= f * r(k);
+    }
+  }
+  if (!(smallest > 1e-12 * largest)) return false;
+  for (int k = n - 1; k >= 0; --k) {
+    double v = r(k);
+    for (int j = k + 1; j < n; ++j) v -= m(k, j) * r(j);
+    r(k) = v / m(k, k);
+  }
+  return true;
+}
+
 // Foot s's normal and tangential force (or impulse) and its heel's and toe's normal shares from
 // the multipliers λ of its rows (contact_rows): f_h + f_t = f_n, a_h f_h + a_t f_t = −n_y.
 inline void foot_forces(const FootMode& m, const FootGeometry& geometry, double mu, const Column& lambda, int r,
@@ -210,17 +252,18 @@ inline void foot_forces(const FootMode& m, const FootGeometry& geometry, double 
 }  // namespace contact_detail
 
 /// The equations of motion with the contacts of `mode` (see the file comment): q̈, the feet's
-/// forces, the contact power and the points' normal motion. No allocation.
+/// forces, the contact power and, if `point_motion`, the points' normal motion (what the active
+/// set needs; an integration stage does not, and leaves them zero). No allocation.
 inline DynamicsStatus contact_dynamics(const FloatingBaseParameters<double>& par, const std::array<FootGeometry, 2>& geometry,
                                        const ContactMode& mode, const std::array<GroundFrame, 2>& ground, double mu,
                                        const Vector9<double>& q, const Vector9<double>& qd, const Vector6<double>& tau,
-                                       ContactSolution& out) noexcept {
+                                       ContactSolution& out, bool point_motion = true) noexcept {
   using namespace contact_detail;
   DynamicsTerms<double> terms;
   FootKinematics<double> feet[2];
   dynamics_terms_and_feet(par, q, qd, terms, feet);
   Rows a, d;
-  Column adot;
+  RowValues adot;
   std::array<int, 2> first{};
   const int rows = contact_rows(mode, ground, mu, feet, a, d, adot, first);
   // H = Lᵀ D L with the tree's sparsity (dynamics.hpp's generated factorization): with
@@ -234,12 +277,14 @@ inline DynamicsStatus contact_dynamics(const FloatingBaseParameters<double>& par
   y.tail<6>() += tau;
   fast::ltdl_solve_lt<double>(factor, y);
   Eigen::Matrix<double, 9, 6> za, zd;
+  bool sliding = false;
   for (int r = 0; r < rows; ++r) {
     za.col(r) = a.row(r).transpose();
     fast::ltdl_solve_lt<double>(factor, za.col(r));
     if (d.row(r) == a.row(r)) {
       zd.col(r) = za.col(r);
     } else {
+      sliding = true;
       zd.col(r) = d.row(r).transpose();
       fast::ltdl_solve_lt<double>(factor, zd.col(r));
     }
@@ -247,16 +292,16 @@ inline DynamicsStatus contact_dynamics(const FloatingBaseParameters<double>& par
   Column lambda(rows);
   Vector9<double> x = d_inv.cwiseProduct(y);
   if (rows > 0) {
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> schur(rows, rows);
-    Column rhs(rows);
+    Eigen::Matrix<double, 6, 6> schur;
+    RowValues rhs;
     for (int i = 0; i < rows; ++i) {
       const Vector9<double> scaled = d_inv.cwiseProduct(za.col(i));
-      for (int j = 0; j < rows; ++j) schur(i, j) = scaled.dot(zd.col(j));
+      // Symmetric unless a foot slides (D ≠ A): then its lower triangle is all solve_small reads.
+      for (int j = 0; j < (sliding ? rows : i + 1); ++j) schur(i, j) = scaled.dot(zd.col(j));
       rhs(i) = -adot(i) - scaled.dot(y);
     }
-    const Eigen::PartialPivLU<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>> lu(schur);
-    if (!(lu.rcond() > 1e-12)) return DynamicsStatus::singular_constraints;
-    lambda = lu.solve(rhs);
+    if (!solve_small(schur, rhs, rows, !sliding)) return DynamicsStatus::singular_constraints;
+    lambda = rhs.head(rows);
     for (int j = 0; j < rows; ++j) x.noalias() += d_inv.cwiseProduct(zd.col(j)) * lambda(j);
   }
   fast::ltdl_solve_l<double>(factor, x);
@@ -267,7 +312,7 @@ inline DynamicsStatus contact_dynamics(const FloatingBaseParameters<double>& par
     FootForces& ff = out.feet[s];
     ff = FootForces{};
     const Vector2<double>& n = ground[s].normal;
-    for (std::size_t p = 0; p < foot_points; ++p) {
+    for (std::size_t p = 0; p < foot_points && point_motion; ++p) {
       const Eigen::Matrix<double, 2, 9> jp = feet[s].jacobian.middleRows<2>(2 * static_cast<Eigen::Index>(p));
       out.normal_velocity[s][p] = n.dot(jp * qd);
       out.normal_acceleration[s][p] = n.dot(jp * out.qdd + feet[s].jdot_qd.segment<2>(2 * static_cast<Eigen::Index>(p)));
@@ -367,6 +412,9 @@ class ContactPlant {
   // A point's height above the ground along the normal there (heel 0, toe 1) [m].
   void point_gaps(const Vector9<double>& q, std::array<std::array<double, foot_points>, 2>& gap) const noexcept;
   void point_gaps(const FootKinematics<double> (&fk)[2], std::array<std::array<double, foot_points>, 2>& gap) const noexcept;
+  using Feet = FootKinematics<double>[2];
+  // The feet's positions and Jacobians at q (their velocity terms are at q̇ = q: not used).
+  const Feet& feet_at(const Vector9<double>& q) const noexcept;
   std::array<GroundFrame, 2> ground(const FootKinematics<double> (&fk)[2]) const noexcept;
   bool rk4(const ContactMode& mode, const Vector6<double>& tau, double h, const ContactSolution* first,
            Vector9<double>& q, Vector9<double>& qd, double& work, double& contact_work,
@@ -395,6 +443,10 @@ class ContactPlant {
   std::array<GroundFrame, 2> ground_{};                   // and the ground under the feet
   std::array<ContactEvent, max_events> events_{};
   std::size_t event_count_ = 0, overflow_ = 0;
+  // feet_at's last configuration and its kinematics: the end of a step, whose gaps advance()
+  // checks, is where the next settle() starts.
+  mutable Vector9<double> feet_q_ = Vector9<double>::Constant(std::numeric_limits<double>::quiet_NaN());
+  mutable Feet feet_{};
 };
 
 // ---- implementation --------------------------------------------------------------------------
@@ -408,10 +460,16 @@ inline std::array<GroundFrame, 2> ContactPlant::ground(const FootKinematics<doub
   return g;
 }
 
+inline const ContactPlant::Feet& ContactPlant::feet_at(const Vector9<double>& q) const noexcept {
+  if (!(q.array() == feet_q_.array()).all()) {
+    for (Side side : {Side::left, Side::right}) foot_kinematics(truth_, side, q, q, feet_[static_cast<std::size_t>(side)]);
+    feet_q_ = q;
+  }
+  return feet_;
+}
+
 inline std::array<GroundFrame, 2> ContactPlant::ground(const Vector9<double>& q) const noexcept {
-  FootKinematics<double> fk[2];
-  for (Side side : {Side::left, Side::right}) foot_kinematics(truth_, side, q, q, fk[static_cast<std::size_t>(side)]);
-  return ground(fk);
+  return ground(feet_at(q));
 }
 
 inline void ContactPlant::point_gaps(const FootKinematics<double> (&fk)[2],
@@ -427,9 +485,7 @@ inline void ContactPlant::point_gaps(const FootKinematics<double> (&fk)[2],
 
 inline void ContactPlant::point_gaps(const Vector9<double>& q,
                                      std::array<std::array<double, foot_points>, 2>& gap) const noexcept {
-  FootKinematics<double> fk[2];
-  for (Side side : {Side::left, Side::right}) foot_kinematics(truth_, side, q, q, fk[static_cast<std::size_t>(side)]);
-  point_gaps(fk, gap);
+  point_gaps(feet_at(q), gap);
 }
 
 inline void ContactPlant::record(double t, Side side, std::size_t point, bool made, double speed, double lost) noexcept {
@@ -445,8 +501,7 @@ inline DynamicsStatus ContactPlant::settle(double t, const Vector6<double>& tau,
   // faster than 1 µm/s; forces and accelerations are compared to a part in 10⁹ of the weight's.
   constexpr double touching_gap = 1e-9, touching_speed = 1e-6, accel_tol = 1e-9 * default_gravity;
   const double force_tol = 1e-9 * model_.total_mass() * default_gravity;
-  FootKinematics<double> fk[2];
-  for (Side side : {Side::left, Side::right}) foot_kinematics(truth_, side, q_, qd_, fk[static_cast<std::size_t>(side)]);
+  const Feet& fk = feet_at(q_);
   ground_ = ground(fk);
   const std::array<GroundFrame, 2>& g = ground_;
   update_slip(g, fk);
@@ -540,7 +595,7 @@ inline bool ContactPlant::rk4(const ContactMode& mode, const Vector6<double>& ta
     kv[i] = v;
     if (i == 0 && first != nullptr)
       sol = *first;
-    else if (contact_dynamics(truth_, geometry_, mode, g, mu_, x, v, tau, sol) != DynamicsStatus::ok)
+    else if (contact_dynamics(truth_, geometry_, mode, g, mu_, x, v, tau, sol, false) != DynamicsStatus::ok)
       return false;
     ka[i] = sol.qdd;
     power[i] = sol.contact_power;
@@ -574,7 +629,7 @@ inline bool ContactPlant::impact(const ContactMode& next, Vector9<double>& plus,
   const Eigen::LLT<Matrix9<double>> llt(terms.H);
   if (llt.info() != Eigen::Success) return false;
   Rows a, d;
-  Column adot;
+  RowValues adot;
   std::array<int, 2> first{};
   const int rows = contact_rows(next, ground(q_), mu_, feet, a, d, adot, first);
   plus = qd_;

@@ -54,6 +54,7 @@
 #include "biped7/model/contact_state.hpp"
 #include "biped7/control/control_config.hpp"
 #include "biped7/dynamics/dynamics.hpp"
+#include "biped7/dynamics/ldlt.hpp"
 #include "biped7/model/model.hpp"
 
 namespace biped7 {
@@ -252,8 +253,9 @@ inline constexpr double friction_use = 0.8;
 /// friction cone |f_t| ≤ μ f_n; failing that, the same with the points at zero; failing that
 /// (the ZMP outside the feet) the least λᵀ W λ. A convex QP with at most eight inequalities,
 /// solved by enumerating their active sets (as many as the free rows, at most three): each is
-/// an equality-constrained least squares, and the cheapest feasible one is the optimum. No
-/// allocation.
+/// an equality-constrained least squares, and the cheapest feasible one is the optimum; one that
+/// is feasible with no negative multiplier on its active inequalities meets the QP's KKT
+/// conditions, so it is the optimum (W is positive definite) and ends the search. No allocation.
 /// \param friction the ground's friction coefficient μ that the split assumes
 template <class Scalar>
 void split_generalized_force(const HeldFeet<Scalar>& held, const Vector9<Scalar>& b, Vector6<Scalar>& tau,
@@ -266,69 +268,89 @@ void split_generalized_force(const HeldFeet<Scalar>& held, const Vector9<Scalar>
     const Eigen::Matrix<Scalar, 3, 1> y = held.jbtjb_llt.solve(bb);
     lambda.noalias() = held.c.jacobian.leftCols(3) * y;
   } else {
-    using Rows = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
-    using Vec = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1>;
-    // The inequalities g λ ≥ h: the points' normal forces, then each foot's two cone edges.
+    // The conditions as rows e on λ: J_bᵀ's three (e λ = b_b), then the inequalities e λ ≥ h:
+    // the points' normal forces, then each foot's two cone edges.
     const int points = static_cast<int>(held.point_normal.rows()), feet = static_cast<int>(held.foot_normal.rows());
-    const int k = points + 2 * feet;
-    Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 6> g(k, m);
-    g.topRows(points) = held.point_normal;
+    const int k = points + 2 * feet, n = 3 + k;
+    Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 11, 6> e(n, m);
+    e.topRows(3) = held.c.jacobian.leftCols(3).transpose();
+    e.middleRows(3, points) = held.point_normal;
     const Scalar mu = Scalar(friction_use) * friction;
     for (int f = 0; f < feet; ++f) {
-      g.row(points + 2 * f) = mu * held.foot_normal.row(f) - held.foot_tangent.row(f);
-      g.row(points + 2 * f + 1) = mu * held.foot_normal.row(f) + held.foot_tangent.row(f);
+      e.row(3 + points + 2 * f) = mu * held.foot_normal.row(f) - held.foot_tangent.row(f);
+      e.row(3 + points + 2 * f + 1) = mu * held.foot_normal.row(f) + held.foot_tangent.row(f);
     }
+    // With the conditions S held as equalities, λ = W⁻¹ e_Sᵀ x where (e_S W⁻¹ e_Sᵀ) x = r_S:
+    // every candidate is a principal block of one Gram matrix e W⁻¹ eᵀ.
+    // (Coefficient-wise products: Eigen's blocked product kernel costs more at these sizes.)
+    const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 11> y = held.w_inv.lazyProduct(e.transpose());
+    const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 11, 11> gram = e.lazyProduct(y);
     const Scalar load = abs(bb(1)), tolerance = Scalar(1e-9) * (load + Scalar(1));
     Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 8, 1> h(k);
-    // The least λᵀ W λ with J_bᵀ λ = b_b and g_i λ = h_i for i in `active`; false if those
-    // conditions are dependent or (when checked) another inequality fails.
-    const auto candidate = [&](const int* active, int count, bool check, Vec& out, Scalar& cost) {
+    // The least λᵀ W λ with e λ = b_b and the inequalities `active` held as equalities: its
+    // multipliers x and cost; false if those conditions are dependent or (when checked) another
+    // inequality fails; `optimal` if moreover no active multiplier is negative.
+    int index[6] = {0, 1, 2, 0, 0, 0};
+    Eigen::Matrix<Scalar, 6, 1> x, rhs;
+    const auto candidate = [&](const int* active, int count, bool check, Scalar& cost, bool& optimal) {
       const int rows = 3 + count;
-      Rows e(rows, m);
-      Vec rhs(rows);
-      e.topRows(3) = held.c.jacobian.leftCols(3).transpose();
-      rhs.head(3) = bb;
+      rhs.template head<3>() = bb;
       for (int i = 0; i < count; ++i) {
-        e.row(3 + i) = g.row(active[i]);
+        index[3 + i] = 3 + active[i];
         rhs(3 + i) = h(active[i]);
       }
-      const Rows y = held.w_inv * e.transpose();
-      const Eigen::LLT<Rows> s(Rows(e * y));
-      if (s.info() != Eigen::Success || !(s.rcond() > Scalar(1e-12))) return false;
-      const Vec x = s.solve(rhs);
-      out.noalias() = y * x;
-      cost = rhs.dot(x);
+      Eigen::Matrix<Scalar, 6, 6> block;
+      for (int i = 0; i < rows; ++i)
+        for (int j = 0; j <= i; ++j) block(i, j) = gram(index[i], index[j]);
+      Eigen::Matrix<Scalar, 6, 1> d_inv;
+      if (!dynamics_detail::ldlt_in_place<Scalar, 6>(block, d_inv, rows)) return false;
+      if (!dynamics_detail::pivots_above<Scalar, 6>(d_inv, rows, Scalar(1e-12))) return false;  // dependent
+      x.head(rows) = rhs.head(rows);
+      dynamics_detail::forward_substitute<Scalar, 6>(block, x, rows);
+      x.head(rows) = x.head(rows).cwiseProduct(d_inv.head(rows));
+      dynamics_detail::back_substitute<Scalar, 6>(block, x, rows);
+      cost = rhs.head(rows).dot(x.head(rows));
       if (check)
-        for (int i = 0; i < k; ++i)
-          if (g.row(i).dot(out) < h(i) - tolerance) return false;
+        for (int i = 0; i < k; ++i) {
+          Scalar value(0);  // e_i λ
+          for (int j = 0; j < rows; ++j) value += gram(3 + i, index[j]) * x(j);
+          if (value < h(i) - tolerance) return false;
+        }
+      optimal = check;
+      for (int i = 0; i < count; ++i) optimal = optimal && x(3 + i) >= Scalar(0);
       return true;
     };
+    const auto multipliers = [&](int count) {
+      lambda.setZero(m);
+      for (int j = 0; j < 3 + count; ++j) lambda.noalias() += y.col(index[j]) * x(j);
+    };
     bool found = false;
-    Vec trial(m);
     int active[3] = {0, 0, 0};
     const int most = std::min(m - 3, 3);
     for (const Scalar floor : {Scalar(point_load_margin) * load / Scalar(points > 0 ? points : 1), Scalar(0)}) {
       h.setZero();
       h.head(points).setConstant(floor);
       Scalar best(0), cost(0);
+      bool optimal = false;
       const auto consider = [&](int count) {
-        if (candidate(active, count, true, trial, cost) && (!found || cost < best)) {
+        if (optimal) return;
+        if (candidate(active, count, true, cost, optimal) && (!found || cost < best)) {
           best = cost;
-          lambda = trial;
+          multipliers(count);
           found = true;
         }
       };
       // The unconstrained least first: if it is feasible it is the optimum. Then every active
-      // set of at most `most` inequalities.
+      // set of at most `most` inequalities, until one meets the KKT conditions.
       consider(0);
       if (found) break;
-      for (int a = 0; a < k && most >= 1; ++a) {
+      for (int a = 0; a < k && most >= 1 && !optimal; ++a) {
         active[0] = a;
         consider(1);
-        for (int c = a + 1; c < k && most >= 2; ++c) {
+        for (int c = a + 1; c < k && most >= 2 && !optimal; ++c) {
           active[1] = c;
           consider(2);
-          for (int d = c + 1; d < k && most >= 3; ++d) {
+          for (int d = c + 1; d < k && most >= 3 && !optimal; ++d) {
             active[2] = d;
             consider(3);
           }
@@ -338,7 +360,9 @@ void split_generalized_force(const HeldFeet<Scalar>& held, const Vector9<Scalar>
     }
     if (!found) {
       Scalar cost(0);
-      candidate(active, 0, false, lambda, cost);
+      bool optimal = false;
+      candidate(active, 0, false, cost, optimal);
+      multipliers(0);
     }
   }
   tau = b.template tail<6>();

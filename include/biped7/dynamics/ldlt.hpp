@@ -46,6 +46,18 @@ bool ldlt_in_place(Eigen::Matrix<Scalar, MaxN, MaxN>& a, Eigen::Matrix<Scalar, M
   return true;
 }
 
+/// Whether every pivot D of ldlt_in_place (given as its d_inv) is above `ratio` times the
+/// largest: dependent rows leave a pivot at rounding level.
+template <class Scalar, int MaxN>
+bool pivots_above(const Eigen::Matrix<Scalar, MaxN, 1>& d_inv, int n, const Scalar& ratio) noexcept {
+  Scalar largest(0), smallest(0);  // of d_inv: the inverse pivots
+  for (int i = 0; i < n; ++i) {
+    if (i == 0 || d_inv(i) > largest) largest = d_inv(i);
+    if (i == 0 || d_inv(i) < smallest) smallest = d_inv(i);
+  }
+  return smallest > ratio * largest;
+}
+
 /// x ← L⁻¹ x (unit lower L from ldlt_in_place).
 template <class Scalar, int MaxN, class X>
 void forward_substitute(const Eigen::Matrix<Scalar, MaxN, MaxN>& l, X& x, int n = MaxN) noexcept {
