@@ -405,7 +405,8 @@ class ContactPlant {
   PlantStatus advance(double t, double span, int substeps, const Vector6<double>& tau,
                       const ContactSolution* settled = nullptr) noexcept;
 
-  /// The ground frame under each foot at q (at the sole point's x).
+  /// The ground frame under each foot at q (at the sole point's x). Like every member, not for
+  /// concurrent calls on one plant (it keeps the last configuration's feet kinematics).
   std::array<GroundFrame, 2> ground(const Vector9<double>& q) const noexcept;
 
  private:
