@@ -77,17 +77,20 @@ TEST(ContactPlant, SmallSolveMatchesFullPivotingLuAndRefusesRedundantRows) {
         EXPECT_LT((x.head(n) - expected).cwiseAbs().maxCoeff(), 1e-10 * (1 + expected.norm())) << "n " << n;
         EXPECT_LT((a * x.head(n) - r).norm(), 1e-12 * scale) << "n " << n;
       }
-  // A repeated row (two contact rows that are the same constraint) is singular either way.
-  for (bool symmetric : {true, false}) {
-    Eigen::Matrix<double, 3, 9> rows;
-    for (Eigen::Index i = 0; i < 2; ++i)
-      for (Eigen::Index j = 0; j < 9; ++j) rows(i, j) = u(rng);
-    rows.row(2) = rows.row(0);
-    Eigen::Matrix<double, 6, 6> m = Eigen::Matrix<double, 6, 6>::Zero();
-    m.topLeftCorner<3, 3>() = rows * rows.transpose();
-    if (!symmetric) m(0, 1) += 0.5, m(2, 1) += 0.5;  // still two equal rows
-    contact_detail::RowValues x = contact_detail::RowValues::Ones();
-    EXPECT_FALSE(contact_detail::solve_small(m, x, 3, symmetric)) << "symmetric " << symmetric;
+  // A repeated row (two contact rows that are the same constraint) is singular either way (many
+  // draws: without the pivot test, L D Lᵀ alone lets about one in five through).
+  for (int trial = 0; trial < 50; ++trial) {
+    for (bool symmetric : {true, false}) {
+      Eigen::Matrix<double, 3, 9> rows;
+      for (Eigen::Index i = 0; i < 2; ++i)
+        for (Eigen::Index j = 0; j < 9; ++j) rows(i, j) = u(rng);
+      rows.row(2) = rows.row(0);
+      Eigen::Matrix<double, 6, 6> m = Eigen::Matrix<double, 6, 6>::Zero();
+      m.topLeftCorner<3, 3>() = rows * rows.transpose();
+      if (!symmetric) m(0, 1) += 0.5, m(2, 1) += 0.5;  // still two equal rows
+      contact_detail::RowValues x = contact_detail::RowValues::Ones();
+      EXPECT_FALSE(contact_detail::solve_small(m, x, 3, symmetric)) << "symmetric " << symmetric << ", draw " << trial;
+    }
   }
 }
 
