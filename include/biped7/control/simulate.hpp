@@ -225,6 +225,9 @@ inline SimulationStatus Simulation::step(SimulationRow& row) noexcept {
     // row reports the contacts and forces it holds over the coming period.
     plant_.clear_events();
     if (plant_.settle(t, row.tau, settled) != DynamicsStatus::ok) return SimulationStatus::dynamics_failed;
+    // A foot whose slip stopped was stopped by an impact in settle(): the row holds the state
+    // after it, with its loss.
+    row.qd = plant_.qd();
     row.contacts = plant_.mode().state();
     row.lambda.resize(0);
     for (std::size_t s = 0; s < 2; ++s) {
