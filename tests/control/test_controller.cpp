@@ -226,6 +226,14 @@ TEST(Controller, LiftIsTheNearestAdmissibleMotionInItsJointPart) {
     const Eigen::MatrixXd J = held.c.jacobian;
     const Eigen::MatrixXd null = Eigen::FullPivLU<Eigen::MatrixXd>(J).kernel();
     ASSERT_EQ(null.cols(), 9 - m);
+    if (m > 3) {
+      // U: an orthonormal basis of the complement of range(J_b).
+      const Eigen::MatrixXd U = held.u;
+      ASSERT_EQ(U.rows(), m);
+      ASSERT_EQ(U.cols(), m - 3);
+      EXPECT_LT((U.transpose() * U - Eigen::MatrixXd::Identity(m - 3, m - 3)).cwiseAbs().maxCoeff(), 1e-14);
+      EXPECT_LT((U.transpose() * J.leftCols(3)).cwiseAbs().maxCoeff(), 1e-12 * J.leftCols(3).norm());
+    }
     for (int k = 0; k < 5; ++k) {
       Vector6<double> target;
       RowVector rhs(m);

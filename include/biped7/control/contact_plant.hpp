@@ -196,15 +196,7 @@ inline int contact_rows(const ContactMode& mode, const std::array<GroundFrame, 2
 // False if the system is singular: redundant rows leave a pivot at rounding level, so a pivot
 // below 1e-12 of the largest is the test.
 inline bool solve_small(Eigen::Matrix<double, 6, 6>& m, RowValues& r, int n, bool symmetric) noexcept {
-  if (symmetric) {
-    RowValues d_inv;
-    if (!dynamics_detail::ldlt_in_place<double, 6>(m, d_inv, n)) return false;
-    if (!dynamics_detail::pivots_above<double, 6>(d_inv, n, 1e-12)) return false;
-    dynamics_detail::forward_substitute<double, 6>(m, r, n);
-    r.head(n) = r.head(n).cwiseProduct(d_inv.head(n));
-    dynamics_detail::back_substitute<double, 6>(m, r, n);
-    return true;
-  }
+  if (symmetric) return dynamics_detail::ldlt_solve<double, 6>(m, r, n, 1e-12);
   double largest = 0, smallest = std::numeric_limits<double>::infinity();
   for (int k = 0; k < n; ++k) {
     int p = k;
@@ -254,14 +246,14 @@ inline void foot_forces(const FootMode& m, const FootGeometry& geometry, double 
 /// The equations of motion with the contacts of `mode` (see the file comment): q̈, the feet's
 /// forces, the contact power and, if `point_motion`, the points' normal motion (what the active
 /// set needs; an integration stage does not, and leaves them zero). No allocation.
-inline DynamicsStatus contact_dynamics(const FloatingBaseParameters<double>& par, const std::array<FootGeometry, 2>& geometry,
-                                       const ContactMode& mode, const std::array<GroundFrame, 2>& ground, double mu,
-                                       const Vector9<double>& q, const Vector9<double>& qd, const Vector6<double>& tau,
-                                       ContactSolution& out, bool point_motion = true) noexcept {
+/// This overload takes the dynamics terms and the feet's kinematics at (q, q̇), computed once
+/// for every use at one state (dynamics_terms_and_feet).
+inline DynamicsStatus contact_dynamics(const DynamicsTerms<double>& terms, const FootKinematics<double> (&feet)[2],
+                                       const std::array<FootGeometry, 2>& geometry, const ContactMode& mode,
+                                       const std::array<GroundFrame, 2>& ground, double mu, const Vector9<double>& qd,
+                                       const Vector6<double>& tau, ContactSolution& out,
+                                       bool point_motion = true) noexcept {
   using namespace contact_detail;
-  DynamicsTerms<double> terms;
-  FootKinematics<double> feet[2];
-  dynamics_terms_and_feet(par, q, qd, terms, feet);
   Rows a, d;
   RowValues adot;
   std::array<int, 2> first{};
@@ -281,7 +273,9 @@ inline DynamicsStatus contact_dynamics(const FloatingBaseParameters<double>& par
   for (int r = 0; r < rows; ++r) {
     za.col(r) = a.row(r).transpose();
     fast::ltdl_solve_lt<double>(factor, za.col(r));
-    if (d.row(r) == a.row(r)) {
+    // Only a sliding foot's normal row (its first) can differ.
+    const bool slides = (r == first[0] && mode.feet[0].slip != 0) || (r == first[1] && mode.feet[1].slip != 0);
+    if (!slides || d.row(r) == a.row(r)) {
       zd.col(r) = za.col(r);
     } else {
       sliding = true;
@@ -306,7 +300,8 @@ inline DynamicsStatus contact_dynamics(const FloatingBaseParameters<double>& par
   }
   fast::ltdl_solve_l<double>(factor, x);
   out.qdd = x;
-  out.contact_power = rows > 0 ? lambda.dot(d.topRows(rows) * qd) : 0.0;
+  out.contact_power = 0;
+  for (int r = 0; r < rows; ++r) out.contact_power += lambda(r) * d.row(r).dot(qd.transpose());
   for (std::size_t s = 0; s < 2; ++s) {
     const FootMode& m = mode.feet[s];
     FootForces& ff = out.feet[s];
@@ -323,6 +318,17 @@ inline DynamicsStatus contact_dynamics(const FloatingBaseParameters<double>& par
     foot_forces(m, geometry[s], mu, lambda, first[s], ff);
   }
   return DynamicsStatus::ok;
+}
+
+/// The same at (q, q̇), its terms computed here.
+inline DynamicsStatus contact_dynamics(const FloatingBaseParameters<double>& par, const std::array<FootGeometry, 2>& geometry,
+                                       const ContactMode& mode, const std::array<GroundFrame, 2>& ground, double mu,
+                                       const Vector9<double>& q, const Vector9<double>& qd, const Vector6<double>& tau,
+                                       ContactSolution& out, bool point_motion = true) noexcept {
+  DynamicsTerms<double> terms;
+  FootKinematics<double> feet[2];
+  dynamics_terms_and_feet(par, q, qd, terms, feet);
+  return contact_dynamics(terms, feet, geometry, mode, ground, mu, qd, tau, out, point_motion);
 }
 
 /// Why the robot fell.
@@ -405,17 +411,21 @@ class ContactPlant {
   PlantStatus advance(double t, double span, int substeps, const Vector6<double>& tau,
                       const ContactSolution* settled = nullptr) noexcept;
 
-  /// The ground frame under each foot at q (at the sole point's x). Like every member, not for
-  /// concurrent calls on one plant (it keeps the last configuration's feet kinematics).
+  /// The ground frame under each foot at q (at the sole point's x).
   std::array<GroundFrame, 2> ground(const Vector9<double>& q) const noexcept;
 
  private:
   // A point's height above the ground along the normal there (heel 0, toe 1) [m].
-  void point_gaps(const Vector9<double>& q, std::array<std::array<double, foot_points>, 2>& gap) const noexcept;
+  void point_gaps(const Vector9<double>& q, const Vector9<double>& qd,
+                  std::array<std::array<double, foot_points>, 2>& gap) const noexcept;
   void point_gaps(const FootKinematics<double> (&fk)[2], std::array<std::array<double, foot_points>, 2>& gap) const noexcept;
-  using Feet = FootKinematics<double>[2];
-  // The feet's positions and Jacobians at q (their velocity terms are at q̇ = q: not used).
-  const Feet& feet_at(const Vector9<double>& q) const noexcept;
+  // The dynamics terms and the feet's kinematics at one state.
+  struct StateTerms {
+    DynamicsTerms<double> terms;
+    FootKinematics<double> feet[2];
+  };
+  // Those of (q, q̇), kept until another state is asked for: a reference to them is valid until then.
+  const StateTerms& terms_at(const Vector9<double>& q, const Vector9<double>& qd) const noexcept;
   std::array<GroundFrame, 2> ground(const FootKinematics<double> (&fk)[2]) const noexcept;
   bool rk4(const ContactMode& mode, const Vector6<double>& tau, double h, const ContactSolution* first,
            Vector9<double>& q, Vector9<double>& qd, double& work, double& contact_work,
@@ -444,10 +454,11 @@ class ContactPlant {
   std::array<GroundFrame, 2> ground_{};                   // and the ground under the feet
   std::array<ContactEvent, max_events> events_{};
   std::size_t event_count_ = 0, overflow_ = 0;
-  // feet_at's last configuration and its kinematics: the end of a step, whose gaps advance()
-  // checks, is where the next settle() starts.
-  mutable Vector9<double> feet_q_ = Vector9<double>::Constant(std::numeric_limits<double>::quiet_NaN());
-  mutable Feet feet_{};
+  // terms_at's last state and its terms: the end of a step, whose gaps advance() checks, is
+  // where the next settle() starts, and where the contacts' dynamics are solved.
+  mutable Vector9<double> terms_q_ = Vector9<double>::Constant(std::numeric_limits<double>::quiet_NaN());
+  mutable Vector9<double> terms_qd_ = terms_q_;
+  mutable StateTerms terms_{};
 };
 
 // ---- implementation --------------------------------------------------------------------------
@@ -461,16 +472,20 @@ inline std::array<GroundFrame, 2> ContactPlant::ground(const FootKinematics<doub
   return g;
 }
 
-inline const ContactPlant::Feet& ContactPlant::feet_at(const Vector9<double>& q) const noexcept {
-  if (!(q.array() == feet_q_.array()).all()) {
-    for (Side side : {Side::left, Side::right}) foot_kinematics(truth_, side, q, q, feet_[static_cast<std::size_t>(side)]);
-    feet_q_ = q;
+inline const ContactPlant::StateTerms& ContactPlant::terms_at(const Vector9<double>& q,
+                                                              const Vector9<double>& qd) const noexcept {
+  if (!(q.array() == terms_q_.array()).all() || !(qd.array() == terms_qd_.array()).all()) {
+    dynamics_terms_and_feet(truth_, q, qd, terms_.terms, terms_.feet);
+    terms_q_ = q;
+    terms_qd_ = qd;
   }
-  return feet_;
+  return terms_;
 }
 
 inline std::array<GroundFrame, 2> ContactPlant::ground(const Vector9<double>& q) const noexcept {
-  return ground(feet_at(q));
+  FootKinematics<double> fk[2];
+  for (Side side : {Side::left, Side::right}) foot_kinematics(truth_, side, q, q, fk[static_cast<std::size_t>(side)]);
+  return ground(fk);
 }
 
 inline void ContactPlant::point_gaps(const FootKinematics<double> (&fk)[2],
@@ -484,9 +499,9 @@ inline void ContactPlant::point_gaps(const FootKinematics<double> (&fk)[2],
     }
 }
 
-inline void ContactPlant::point_gaps(const Vector9<double>& q,
+inline void ContactPlant::point_gaps(const Vector9<double>& q, const Vector9<double>& qd,
                                      std::array<std::array<double, foot_points>, 2>& gap) const noexcept {
-  point_gaps(feet_at(q), gap);
+  point_gaps(terms_at(q, qd).feet, gap);
 }
 
 inline void ContactPlant::record(double t, Side side, std::size_t point, bool made, double speed, double lost) noexcept {
@@ -502,16 +517,17 @@ inline DynamicsStatus ContactPlant::settle(double t, const Vector6<double>& tau,
   // faster than 1 µm/s; forces and accelerations are compared to a part in 10⁹ of the weight's.
   constexpr double touching_gap = 1e-9, touching_speed = 1e-6, accel_tol = 1e-9 * default_gravity;
   const double force_tol = 1e-9 * model_.total_mass() * default_gravity;
-  const Feet& fk = feet_at(q_);
-  ground_ = ground(fk);
+  ground_ = ground(terms_at(q_, qd_).feet);
   const std::array<GroundFrame, 2>& g = ground_;
-  update_slip(g, fk);
+  update_slip(g, terms_at(q_, qd_).feet);
+  // The state's terms, after update_slip (whose impact may have changed q̇).
+  const StateTerms& at = terms_at(q_, qd_);
   std::array<std::array<double, foot_points>, 2>& gap = gap_;
-  point_gaps(fk, gap);
+  point_gaps(at.feet, gap);
   std::array<std::array<bool, foot_points>, 2> released{};
   DynamicsStatus st = DynamicsStatus::ok;
   for (int iteration = 0; iteration < 12; ++iteration) {
-    st = contact_dynamics(truth_, geometry_, mode_, g, mu_, q_, qd_, tau, out);
+    st = contact_dynamics(at.terms, at.feet, geometry_, mode_, g, mu_, qd_, tau, out);
     if (st != DynamicsStatus::ok) return st;
     // A point that pulls is released: the one that pulls most.
     double worst = -force_tol;
@@ -624,15 +640,15 @@ inline bool ContactPlant::rk4(const ContactMode& mode, const Vector6<double>& ta
 inline bool ContactPlant::impact(const ContactMode& next, Vector9<double>& plus, std::array<FootForces, 2>& impulses,
                                  double& lost) const noexcept {
   using namespace contact_detail;
-  DynamicsTerms<double> terms;
-  FootKinematics<double> feet[2];
-  dynamics_terms_and_feet(truth_, q_, qd_, terms, feet);
+  const StateTerms& at = terms_at(q_, qd_);
+  const DynamicsTerms<double>& terms = at.terms;
+  const FootKinematics<double>(&feet)[2] = at.feet;
   const Eigen::LLT<Matrix9<double>> llt(terms.H);
   if (llt.info() != Eigen::Success) return false;
   Rows a, d;
   RowValues adot;
   std::array<int, 2> first{};
-  const int rows = contact_rows(next, ground(q_), mu_, feet, a, d, adot, first);
+  const int rows = contact_rows(next, ground(feet), mu_, feet, a, d, adot, first);
   plus = qd_;
   lost = 0;
   impulses = {};
@@ -658,9 +674,9 @@ inline bool ContactPlant::impact(const ContactMode& next, Vector9<double>& plus,
 // lands sliding (stopped along the normal only), and if it still would, that point is left out
 // (it separates). True if a point landed.
 inline bool ContactPlant::touchdown(double t, std::array<std::array<bool, foot_points>, 2> touching) noexcept {
-  const std::array<GroundFrame, 2> g = ground(q_);
-  FootKinematics<double> fk[2];
-  for (Side side : {Side::left, Side::right}) foot_kinematics(truth_, side, q_, qd_, fk[static_cast<std::size_t>(side)]);
+  // The feet's Jacobians at q (impact() asks for the same state's terms: they stay valid).
+  const FootKinematics<double>(&fk)[2] = terms_at(q_, qd_).feet;
+  const std::array<GroundFrame, 2> g = ground(fk);
   std::array<bool, 2> sliding{};
   for (int attempt = 0; attempt < 8; ++attempt) {
     ContactMode next = mode_;
@@ -752,7 +768,7 @@ inline PlantStatus ContactPlant::advance(double t, double span, int substeps, co
       // A point in the air that ends below the ground: locate its touchdown.
       std::array<std::array<double, foot_points>, 2> gap0{}, gap1{};
       gap0 = gap_;  // settle's, at q0
-      point_gaps(q1, gap1);
+      point_gaps(q1, qd1, gap1);
       std::size_t ds = 2, dp = 0;
       double deepest = -1e-10;
       for (std::size_t s = 0; s < 2; ++s)
@@ -778,7 +794,7 @@ inline PlantStatus ContactPlant::advance(double t, double span, int substeps, co
             std::array<double, 2> sl{};
             if (!rk4(mode_, tau, s * remaining, &sol, qs, qds, w, cw, sl)) return PlantStatus::dynamics_failed;
             std::array<std::array<double, foot_points>, 2> gs{};
-            point_gaps(qs, gs);
+            point_gaps(qs, qds, gs);
             const double gv = gs[ds][dp];
             if (std::abs(gv) < 1e-12 || (hi - lo) < 1e-12) break;
             if (gv > 0) {
@@ -816,7 +832,7 @@ inline PlantStatus ContactPlant::advance(double t, double span, int substeps, co
       if (ds < 2) {
         // Every point in the air that is now on (or within a nanometre of) the ground lands.
         std::array<std::array<double, foot_points>, 2> gap{};
-        point_gaps(q_, gap);
+        point_gaps(q_, qd_, gap);
         std::array<std::array<bool, foot_points>, 2> lands{};
         for (std::size_t s = 0; s < 2; ++s)
           for (std::size_t p = 0; p < foot_points; ++p) lands[s][p] = !mode_.feet[s].on[p] && gap[s][p] < 1e-9;

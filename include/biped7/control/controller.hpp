@@ -48,8 +48,6 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/Householder>
-#include <Eigen/QR>
 
 #include "biped7/model/contact_state.hpp"
 #include "biped7/control/control_config.hpp"
@@ -177,14 +175,41 @@ ControlStatus hold_feet(const FloatingBaseParameters<Scalar>& par, const Contact
   // With three rows (a flat foot) J_b is square and the lift is direct (see lift).
   if (m == 3) return ControlStatus::ok;
   // x_b is fixed by x_j through J_b's range; the rest of J x = rhs, projected on U, is what the
-  // joint part must satisfy: B x_j = Uᵀ (rhs − ...). U from a Householder QR of J_b.
-  using Jb = Eigen::Matrix<Scalar, Eigen::Dynamic, 3, 0, 6, 3>;
-  const Jb jb = out.c.jacobian.leftCols(3);
-  const Eigen::HouseholderQR<Jb> qr(jb);
-  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> qfull(m, m);
-  qfull.setIdentity();
-  qfull.applyOnTheLeft(qr.householderQ());
-  out.u = qfull.rightCols(m - 3);
+  // joint part must satisfy: B x_j = Uᵀ (rhs − ...). U: the last m − 3 columns of Q in the
+  // Householder QR J_b = Q R, Q = H₀ H₁ H₂, H_k = I − τ_k v_k v_kᵀ (Eigen's convention; written
+  // out, since Eigen's QR and its Q run their general code at these sizes).
+  using std::sqrt;
+  Eigen::Matrix<Scalar, 6, 3> r, v = Eigen::Matrix<Scalar, 6, 3>::Zero();
+  r.topRows(m) = out.c.jacobian.leftCols(3);
+  Scalar tau[3];
+  for (int k = 0; k < 3; ++k) {
+    Scalar tail(0);
+    for (int i = k + 1; i < m; ++i) tail += r(i, k) * r(i, k);
+    const Scalar c0 = r(k, k);
+    v(k, k) = Scalar(1);
+    if (!(tail > Scalar(0))) {
+      tau[k] = Scalar(0);
+      continue;
+    }
+    Scalar beta = sqrt(c0 * c0 + tail);
+    if (c0 >= Scalar(0)) beta = -beta;
+    for (int i = k + 1; i < m; ++i) v(i, k) = r(i, k) / (c0 - beta);
+    tau[k] = (beta - c0) / beta;
+    for (int j = k + 1; j < 3; ++j) {
+      Scalar dot(0);
+      for (int i = k; i < m; ++i) dot += v(i, k) * r(i, j);
+      for (int i = k; i < m; ++i) r(i, j) -= tau[k] * dot * v(i, k);
+    }
+  }
+  out.u.setZero(m, m - 3);
+  for (int c = 0; c < m - 3; ++c) {
+    out.u(3 + c, c) = Scalar(1);
+    for (int k = 2; k >= 0; --k) {
+      Scalar dot(0);
+      for (int i = k; i < m; ++i) dot += v(i, k) * out.u(i, c);
+      for (int i = k; i < m; ++i) out.u(i, c) -= tau[k] * dot * v(i, k);
+    }
+  }
   out.b.noalias() = out.u.transpose() * out.c.jacobian.rightCols(6);
   Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3> bbt(m - 3, m - 3);
   bbt.noalias() = out.b * out.b.transpose();
@@ -229,8 +254,15 @@ void constraint_jdot(const FloatingBaseParameters<Scalar>& par, const ContactSta
   const Vector9<Scalar> plus = qd + v, minus = qd - v;
   FootKinematics<Scalar> fp[2], fm[2];
   for (Side side : {Side::left, Side::right}) {
-    if ((side == Side::left ? contacts.left : contacts.right) == FootContact::free) continue;
     const auto i = static_cast<std::size_t>(side);
+    if ((side == Side::left ? contacts.left : contacts.right) == FootContact::free) {
+      // Not read; zero all the same (GCC cannot see that contact_constraints skips a free foot).
+      fp[i].position.setZero();
+      fp[i].jacobian.setZero();
+      fp[i].jdot_qd.setZero();
+      fm[i] = fp[i];
+      continue;
+    }
     foot_kinematics(par, side, q, plus, fp[i]);
     foot_kinematics(par, side, q, minus, fm[i]);
   }
@@ -281,10 +313,26 @@ void split_generalized_force(const HeldFeet<Scalar>& held, const Vector9<Scalar>
       e.row(3 + points + 2 * f + 1) = mu * held.foot_normal.row(f) + held.foot_tangent.row(f);
     }
     // With the conditions S held as equalities, λ = W⁻¹ e_Sᵀ x where (e_S W⁻¹ e_Sᵀ) x = r_S:
-    // every candidate is a principal block of one Gram matrix e W⁻¹ eᵀ.
-    // (Coefficient-wise products: Eigen's blocked product kernel costs more at these sizes.)
-    const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 11> y = held.w_inv.lazyProduct(e.transpose());
-    const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 11, 11> gram = e.lazyProduct(y);
+    // every candidate is a principal block of one Gram matrix e W⁻¹ eᵀ, and its feasibility is
+    // read from the columns of S. A column c of y = W⁻¹ eᵀ and of the Gram matrix is computed
+    // when a candidate first needs it (most splits end at the first candidate, which needs three).
+    Eigen::Matrix<Scalar, 6, 11> y;
+    Eigen::Matrix<Scalar, 11, 11> gram;
+    bool computed[11] = {};
+    const auto column = [&](int c) {
+      if (computed[c]) return;
+      computed[c] = true;
+      for (int r = 0; r < m; ++r) {
+        Scalar v(0);
+        for (int j = 0; j < m; ++j) v += held.w_inv(r, j) * e(c, j);
+        y(r, c) = v;
+      }
+      for (int i = 0; i < n; ++i) {
+        Scalar v(0);
+        for (int r = 0; r < m; ++r) v += e(i, r) * y(r, c);
+        gram(i, c) = v;
+      }
+    };
     const Scalar load = abs(bb(1)), tolerance = Scalar(1e-9) * (load + Scalar(1));
     Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 8, 1> h(k);
     // The least λᵀ W λ with e λ = b_b and the inequalities `active` held as equalities: its
@@ -299,16 +347,12 @@ void split_generalized_force(const HeldFeet<Scalar>& held, const Vector9<Scalar>
         index[3 + i] = 3 + active[i];
         rhs(3 + i) = h(active[i]);
       }
+      for (int i = 0; i < rows; ++i) column(index[i]);
       Eigen::Matrix<Scalar, 6, 6> block;
       for (int i = 0; i < rows; ++i)
         for (int j = 0; j <= i; ++j) block(i, j) = gram(index[i], index[j]);
-      Eigen::Matrix<Scalar, 6, 1> d_inv;
-      if (!dynamics_detail::ldlt_in_place<Scalar, 6>(block, d_inv, rows)) return false;
-      if (!dynamics_detail::pivots_above<Scalar, 6>(d_inv, rows, Scalar(1e-12))) return false;  // dependent
       x.head(rows) = rhs.head(rows);
-      dynamics_detail::forward_substitute<Scalar, 6>(block, x, rows);
-      x.head(rows) = x.head(rows).cwiseProduct(d_inv.head(rows));
-      dynamics_detail::back_substitute<Scalar, 6>(block, x, rows);
+      if (!dynamics_detail::ldlt_solve<Scalar, 6>(block, x, rows, Scalar(1e-12))) return false;  // dependent
       cost = rhs.head(rows).dot(x.head(rows));
       if (check)
         for (int i = 0; i < k; ++i) {
@@ -322,7 +366,7 @@ void split_generalized_force(const HeldFeet<Scalar>& held, const Vector9<Scalar>
     };
     const auto multipliers = [&](int count) {
       lambda.setZero(m);
-      for (int j = 0; j < 3 + count; ++j) lambda.noalias() += y.col(index[j]) * x(j);
+      for (int j = 0; j < 3 + count; ++j) lambda.noalias() += y.col(index[j]).head(m) * x(j);
     };
     bool found = false;
     int active[3] = {0, 0, 0};

@@ -176,7 +176,9 @@ void generalized_forces_and_feet(const FloatingBaseParameters<Scalar>& par,
   generalized_forces_and_feet(par, q, qd, qdd, cos_th, sin_th, b, feet);
 }
 
-/// The constraint rows of one foot's contact (appended to `out`), from its kinematics.
+/// The constraint rows of one foot's contact, from its kinematics, written after out.rows rows
+/// (`out` already sized for them: contact_constraints sizes it once, since resizing a
+/// column-major matrix's rows moves every entry).
 template <class Scalar>
 void append_foot_constraint(Side side, FootContact contact, const FootKinematics<Scalar>& fk,
                             ContactConstraints<Scalar>& out) noexcept {
@@ -184,8 +186,6 @@ void append_foot_constraint(Side side, FootContact contact, const FootKinematics
   const int point = static_cast<int>(contact_point(contact));
   const int r0 = out.rows;
   const int n = constraint_count(contact);
-  out.jacobian.conservativeResize(r0 + n, 9);  // within the fixed maximum: no allocation
-  out.jdot_qd.conservativeResize(r0 + n);
   out.jacobian.template middleRows<2>(r0) = fk.jacobian.template middleRows<2>(2 * point);
   out.jdot_qd.template segment<2>(r0) = fk.jdot_qd.template segment<2>(2 * point);
   if (contact == FootContact::flat) {
@@ -204,8 +204,9 @@ template <class Scalar>
 void contact_constraints(const ContactState& contacts, const FootKinematics<Scalar> (&feet)[2],
                          ContactConstraints<Scalar>& out) noexcept {
   out.rows = 0;
-  out.jacobian.resize(0, 9);
-  out.jdot_qd.resize(0);
+  const int rows = constraint_count(contacts.left) + constraint_count(contacts.right);
+  out.jacobian.resize(rows, 9);  // within the fixed maximum: no allocation
+  out.jdot_qd.resize(rows);
   append_foot_constraint(Side::left, contacts.left, feet[0], out);
   append_foot_constraint(Side::right, contacts.right, feet[1], out);
 }

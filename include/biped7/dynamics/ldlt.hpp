@@ -24,11 +24,12 @@ decltype(auto) fixed_vector(const Eigen::MatrixBase<D>& v) noexcept {
 
 /// In-place L D L^T factorization of a symmetric positive definite n×n matrix (n ≤ MaxN,
 /// lower triangle read): on return the strict lower triangle holds the unit lower factor L and `d_inv` the
-/// inverses of D. No square roots; the fixed bounds let the compiler unroll. Returns false if
-/// a pivot is not positive (the matrix is not positive definite).
-template <class Scalar, int MaxN>
+/// inverses of D. No square roots. Returns false if a pivot is not positive (the matrix is not
+/// positive definite). Here and below the size `n` is an int or, for code unrolled at one size,
+/// std::integral_constant<int, n>.
+template <class Scalar, int MaxN, class Count = int>
 bool ldlt_in_place(Eigen::Matrix<Scalar, MaxN, MaxN>& a, Eigen::Matrix<Scalar, MaxN, 1>& d_inv,
-                   int n = MaxN) noexcept {
+                   Count n = MaxN) noexcept {
   for (int j = 0; j < n; ++j) {
     // a(j, k) for k < j holds L(j, k) D(k); turn it into L(j, k) after use.
     Scalar dj = a(j, j);
@@ -48,8 +49,8 @@ bool ldlt_in_place(Eigen::Matrix<Scalar, MaxN, MaxN>& a, Eigen::Matrix<Scalar, M
 
 /// Whether every pivot D of ldlt_in_place (given as its d_inv) is above `ratio` times the
 /// largest: dependent rows leave a pivot at rounding level.
-template <class Scalar, int MaxN>
-bool pivots_above(const Eigen::Matrix<Scalar, MaxN, 1>& d_inv, int n, const Scalar& ratio) noexcept {
+template <class Scalar, int MaxN, class Count>
+bool pivots_above(const Eigen::Matrix<Scalar, MaxN, 1>& d_inv, Count n, const Scalar& ratio) noexcept {
   Scalar largest(0), smallest(0);  // of d_inv: the inverse pivots
   for (int i = 0; i < n; ++i) {
     if (i == 0 || d_inv(i) > largest) largest = d_inv(i);
@@ -59,17 +60,47 @@ bool pivots_above(const Eigen::Matrix<Scalar, MaxN, 1>& d_inv, int n, const Scal
 }
 
 /// x ← L⁻¹ x (unit lower L from ldlt_in_place).
-template <class Scalar, int MaxN, class X>
-void forward_substitute(const Eigen::Matrix<Scalar, MaxN, MaxN>& l, X& x, int n = MaxN) noexcept {
+template <class Scalar, int MaxN, class X, class Count = int>
+void forward_substitute(const Eigen::Matrix<Scalar, MaxN, MaxN>& l, X& x, Count n = MaxN) noexcept {
   for (int j = 0; j < n; ++j)
     for (int i = j + 1; i < n; ++i) x(i) -= l(i, j) * x(j);
 }
 
 /// x ← L⁻ᵀ x.
-template <class Scalar, int MaxN, class X>
-void back_substitute(const Eigen::Matrix<Scalar, MaxN, MaxN>& l, X& x, int n = MaxN) noexcept {
+template <class Scalar, int MaxN, class X, class Count = int>
+void back_substitute(const Eigen::Matrix<Scalar, MaxN, MaxN>& l, X& x, Count n = MaxN) noexcept {
   for (int j = n - 1; j >= 0; --j)
     for (int i = j + 1; i < n; ++i) x(j) -= l(i, j) * x(i);
+}
+
+namespace ldlt_sizes {
+template <int N, class Scalar, int MaxN, class X>
+bool solve(Eigen::Matrix<Scalar, MaxN, MaxN>& a, X& x, const Scalar& ratio) noexcept {
+  const std::integral_constant<int, N> n{};
+  Eigen::Matrix<Scalar, MaxN, 1> d_inv;
+  if (!ldlt_in_place<Scalar, MaxN>(a, d_inv, n) || !pivots_above<Scalar, MaxN>(d_inv, n, ratio)) return false;
+  forward_substitute<Scalar, MaxN>(a, x, n);
+  for (int i = 0; i < N; ++i) x(i) *= d_inv(i);
+  back_substitute<Scalar, MaxN>(a, x, n);
+  return true;
+}
+}  // namespace ldlt_sizes
+
+/// x ← a⁻¹ x for the symmetric positive definite leading n×n block of a (1 ≤ n ≤ MaxN ≤ 6; its
+/// lower triangle read, then overwritten by ldlt_in_place), by code unrolled at each size. False
+/// if a pivot is not positive or not above `ratio` times the largest (pivots_above).
+template <class Scalar, int MaxN, class X>
+bool ldlt_solve(Eigen::Matrix<Scalar, MaxN, MaxN>& a, X& x, int n, const Scalar& ratio) noexcept {
+  static_assert(MaxN <= 6, "sizes up to 6 are unrolled");
+  switch (n) {
+    case 1: return ldlt_sizes::solve<1>(a, x, ratio);
+    case 2: if constexpr (MaxN >= 2) return ldlt_sizes::solve<2>(a, x, ratio); else return false;
+    case 3: if constexpr (MaxN >= 3) return ldlt_sizes::solve<3>(a, x, ratio); else return false;
+    case 4: if constexpr (MaxN >= 4) return ldlt_sizes::solve<4>(a, x, ratio); else return false;
+    case 5: if constexpr (MaxN >= 5) return ldlt_sizes::solve<5>(a, x, ratio); else return false;
+    case 6: if constexpr (MaxN >= 6) return ldlt_sizes::solve<6>(a, x, ratio); else return false;
+    default: return false;
+  }
 }
 
 }  // namespace dynamics_detail
