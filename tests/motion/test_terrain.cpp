@@ -3,8 +3,8 @@
 // stands on, the riser of a stairs step, D_s/2 along the step's own segment; the ground the
 // polyline through those points, 2 m beyond both ends. Level ground, a slope, stairs up and
 // down, a crest and a valley: the footholds, the profile, height() (a riser's top), the stair
-// nosings and convex corners, sole_gaps()/clearance() for soles above, across and into a nosing,
-// and the refusal of a terrain without steps. Double and long double.
+// nosings and convex corners, normal() and height_and_normal(), sole_gaps()/clearance() for
+// soles above, across and into a nosing, and the refusal of a terrain without steps. Double and long double.
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -201,6 +201,37 @@ TYPED_TEST(TerrainTyped, CrestAndValley) {
   // Down a slope onto level ground: the kink is concave, no corner.
   const Terrain<S> valley(walk_on({slope(-6, 2), level(2)}));
   EXPECT_TRUE(valley.corners().empty());
+}
+
+// normal(): up on a tread (also at a riser's x: the tread at its top), (−sin λ, cos λ) on a
+// slope and beyond its ends; on the slope's crest the edge whose height is height(x). And
+// height_and_normal() returns height() and normal() exactly, at every vertex and either side.
+TYPED_TEST(TerrainTyped, NormalIsTheEdgeUnderThePoint) {
+  using S = TypeParam;
+  const auto expect_normal = [](const Terrain<S>& t, double x, double nx, double nz) {
+    const Vector2<S> n = t.normal(S(x));
+    EXPECT_NEAR(static_cast<double>(n.x()), nx, 1e-15) << x;
+    EXPECT_NEAR(static_cast<double>(n.y()), nz, 1e-15) << x;
+  };
+  const Terrain<S> up(walk_on({stairs(0.1, 3)}));
+  for (double x : {-3.0, 0.1, 0.25, 0.3, 0.75, 5.0}) expect_normal(up, x, 0, 1);
+  const Terrain<S> down(walk_on({stairs(-0.1, 3)}));
+  for (double x : {0.1, 0.25, 0.3, 0.75}) expect_normal(down, x, 0, 1);
+  const biped7::GaitParams hill = walk_on({slope(10, 2), level(2)});
+  const Terrain<S> crest(hill);
+  const double l = static_cast<double>(S(hill.terrain[0].angle()));
+  const double c = std::cos(l), s = std::sin(l);
+  for (double x : {-4.0, 0.2, 1.25 * c - 0.01}) expect_normal(crest, x, -s, c);
+  for (double x : {1.25 * c + 0.01, 6.0}) expect_normal(crest, x, 0, 1);
+  for (const Terrain<S>* t : {&up, &down, &crest})
+    for (const Vector2<S>& v : t->profile())
+      for (const S x : {std::nextafter(v.x(), S(-10)), v.x(), std::nextafter(v.x(), S(10))}) {
+        S height(-1);
+        Vector2<S> normal(S(0), S(0));
+        t->height_and_normal(x, height, normal);
+        EXPECT_EQ(height, t->height(x)) << static_cast<double>(x);
+        EXPECT_EQ(normal, t->normal(x)) << static_cast<double>(x);
+      }
 }
 
 TEST(Terrain, SegmentsAreNumberedInTheTerrainList) {

@@ -423,6 +423,8 @@ class ContactPlant {
   struct StateTerms {
     DynamicsTerms<double> terms;
     FootKinematics<double> feet[2];
+    std::array<std::array<double, foot_points>, 2> gap{};  // point_gaps, once asked for
+    bool has_gap = false;
   };
   // Those of (q, q̇), kept until another state is asked for: a reference to them is valid until then.
   const StateTerms& terms_at(const Vector9<double>& q, const Vector9<double>& qd) const noexcept;
@@ -476,6 +478,7 @@ inline const ContactPlant::StateTerms& ContactPlant::terms_at(const Vector9<doub
                                                               const Vector9<double>& qd) const noexcept {
   if (!(q.array() == terms_q_.array()).all() || !(qd.array() == terms_qd_.array()).all()) {
     dynamics_terms_and_feet(truth_, q, qd, terms_.terms, terms_.feet);
+    terms_.has_gap = false;
     terms_q_ = q;
     terms_qd_ = qd;
   }
@@ -494,14 +497,22 @@ inline void ContactPlant::point_gaps(const FootKinematics<double> (&fk)[2],
     for (std::size_t p = 0; p < foot_points; ++p) {
       const double x = fk[s].position(2 * static_cast<Eigen::Index>(p));
       const double z = fk[s].position(2 * static_cast<Eigen::Index>(p) + 1);
+      double height = 0;
+      Vector2<double> normal;
+      terrain_.height_and_normal(x, height, normal);
       // Along the normal of the plane under the point: the vertical gap times its cosine.
-      gap[s][p] = (z - terrain_.height(x)) * terrain_.normal(x).y();
+      gap[s][p] = (z - height) * normal.y();
     }
 }
 
 inline void ContactPlant::point_gaps(const Vector9<double>& q, const Vector9<double>& qd,
                                      std::array<std::array<double, foot_points>, 2>& gap) const noexcept {
-  point_gaps(terms_at(q, qd).feet, gap);
+  const StateTerms& at = terms_at(q, qd);
+  if (!at.has_gap) {
+    point_gaps(at.feet, terms_.gap);
+    terms_.has_gap = true;
+  }
+  gap = at.gap;
 }
 
 inline void ContactPlant::record(double t, Side side, std::size_t point, bool made, double speed, double lost) noexcept {
@@ -523,7 +534,7 @@ inline DynamicsStatus ContactPlant::settle(double t, const Vector6<double>& tau,
   // The state's terms, after update_slip (whose impact may have changed q̇).
   const StateTerms& at = terms_at(q_, qd_);
   std::array<std::array<double, foot_points>, 2>& gap = gap_;
-  point_gaps(at.feet, gap);
+  point_gaps(q_, qd_, gap);
   std::array<std::array<bool, foot_points>, 2> released{};
   DynamicsStatus st = DynamicsStatus::ok;
   for (int iteration = 0; iteration < 12; ++iteration) {

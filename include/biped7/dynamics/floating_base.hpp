@@ -335,12 +335,8 @@ DynamicsStatus forward_dynamics(const FloatingBaseParameters<Scalar>& par,
     for (int c = r; c < rows; ++c) a(c, r) = dz.dot(z.col(c));
     rhs(r) = -(rhs(r) + dz.dot(y));
   }
-  Eigen::Matrix<Scalar, 6, 1> a_inv;
-  if (!dynamics_detail::ldlt_in_place<Scalar, 6>(a, a_inv, rows))
-    return DynamicsStatus::singular_constraints;
-  dynamics_detail::forward_substitute<Scalar, 6>(a, rhs, rows);
-  for (int r = 0; r < rows; ++r) rhs(r) *= a_inv(r);
-  dynamics_detail::back_substitute<Scalar, 6>(a, rhs, rows);
+  // Positive pivots are the only test (ratio 0): rows ≥ 2 here, a flight returned above.
+  if (!dynamics_detail::ldlt_solve<Scalar, 6>(a, rhs, rows, Scalar(0))) return DynamicsStatus::singular_constraints;
   out.lambda.resize(rows);
   for (int r = 0; r < rows; ++r) {
     out.lambda(r) = rhs(r);

@@ -124,62 +124,26 @@ class Terrain {
 
   /// Ground height at `x` in [m] (at a riser, its top); the end pieces are extended.
   Scalar height(const Scalar& x) const noexcept {
-    const std::size_t n = vertices_.size();
-    if (x <= vertices_.front().x()) return extend(vertices_[0], vertices_[1], x);
-    if (x >= vertices_.back().x()) return extend(vertices_[n - 2], vertices_[n - 1], x);
-    bool found = false;
-    Scalar best(0);
-    // The profile runs forward (x never decreases; a riser is a vertical edge), so binary-search
-    // the first edge that reaches x and scan only the edges that start at or before it: a long
-    // walk's terrain costs log(vertices), not vertices, per query.
-    const auto reaches = std::lower_bound(vertices_.begin() + 1, vertices_.end(), x,
-                                          [](const Vector2<Scalar>& v, const Scalar& at) { return v.x() < at; });
-    for (auto i = static_cast<std::size_t>(reaches - vertices_.begin()) - 1; i + 1 < n && !(vertices_[i].x() > x);
-         ++i) {
-      const Vector2<Scalar>& a = vertices_[i];
-      const Vector2<Scalar>& b = vertices_[i + 1];
-      if (x < a.x() || x > b.x()) continue;
-      const Scalar z = b.x() > a.x() ? a.y() + (b.y() - a.y()) * (x - a.x()) / (b.x() - a.x())
-                                     : (a.y() > b.y() ? a.y() : b.y());
-      if (!found || z > best) best = z;
-      found = true;
-    }
-    return best;
+    const Vector2<Scalar>* a = nullptr;
+    const Vector2<Scalar>* b = nullptr;
+    return edge_under(x, a, b);
   }
 
   /// The ground's upward unit normal at `x`: that of the sloped or level edge whose height is
   /// height(x) (at a riser, the tread at its top); the end pieces are extended.
   Vector2<Scalar> normal(const Scalar& x) const noexcept {
-    using std::sqrt;
-    const std::size_t n = vertices_.size();
-    const Vector2<Scalar>* best_a = &vertices_[0];
-    const Vector2<Scalar>* best_b = &vertices_[1];
-    if (x >= vertices_.back().x()) {
-      best_a = &vertices_[n - 2];
-      best_b = &vertices_[n - 1];
-    } else if (x > vertices_.front().x()) {
-      bool found = false;
-      Scalar best(0);
-      // As in height(): the first edge that reaches x, then those that start at or before it.
-      const auto reaches = std::lower_bound(vertices_.begin() + 1, vertices_.end(), x,
-                                            [](const Vector2<Scalar>& v, const Scalar& at) { return v.x() < at; });
-      for (auto i = static_cast<std::size_t>(reaches - vertices_.begin()) - 1; i + 1 < n; ++i) {
-        const Vector2<Scalar>& a = vertices_[i];
-        const Vector2<Scalar>& b = vertices_[i + 1];
-        if (a.x() > x) break;
-        if (!(b.x() > a.x()) || x > b.x()) continue;
-        const Scalar z = a.y() + (b.y() - a.y()) * (x - a.x()) / (b.x() - a.x());
-        if (!found || z > best) {
-          best = z;
-          best_a = &a;
-          best_b = &b;
-        }
-        found = true;
-      }
-    }
-    const Vector2<Scalar> d = *best_b - *best_a;
-    const Scalar length = sqrt(d.x() * d.x() + d.y() * d.y());
-    return Vector2<Scalar>(-d.y() / length, d.x() / length);
+    const Vector2<Scalar>* a = nullptr;
+    const Vector2<Scalar>* b = nullptr;
+    edge_under(x, a, b);
+    return unit_normal(*a, *b);
+  }
+
+  /// height(x) and normal(x) from one search of the profile.
+  void height_and_normal(const Scalar& x, Scalar& height, Vector2<Scalar>& normal) const noexcept {
+    const Vector2<Scalar>* a = nullptr;
+    const Vector2<Scalar>* b = nullptr;
+    height = edge_under(x, a, b);
+    normal = unit_normal(*a, *b);
   }
 
   /// The vertical gaps of a straight sole from `heel` to `toe` (world, heel.x < toe.x) above
@@ -215,9 +179,56 @@ class Terrain {
   }
 
  private:
+  // The height at x of the line through edge [a, b] (of a vertical edge, its top).
   static Scalar extend(const Vector2<Scalar>& a, const Vector2<Scalar>& b, const Scalar& x) noexcept {
     if (!(b.x() > a.x())) return a.y() > b.y() ? a.y() : b.y();
     return a.y() + (b.y() - a.y()) * (x - a.x()) / (b.x() - a.x());
+  }
+
+  static Vector2<Scalar> unit_normal(const Vector2<Scalar>& a, const Vector2<Scalar>& b) noexcept {
+    using std::sqrt;
+    const Vector2<Scalar> d = b - a;
+    const Scalar length = sqrt(d.x() * d.x() + d.y() * d.y());
+    return Vector2<Scalar>(-d.y() / length, d.x() / length);
+  }
+
+  // The ground height at x (at a riser, its top) and in [a, b] the sloped or level edge whose
+  // height that is (at a riser, the tread at its top); beyond the profile's ends, the end edge
+  // extended.
+  Scalar edge_under(const Scalar& x, const Vector2<Scalar>*& a_out, const Vector2<Scalar>*& b_out) const noexcept {
+    const std::size_t n = vertices_.size();
+    a_out = &vertices_[0];
+    b_out = &vertices_[1];
+    if (x <= vertices_.front().x()) return extend(vertices_[0], vertices_[1], x);
+    if (x >= vertices_.back().x()) {
+      a_out = &vertices_[n - 2];
+      b_out = &vertices_[n - 1];
+      return extend(vertices_[n - 2], vertices_[n - 1], x);
+    }
+    bool found = false, found_sloped = false;
+    Scalar best(0), best_sloped(0);
+    // The profile runs forward (x never decreases; a riser is a vertical edge), so binary-search
+    // the first edge that reaches x and scan only the edges that start at or before it: a long
+    // walk's terrain costs log(vertices), not vertices, per query.
+    const auto reaches = std::lower_bound(vertices_.begin() + 1, vertices_.end(), x,
+                                          [](const Vector2<Scalar>& v, const Scalar& at) { return v.x() < at; });
+    for (auto i = static_cast<std::size_t>(reaches - vertices_.begin()) - 1; i + 1 < n && !(vertices_[i].x() > x);
+         ++i) {
+      const Vector2<Scalar>& a = vertices_[i];
+      const Vector2<Scalar>& b = vertices_[i + 1];
+      if (x < a.x() || x > b.x()) continue;
+      const Scalar z = extend(a, b, x);
+      if (!found || z > best) best = z;
+      found = true;
+      if (!(b.x() > a.x())) continue;  // a riser has no normal of its own
+      if (!found_sloped || z > best_sloped) {
+        best_sloped = z;
+        a_out = &a;
+        b_out = &b;
+      }
+      found_sloped = true;
+    }
+    return best;
   }
 
   std::vector<int> step_segment_;
