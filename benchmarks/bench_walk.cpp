@@ -13,6 +13,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "biped7/core/error.hpp"
 #include "biped7/io/gait_config.hpp"
 #include "biped7/io/gait_csv.hpp"
 #include "biped7/io/urdf_loader.hpp"
@@ -33,10 +34,16 @@ void BM_WalkWithCsv(benchmark::State& state) {
   std::FILE* sink = std::fopen("/dev/null", "w");
   double walked = 0;
   for (auto _ : state) {
-    const biped7::WalkEvaluator<double> walk = biped7::make_walk(model, params);  // the plan is part of the job
-    const biped7::WalkSummary summary = biped7::write_walk_csv(walk, sink, false, 2);
-    walked = summary.duration;
-    benchmark::DoNotOptimize(summary.min_margin);
+    try {
+      const biped7::WalkEvaluator<double> walk = biped7::make_walk(model, params);  // the plan is part of the job
+      const biped7::WalkSummary summary = biped7::write_walk_csv(walk, sink, false, 2);
+      walked = summary.duration;
+      benchmark::DoNotOptimize(summary.min_margin);
+    } catch (const biped7::Error& e) {
+      // A walk the CLI refuses (its status 4) is this benchmark's failure, not the run's end.
+      state.SkipWithError(e.what());
+      break;
+    }
   }
   std::fclose(sink);
   state.counters["walked_s"] = walked;
