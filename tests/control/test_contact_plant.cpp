@@ -4,7 +4,9 @@
 // energy bookkeeping through impacts and slips against the witness's energies.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -282,44 +284,54 @@ TEST(ContactPlant, AFootOutsideTheFrictionConeSlidesOnItsEdge) {
   EXPECT_GE(sliding, 1);
 }
 
-// Energy: dropped from 5 mm moving forward at 0.5 m/s onto ground with μ = 0.3 while computed
-// torque holds the standing pose, the robot lands (impacts), slides and stops; the work of the
-// torques equals the change of mechanical energy (the witness's kinetic and potential energies)
-// plus the impact and friction losses, to 1e-6 of the energies involved, at every control
-// instant. Four RK4 steps per 1 ms period: a sliding foot under computed torque at one step per
-// period is unstable (its stick–slip changes are met only at step ends).
+// Energy: dropped from a few millimetres moving forward at 0.5 m/s onto ground with μ = 0.3 while
+// computed torque holds the standing pose, the robot lands (impacts), slides and stops; the work
+// of the torques equals the change of mechanical energy (the witness's kinetic and potential
+// energies) plus the impact and friction losses, to 1e-6 of the energies involved, at every
+// control instant. Four RK4 steps per 1 ms period: a sliding foot under computed torque at one
+// step per period is unstable (its stick–slip changes are met only at step ends). The landing
+// is chaotic: from 5 mm, a drop 1e-12 m higher turned a friction loss of 0.30 J into 1.0 J and
+// an impact loss of 6.9 J into 16.3 J. So three drops are balanced, and each must show both
+// losses (impacts over 1 J, friction over 0.1 J and slip over 1 mm; the least measured were
+// 6.9 J, 0.27 J and 1.9 mm), whatever the rounding makes of its landing.
 TEST(ContactPlant, WorkEqualsEnergyChangePlusImpactAndFrictionLosses) {
   const Standing& s = standing();
   const PlanarTree<9> tree = make_floating_base_tree(table1_model(), g);
-  ContactPlant plant = s.plant(0.3);
-  Vector9<double> q = s.q, qd = Vector9<double>::Zero();
-  q(1) += 0.005;
-  qd(0) = 0.5;
-  ComputedTorqueController<double> hold(s.par, ControlGains{});
-  JointReference<double> pose;
-  pose.q = s.q.tail<6>();
-  plant.reset(q, qd, ContactState{});
-  const auto energy = [&] {
-    return kinetic_energy<double, 9>(tree, plant.q(), plant.qd()) + potential_energy<double, 9>(tree, plant.q());
-  };
-  const double e0 = energy();
-  double worst = 0, scale = 0;
-  for (double t = 0; t < 1.0; t += 0.001) {
-    // The feet as they are on the ground, or flat while in the air.
-    Vector6<double> tau;
-    if (hold.compute(plant.mode().state(), plant.q(), plant.qd(), pose, tau) != ControlStatus::ok) {
-      ASSERT_EQ(hold.compute(both_flat(), plant.q(), plant.qd(), pose, tau), ControlStatus::ok);
+  for (double drop : {0.004, 0.005, 0.006}) {
+    SCOPED_TRACE("drop " + std::to_string(drop) + " m");
+    ContactPlant plant = s.plant(0.3);
+    Vector9<double> q = s.q, qd = Vector9<double>::Zero();
+    q(1) += drop;
+    qd(0) = 0.5;
+    ComputedTorqueController<double> hold(s.par, ControlGains{});
+    JointReference<double> pose;
+    pose.q = s.q.tail<6>();
+    plant.reset(q, qd, ContactState{});
+    const auto energy = [&] {
+      return kinetic_energy<double, 9>(tree, plant.q(), plant.qd()) + potential_energy<double, 9>(tree, plant.q());
+    };
+    const double e0 = energy();
+    double worst = 0, scale = 0;
+    for (double t = 0; t < 1.0; t += 0.001) {
+      // The feet as they are on the ground, or flat while in the air.
+      Vector6<double> tau;
+      if (hold.compute(plant.mode().state(), plant.q(), plant.qd(), pose, tau) != ControlStatus::ok) {
+        ASSERT_EQ(hold.compute(both_flat(), plant.q(), plant.qd(), pose, tau), ControlStatus::ok);
+      }
+      plant.clear_events();
+      ASSERT_EQ(plant.advance(t, 0.001, 4, tau), PlantStatus::ok) << "t = " << t;
+      const double balance = plant.work() - (energy() - e0) - plant.impact_loss() - plant.friction_loss();
+      worst = std::max(worst, std::abs(balance));
+      scale = std::max({scale, std::abs(plant.work()), plant.impact_loss() + plant.friction_loss()});
     }
-    plant.clear_events();
-    ASSERT_EQ(plant.advance(t, 0.001, 4, tau), PlantStatus::ok) << "t = " << t;
-    const double balance = plant.work() - (energy() - e0) - plant.impact_loss() - plant.friction_loss();
-    worst = std::max(worst, std::abs(balance));
-    scale = std::max({scale, std::abs(plant.work()), plant.impact_loss() + plant.friction_loss()});
+    std::printf("drop %.3f m: impact loss %.3f J, friction loss %.3f J, slip %.4f m, worst balance %.2e J of %.2f J\n",
+                drop, plant.impact_loss(), plant.friction_loss(), plant.slip_distance()[0] + plant.slip_distance()[1],
+                worst, scale);
+    EXPECT_GT(plant.impact_loss(), 1.0);
+    EXPECT_GT(plant.friction_loss(), 0.1);
+    EXPECT_GT(plant.slip_distance()[0] + plant.slip_distance()[1], 1e-3);
+    EXPECT_LT(worst, 1e-6 * scale) << "worst " << worst << " J of " << scale << " J";
   }
-  EXPECT_GT(plant.impact_loss(), 1.0);
-  EXPECT_GT(plant.friction_loss(), 1.0);
-  EXPECT_GT(plant.slip_distance()[0] + plant.slip_distance()[1], 1e-3);
-  EXPECT_LT(worst, 1e-6 * scale) << "worst " << worst << " J of " << scale << " J";
 }
 
 // When one sliding foot sticks, the other slides on: the stop removes the stopping foot's slip

@@ -2,7 +2,8 @@
 // breakpoint exactly, eq. (8) and the standing start and stop, C² continuity at every knot (both
 // sides), Huang's periodic hip on steady steps (the periodic spline through the block's
 // breakpoints, built here), spline vs Vandermonde, no foot below the ground and the stair edges
-// cleared (measured from the feet's own points), long double against double; and the torso pitch,
+// cleared (measured from the feet's own points), long double against double, the phase and the
+// feet's contacts changing at the same instants over 100 steps; and the torso pitch,
 // constant or the profile given by set_torso_pitch (against the profile's polynomials written out
 // here).
 #include <algorithm>
@@ -311,6 +312,50 @@ TEST(GaitPlan, TheBasePitchIsTheConstantTorsoPitchOrFollowsTheProfileGivenBySetT
     EXPECT_NEAR(s.base.pitch, one[0].at(t).value, 1e-14) << "t = " << t;
     EXPECT_NEAR(s.base.pitch_d, one[0].at(t).first, 1e-13) << "t = " << t;
     EXPECT_NEAR(s.base.pitch_dd, one[0].at(t).second, 1e-12) << "t = " << t;
+  }
+}
+
+// The support changes when the feet do, on every step of a long walk: at each lift-off (step k's
+// start plus T_d, the same sum the plan's phase uses) the front foot (swing k − 1) has just
+// landed flat and the rear one (swing k) is on its toe; one ulp before it the robot is still in
+// double support with the front foot on its heel, one ulp after in single support on a flat
+// stance foot with the rear one in the air. Times written as sums of T_c and T_d round apart on
+// some steps (the 73rd of the default walk): the witness is each foot's own contact state.
+TEST(GaitPlan, PhaseAndFeetChangeTogetherAtEveryLiftOff) {
+  const GaitParams p = biped7::testing::walk_on({biped7::testing::level(100)});
+  const GaitPlan<double> plan(table1_model(), p);
+  const GaitBreakpoints<double>& bp = plan.breakpoints();
+  ASSERT_EQ(plan.step_count(), 100);
+  for (int k = 1; k < plan.step_count(); ++k) {
+    SCOPED_TRACE("step " + std::to_string(k));
+    const SwingBreakpoints<double>& rear = bp.swings[static_cast<std::size_t>(k)];
+    const SwingBreakpoints<double>& front = bp.swings[static_cast<std::size_t>(k - 1)];
+    const double lift_off = bp.step_begin(k) + p.double_support_time;
+    EXPECT_EQ(rear.time[1], lift_off);
+    EXPECT_EQ(front.time[4], lift_off);
+    EXPECT_EQ(front.time[3], bp.step_begin(k));
+
+    const GaitSample<double> before = at(plan, std::nextafter(lift_off, 0.0));
+    EXPECT_EQ(before.phase, Phase::double_support);
+    EXPECT_EQ(before.foot(front.side).contact, FootContact::heel);
+    EXPECT_EQ(before.foot(rear.side).contact, FootContact::toe);
+
+    const GaitSample<double> at_lift_off = at(plan, lift_off);
+    EXPECT_EQ(at_lift_off.phase, Phase::single_support);
+    EXPECT_EQ(at_lift_off.support, front.side);
+    EXPECT_EQ(at_lift_off.foot(front.side).contact, FootContact::flat);
+    EXPECT_EQ(at_lift_off.foot(rear.side).contact, FootContact::toe);
+
+    const GaitSample<double> after = at(plan, std::nextafter(lift_off, 1e300));
+    EXPECT_EQ(after.phase, Phase::single_support);
+    EXPECT_EQ(after.foot(front.side).contact, FootContact::flat);
+    EXPECT_EQ(after.foot(rear.side).contact, FootContact::free);
+
+    // The strike: step k begins as the front foot's heel touches down.
+    const GaitSample<double> strike = at(plan, bp.step_begin(k));
+    EXPECT_EQ(strike.phase, Phase::double_support);
+    EXPECT_EQ(strike.foot(front.side).contact, FootContact::heel);
+    EXPECT_EQ(at(plan, std::nextafter(bp.step_begin(k), 0.0)).foot(front.side).contact, FootContact::free);
   }
 }
 

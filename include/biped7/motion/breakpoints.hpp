@@ -189,7 +189,6 @@ SwingBreakpoints<Scalar> swing_breakpoints(const Model& model, const GaitParams&
   using std::cos;
   const Terrain<Scalar>& terrain = g.terrain;
   const int n = terrain.step_count();
-  const Scalar tc = Scalar(p.cycle_time);
   const Scalar td = Scalar(p.double_support_time);
   const Scalar tm = Scalar(p.ankle_peak_time);
   const Scalar d = Scalar(p.step_length);
@@ -206,7 +205,10 @@ SwingBreakpoints<Scalar> swing_breakpoints(const Model& model, const GaitParams&
   const Vector2<Scalar> toe = leg.toe.cast<Scalar>();
   const Vector2<Scalar> heel = leg.heel.cast<Scalar>();
   const Scalar t0 = g.step_begin(k);
-  w.time = {t0, t0 + td, t0 + tm, t0 + tc, t0 + tc + td};
+  // The strike and the flat landing are step k + 1's start and its lift-off, computed as the
+  // plan's phase is (gait_plan.hpp), so that the support changes at the same instant as the feet.
+  const Scalar t1 = g.step_begin(k + 1);
+  w.time = {t0, t0 + td, t0 + tm, t1, t1 + td};
   // Eqs. (1)-(2), θ_a positive toe-up.
   w.angle = {w.start.angle, w.start.angle - qb, w.end.angle + qf, w.end.angle};
   // The contact points of the rotations (eqs. (3)-(7) are these rotations).

@@ -222,8 +222,9 @@ void GaitPlan<Scalar>::evaluate(const Scalar& t_in, GaitSample<Scalar>& out) con
     out.support = bp_.swings.back().side;
   } else {
     out.step = k;
-    out.phase = t - bp_.step_begin(k) < Scalar(params_.double_support_time) ? Phase::double_support
-                                                                        : Phase::single_support;
+    // The same sum as the rear foot's lift-off and the front foot's flat landing (breakpoints.hpp).
+    out.phase = t < bp_.step_begin(k) + Scalar(params_.double_support_time) ? Phase::double_support
+                                                                          : Phase::single_support;
     out.support = other(bp_.swings[static_cast<std::size_t>(k)].side);
   }
   const int k_now = k >= n ? n - 1 : k;
