@@ -13,7 +13,7 @@ milliseconds instead of biped7's instant rigid impact, and its friction cone is 
 states is how near they stay:
 - on the balanced gait neither falls, and over the whole walk MuJoCo's joints stay within
   JOINT_BOUND of biped7's and its base within BASE_BOUND: 1.6 to 2.5 times the largest
-  differences measured (joints 0.0093 rad; the base's x 0.015 m, z 0.0012 m, pitch 0.0072 rad;
+  differences measured (joints 0.0092 rad; the base's x 0.015 m, z 0.0012 m, pitch 0.0071 rad;
   a feed-forward 10 % too large in MuJoCo's run breaks them, pitch 0.025 rad), which changed
   by less than 10 % across MuJoCo's step (0.1 to 0.2 ms), contact time constant (1 to 4 ms) and
   sphere radius (0.5 to 2 mm): they come from the double supports, where the closed chain's
