@@ -35,16 +35,18 @@ void BM_Simulate10Steps(benchmark::State& state) {
 }
 BENCHMARK(BM_Simulate10Steps)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The two plants on the balanced gait (the default walk, 10 steps at 1 kHz, RK4), computed
-// torque with the exact model (on the contact plant a 30 % mass error loses the robot in its
-// first step, docs/reproduction.md): the stepping alone, the plan set up outside the timing
-// (target: the contact plant at least 100× real time). Arg 0: held, 1: contact.
+// The two plants on the balanced gait (the default walk, 10 steps at 1 kHz, RK4), the adaptive
+// controller with the exact model (on the contact plant a 30 % mass error loses the robot in its
+// first step, and computed torque loses it in step 7 where the rear heel lifts 1 ms early,
+// docs/reproduction.md): the stepping alone, the plan set up outside the timing (target: the
+// contact plant at least 100× real time). Arg 0: held, 1: contact. A run that stops or falls is
+// reported as an error, not timed.
 void BM_Simulate10StepsPlant(benchmark::State& state) {
   const biped7::Model model = biped7::load_model(BIPED7_BENCH_URDF);
   biped7::GaitParams gait;
   gait.terrain[0].steps = 10;
   biped7::SimulationOptions options;
-  options.controller = biped7::ControllerKind::computed_torque;
+  options.controller = biped7::ControllerKind::adaptive;
   options.plant = state.range(0) == 0 ? biped7::PlantKind::held : biped7::PlantKind::contact;
   double simulated = 0;
   biped7::SimulationRow row;
@@ -52,10 +54,13 @@ void BM_Simulate10StepsPlant(benchmark::State& state) {
     state.PauseTiming();
     auto sim = std::make_unique<biped7::Simulation>(model, gait, options);
     state.ResumeTiming();
-    while (!sim->done())
-      if (sim->step(row) != biped7::SimulationStatus::ok) state.SkipWithError("simulation stopped");
+    bool stopped = false;
+    while (!sim->done() && !stopped) stopped = sim->step(row) != biped7::SimulationStatus::ok;
     state.PauseTiming();
-    if (sim->result().fall != biped7::FallCause::none) state.SkipWithError("the robot fell");
+    if (stopped || sim->result().fall != biped7::FallCause::none) {
+      state.SkipWithError(stopped ? "simulation stopped" : "the robot fell");
+      break;  // the library's rule: no further timing calls after an error
+    }
     simulated = row.time;
     sim.reset();
     state.ResumeTiming();
