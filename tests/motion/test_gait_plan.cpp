@@ -319,8 +319,8 @@ TEST(GaitPlan, TheBasePitchIsTheConstantTorsoPitchOrFollowsTheProfileGivenBySetT
 // start plus T_d, the same sum the plan's phase uses) the front foot (swing k − 1) has just
 // landed flat and the rear one (swing k) is on its toe; one ulp before it the robot is still in
 // double support with the front foot on its heel, one ulp after in single support on a flat
-// stance foot with the rear one in the air. Times written as sums of T_c and T_d round apart on
-// some steps (the 73rd of the default walk): the witness is each foot's own contact state.
+// stance foot with the rear one in the air. Different sums of T_c and T_d for the same instant
+// round apart on some steps (the 5th, 7th, 14th, …): the witness is each foot's own contact state.
 TEST(GaitPlan, PhaseAndFeetChangeTogetherAtEveryLiftOff) {
   const GaitParams p = biped7::testing::walk_on({biped7::testing::level(100)});
   const GaitPlan<double> plan(table1_model(), p);

@@ -91,8 +91,10 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, BalancedAtTable1Hips,
                          testing::ScenarioTestName());
 
 // The default walk (the default configuration, balanced hips) is balanced however long: the plan's
-// support phase and its feet change at the same instants on every step (the 73rd step once put a
-// sample in single support with the stance foot still on its heel, and the walk was refused).
+// support phase and its feet change at the same instants on every step. Were they decided by
+// different sums of the same times, those would round apart on some steps (the 73rd of this walk
+// among them), a sample would fall in single support with the stance foot still on its heel, and
+// the walk would be refused.
 TEST(HipBalance, TheDefaultWalkOf100StepsIsBalanced) {
   GaitParams params;
   ASSERT_EQ(params.hip_motion, HipMotion::balanced);
@@ -112,8 +114,8 @@ TEST(HipBalance, TheDefaultWalkOf100StepsIsBalanced) {
 // uphill; docs/reproduction.md.) Measured: level 155.1 -> 195.3 N·m peak, 61.9 -> 87.0 RMS;
 // +10° 192.4 -> 211.6, 62.5 -> 88.3; -8° 156.3 -> 204.5, 63.0 -> 91.5. The margins asserted
 // (+5 % in the peak, +30 % in the RMS) stand clear of how far the balanced fit moves with
-// rounding: breakpoint times changed in their last bits once moved these peaks by up to 3.6 %
-// (-8°, lowered: 197.3 -> 204.5 N·m) and the RMS by under 0.4 %.
+// rounding: breakpoint times changed in their last bits moved these peaks by up to 3.6 % (-8°,
+// lowered: 197.3 -> 204.5 N·m) and the RMS by under 0.4 % (docs/reproduction.md).
 class KneeTorqueWithBalancedHips : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(KneeTorqueWithBalancedHips, IsHigherWithTheLoweredHipInPeakAndRms) {
