@@ -42,10 +42,9 @@ struct ScheduleSegment {
 /// the walk.
 template <class Scalar>
 std::vector<ScheduleSegment> contact_schedule(const GaitPlan<Scalar>& plan) {
-  const GaitParams& p = plan.params();
   const int n = plan.step_count();
-  const double td = p.double_support_time;
   const auto begin_of = [&](int k) { return static_cast<double>(plan.breakpoints().step_begin(k)); };
+  const auto lift_off = [&](int k) { return static_cast<double>(plan.breakpoints().lift_off(k)); };
   const auto normal_of = [&](int foothold) {
     const double a = static_cast<double>(plan.terrain().foothold(foothold).angle);
     return Vector2<double>(-std::sin(a), std::cos(a));
@@ -57,7 +56,7 @@ std::vector<ScheduleSegment> contact_schedule(const GaitPlan<Scalar>& plan) {
                              : other(plan.breakpoints().swings.back().side);
     ScheduleSegment ds;
     ds.begin = begin_of(k);
-    ds.end = k < n ? begin_of(k) + td : static_cast<double>(plan.duration());
+    ds.end = k < n ? lift_off(k) : static_cast<double>(plan.duration());
     ds.step = k;
     ds.phase = Phase::double_support;
     ds.support = other(swing);  // the front foot
@@ -81,7 +80,7 @@ std::vector<ScheduleSegment> contact_schedule(const GaitPlan<Scalar>& plan) {
     s.push_back(ds);
     if (k == n) break;
     ScheduleSegment ss;
-    ss.begin = begin_of(k) + td;
+    ss.begin = lift_off(k);
     ss.end = begin_of(k + 1);
     ss.step = k;
     ss.phase = Phase::single_support;

@@ -109,7 +109,11 @@ struct GaitBreakpoints {
 
   /// Start of step k, t_start + k T_c, in [s] (step k's double support then lasts T_d).
   Scalar step_begin(int k) const noexcept { return t_start + Scalar(k) * tc; }
+  /// Step k's lift-off, the end of its double support: step_begin(k) + T_d, in [s]. The feet,
+  /// the hip, the plan's phase and the contact schedule all change at this one sum.
+  Scalar lift_off(int k) const noexcept { return step_begin(k) + td; }
   Scalar tc{0};  ///< T_c in [s]
+  Scalar td{0};  ///< T_d in [s]
 };
 
 /// The hip design variables of the optimizer (optimize.hpp) in the plan's scalar type: x_ed,
@@ -189,7 +193,6 @@ SwingBreakpoints<Scalar> swing_breakpoints(const Model& model, const GaitParams&
   using std::cos;
   const Terrain<Scalar>& terrain = g.terrain;
   const int n = terrain.step_count();
-  const Scalar td = Scalar(p.double_support_time);
   const Scalar tm = Scalar(p.ankle_peak_time);
   const Scalar d = Scalar(p.step_length);
   const Scalar qb = Scalar(p.lift_off_angle);
@@ -205,10 +208,9 @@ SwingBreakpoints<Scalar> swing_breakpoints(const Model& model, const GaitParams&
   const Vector2<Scalar> toe = leg.toe.cast<Scalar>();
   const Vector2<Scalar> heel = leg.heel.cast<Scalar>();
   const Scalar t0 = g.step_begin(k);
-  // The strike and the flat landing are step k + 1's start and its lift-off, computed as the
-  // plan's phase is (gait_plan.hpp), so that the support changes at the same instant as the feet.
-  const Scalar t1 = g.step_begin(k + 1);
-  w.time = {t0, t0 + td, t0 + tm, t1, t1 + td};
+  // The strike and the flat landing are step k + 1's start and its lift-off: the instants at
+  // which the plan's support changes (gait_plan.hpp), so that it changes with the feet.
+  w.time = {t0, g.lift_off(k), t0 + tm, g.step_begin(k + 1), g.lift_off(k + 1)};
   // Eqs. (1)-(2), θ_a positive toe-up.
   w.angle = {w.start.angle, w.start.angle - qb, w.end.angle + qf, w.end.angle};
   // The contact points of the rotations (eqs. (3)-(7) are these rotations).
@@ -271,7 +273,7 @@ class HipBlocks {
     b.t_end = last ? g_.t_end : g_.step_begin(k + 1);
     const Scalar x0 = first ? start_x() : hip_x(k, xed_);
     b.x.push_back({b.t_begin, x0});
-    b.x.push_back({g_.step_begin(k) + td, hip_x(k + 1, -xsd_)});
+    b.x.push_back({g_.lift_off(k), hip_x(k + 1, -xsd_)});
     b.x.push_back({b.t_end, last ? hip_x(n, Scalar(0)) : hip_x(k + 1, xed_)});
     b.z_begin = {b.t_begin, first ? hip_z(0, (x0 - hip_x(0, Scalar(0))) / cos(terrain_.foothold(0).angle), hmin_)
                                   : boundary_z(k)};
@@ -422,6 +424,7 @@ GaitBreakpoints<Scalar> make_breakpoints(const Model& model, const GaitParams& p
   const Scalar td = Scalar(p.double_support_time);
   // The designed start (file comment): the first double support lasts T_c.
   g.tc = Scalar(p.cycle_time);
+  g.td = td;
   g.t_start = g.tc - td;
   g.t_end = g.step_begin(n) + td;
   for (const TerrainSegment& s : p.terrain) g.steady.push_back(steady_hip<Scalar>(p, s, design));

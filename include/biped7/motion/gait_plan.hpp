@@ -122,7 +122,7 @@ class GaitPlan {
     std::vector<double> bounds;
     for (int k = 0; k < step_count(); ++k) {
       if (k > 0) bounds.push_back(scalar_value(bp_.step_begin(k)));
-      bounds.push_back(scalar_value(bp_.step_begin(k)) + params_.double_support_time);
+      bounds.push_back(scalar_value(bp_.lift_off(k)));
     }
     bounds.push_back(scalar_value(bp_.step_begin(step_count())));
     return bounds;
@@ -222,9 +222,8 @@ void GaitPlan<Scalar>::evaluate(const Scalar& t_in, GaitSample<Scalar>& out) con
     out.support = bp_.swings.back().side;
   } else {
     out.step = k;
-    // The same sum as the rear foot's lift-off and the front foot's flat landing (breakpoints.hpp).
-    out.phase = t < bp_.step_begin(k) + Scalar(params_.double_support_time) ? Phase::double_support
-                                                                          : Phase::single_support;
+    // The rear foot's lift-off, also the front foot's flat landing (breakpoints.hpp).
+    out.phase = t < bp_.lift_off(k) ? Phase::double_support : Phase::single_support;
     out.support = other(bp_.swings[static_cast<std::size_t>(k)].side);
   }
   const int k_now = k >= n ? n - 1 : k;
