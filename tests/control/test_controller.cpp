@@ -259,8 +259,9 @@ TEST(Controller, LiftIsTheNearestAdmissibleMotionInItsJointPart) {
   EXPECT_GT(over_actuated, 0);
 }
 
-// J̇(q, q̇) v by polarization against (J(q + h q̇) − J(q − h q̇)) v / 2h; and with v = q̇ it is the
-// generated J̇ q̇ of the held constraints.
+// J̇(q, q̇) v from the Jacobian's columns against (J(q + h q̇) − J(q − h q̇)) v / 2h, against the
+// polarization of the generated J̇ q̇ (¼ [J̇(q̇ + v)(q̇ + v) − J̇(q̇ − v)(q̇ − v)]), and symmetric; with
+// v = q̇ it is the generated J̇ q̇ of the held constraints.
 TEST(Controller, ConstraintJdotIsTheRateOfTheJacobian) {
   const auto& par = walk().dynamics();
   std::mt19937 rng(42);
@@ -272,18 +273,28 @@ TEST(Controller, ConstraintJdotIsTheRateOfTheJacobian) {
       qd(i) = u(rng);
       v(i) = u(rng);
     }
-    RowVector out;
-    constraint_jdot(par, c, q, qd, v, out);
+    FootKinematics<double> feet[2];
+    foot_kinematics(par, Side::left, q, qd, feet[0]);
+    foot_kinematics(par, Side::right, q, qd, feet[1]);
+    RowVector out, swapped;
+    constraint_jdot(c, feet, qd, v, out);
+    constraint_jdot(c, feet, v, qd, swapped);
     const double step = 1e-6;
-    ContactConstraints<double> plus, minus, here;
+    ContactConstraints<double> plus, minus, here, sum, difference;
     contact_constraints(par, c, Vector9<double>(q + step * qd), qd, plus);
     contact_constraints(par, c, Vector9<double>(q - step * qd), qd, minus);
     contact_constraints(par, c, q, qd, here);
+    contact_constraints(par, c, q, Vector9<double>(qd + v), sum);
+    contact_constraints(par, c, q, Vector9<double>(qd - v), difference);
     const RowVector fd = (plus.jacobian - minus.jacobian) * v / (2 * step);
+    const RowVector polarized = 0.25 * (sum.jdot_qd - difference.jdot_qd);
     ASSERT_EQ(out.size(), here.rows);
-    EXPECT_LT((out - fd).cwiseAbs().maxCoeff(), 1e-7 * (1 + fd.cwiseAbs().maxCoeff())) << "rows " << here.rows;
+    const double scale = 1 + fd.cwiseAbs().maxCoeff();
+    EXPECT_LT((out - fd).cwiseAbs().maxCoeff(), 1e-7 * scale) << "rows " << here.rows;
+    EXPECT_LT((out - polarized).cwiseAbs().maxCoeff(), 1e-12 * scale) << "rows " << here.rows;
+    EXPECT_LT((out - swapped).cwiseAbs().maxCoeff(), 1e-12 * scale) << "rows " << here.rows;
     EXPECT_GT(fd.cwiseAbs().maxCoeff(), 0.1);  // the posture bends the feet's paths
-    constraint_jdot(par, c, q, qd, qd, out);
+    constraint_jdot(c, feet, qd, qd, out);
     EXPECT_LT((out - here.jdot_qd).cwiseAbs().maxCoeff(), 1e-12 * (1 + here.jdot_qd.cwiseAbs().maxCoeff()));
   }
 }

@@ -19,7 +19,7 @@
 ///
 /// Why it works in single support: the joints are independent coordinates of the held system
 /// (controller.hpp), so q̇ = N q̇_j with N = [−J_b⁻¹ J_j; I], the lift of q̇_r is the same N q̇_r,j,
-/// and q̈_r above is its exact time derivative (J̇ q̇_r by polarization). Then with H_N = Nᵀ H N
+/// and q̈_r above is its exact time derivative (J̇(q, q̇) q̇_r from the feet's Jacobians, constraint_jdot). Then with H_N = Nᵀ H N
 /// (the pinned stance chain's joint inertia) and V = ½ sᵀ H s + ½ θ̃ᵀ Γ⁻¹ θ̃ (sᵀ H s = s_jᵀ H_N s_j),
 /// the contact forces do no work on s (J s = 0), Ḣ − 2C is skew, and
 ///   V̇ = −κ sᵀ Ĥ₀ s ≤ 0
@@ -93,7 +93,7 @@ class SlotineLiController {
     const Vector6<Scalar> ar = ref.qdd - lambda * ed;
     lift(held_, vr, Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1>::Zero(held_.c.rows), qd_r_);
     Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1> jdot_r;
-    constraint_jdot(geometry_, contacts, q, qd, qd_r_, jdot_r);
+    constraint_jdot(held_.contacts, held_.feet, qd, qd_r_, jdot_r);
     lift(held_, ar, -jdot_r, qdd_r_);
     s_ = qd - qd_r_;
     regressor(geometry_, q, qd, qd_r_, qdd_r_, y_);

@@ -241,35 +241,50 @@ void lift(const HeldFeet<Scalar>& held, const Eigen::MatrixBase<DJ>& joints, con
   x.template head<3>() = held.jbtjb_llt.solve(y);
 }
 
-/// J̇(q, q̇) v for the held constraints, by polarization of the symmetric bilinear form
-/// B(a, b) = Σ ∂²p/∂q_i∂q_k a_i b_k of each contact point p (B(v, v) = J̇(q, v) v is what the
-/// generated foot kinematics return): B(q̇, v) = ¼ [B(q̇ + v, q̇ + v) − B(q̇ − v, q̇ − v)]. The
-/// flat foot's pitch row is constant (zero). Needed for the exact derivative of a lifted
-/// reference velocity: d/dt (J q̇_r) = J q̈_r + J̇(q, q̇) q̇_r = 0.
-template <class Scalar, class DQ, class DV, class DW>
-void constraint_jdot(const FloatingBaseParameters<Scalar>& par, const ContactState& contacts,
-                     const Eigen::MatrixBase<DQ>& q, const Eigen::MatrixBase<DV>& qd,
-                     const Eigen::MatrixBase<DW>& v,
-                     Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1>& out) noexcept {
-  const Vector9<Scalar> plus = qd + v, minus = qd - v;
-  FootKinematics<Scalar> fp[2], fm[2];
-  for (Side side : {Side::left, Side::right}) {
-    const auto i = static_cast<std::size_t>(side);
-    if ((side == Side::left ? contacts.left : contacts.right) == FootContact::free) {
-      // Not read; zero all the same (GCC cannot see that contact_constraints skips a free foot).
-      fp[i].position.setZero();
-      fp[i].jacobian.setZero();
-      fp[i].jdot_qd.setZero();
-      fm[i] = fp[i];
-      continue;
-    }
-    foot_kinematics(par, side, q, plus, fp[i]);
-    foot_kinematics(par, side, q, minus, fm[i]);
+/// J̇(q, a) b of one contact point of `side`'s foot, from the point's Jacobian rows at q (2 × 9).
+/// The chain is planar: the column of each pitch coordinate k (base pitch, then the leg's hip,
+/// knee and ankle, in chain order) is J_k = P (p − o_k), P the quarter turn r ↦ (r_z, −r_x) of
+/// rotate_pitch_derivative and o_k the joint's position; the base's x and z move neither p − o_k.
+/// Differentiating, ∂J_k/∂q_j = P J_max(j,k) over those coordinates (a joint before k in the
+/// chain turns p − o_k with it, one after k turns p alone), so
+///   J̇(q, a) b = Σ_k P J_k (a_k Σ_{j≤k} b_j + b_k Σ_{j<k} a_j),
+/// symmetric in a and b, with J̇(q, q̇) q̇ the point's J̇ q̇ (the tests check both against the
+/// generated kinematics and finite differences).
+template <class Scalar, class DJ, class DA, class DB>
+Vector2<Scalar> point_jdot(Side side, const Eigen::MatrixBase<DJ>& jacobian, const Eigen::MatrixBase<DA>& a,
+                           const Eigen::MatrixBase<DB>& b) noexcept {
+  const int j0 = first_joint_coordinate(side);
+  const int chain[4] = {2, j0, j0 + 1, j0 + 2};
+  Scalar a_before(0), b_through(0), x(0), z(0);
+  for (const int k : chain) {
+    b_through += b(k);
+    const Scalar w = a(k) * b_through + b(k) * a_before;
+    a_before += a(k);
+    // P J_k = (J_k,z, −J_k,x).
+    x += jacobian(1, k) * w;
+    z -= jacobian(0, k) * w;
   }
-  ContactConstraints<Scalar> cp, cm;
-  contact_constraints(contacts, fp, cp);
-  contact_constraints(contacts, fm, cm);
-  out = Scalar(0.25) * (cp.jdot_qd - cm.jdot_qd);
+  return Vector2<Scalar>(x, z);
+}
+
+/// J̇(q, q̇) v for the constraints of `contacts`, from the feet's kinematics at q (point_jdot;
+/// the flat foot's pitch row is constant, its rate zero). Needed for the exact derivative of a
+/// lifted reference velocity: d/dt (J q̇_r) = J q̈_r + J̇(q, q̇) q̇_r = 0.
+template <class Scalar, class DV, class DW>
+void constraint_jdot(const ContactState& contacts, const FootKinematics<Scalar> (&feet)[2],
+                     const Eigen::MatrixBase<DV>& qd, const Eigen::MatrixBase<DW>& v,
+                     Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 6, 1>& out) noexcept {
+  out.resize(constraint_count(contacts.left) + constraint_count(contacts.right));
+  int r0 = 0;
+  for (Side side : {Side::left, Side::right}) {
+    const FootContact f = side == Side::left ? contacts.left : contacts.right;
+    if (f == FootContact::free) continue;
+    const Eigen::Index row = 2 * static_cast<Eigen::Index>(contact_point(f));
+    out.template segment<2>(r0) =
+        point_jdot<Scalar>(side, feet[static_cast<std::size_t>(side)].jacobian.template middleRows<2>(row), qd, v);
+    if (f == FootContact::flat) out(r0 + 2) = Scalar(0);
+    r0 += constraint_count(f);
+  }
 }
 
 /// The share of the load each point of the feet keeps at least, while the load can be shared so,
