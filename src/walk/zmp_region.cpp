@@ -39,7 +39,7 @@ ZmpTarget zmp_target(const WalkEvaluator<double>& walk, const WalkSample<double>
     // The hand-overs: the region's ends reach the heel as single support begins and the toe as
     // it ends (handover_time 0: no widening).
     const GaitBreakpoints<double>& bp = walk.plan().breakpoints();
-    const double t_single = t - (bp.step_begin(s.plan.step) + p.double_support_time);
+    const double t_single = t - bp.lift_off(s.plan.step);
     const double t_left = bp.step_begin(s.plan.step + 1) - t;
     const double h = p.handover_time;
     target.lo = h > 0 ? lo * std::clamp(t_single / h, 0.0, 1.0) : lo;

@@ -19,8 +19,9 @@
 ///
 /// Why it works in single support: the joints are independent coordinates of the held system
 /// (controller.hpp), so q̇ = N q̇_j with N = [−J_b⁻¹ J_j; I], the lift of q̇_r is the same N q̇_r,j,
-/// and q̈_r above is its exact time derivative (J̇(q, q̇) q̇_r from the feet's Jacobians, constraint_jdot). Then with H_N = Nᵀ H N
-/// (the pinned stance chain's joint inertia) and V = ½ sᵀ H s + ½ θ̃ᵀ Γ⁻¹ θ̃ (sᵀ H s = s_jᵀ H_N s_j),
+/// and q̈_r above is its exact time derivative (J̇(q, q̇) q̇_r from the feet's Jacobians,
+/// constraint_jdot). Then with H_N = Nᵀ H N (the pinned stance chain's joint inertia) and
+/// V = ½ sᵀ H s + ½ θ̃ᵀ Γ⁻¹ θ̃ (sᵀ H s = s_jᵀ H_N s_j),
 /// the contact forces do no work on s (J s = 0), Ḣ − 2C is skew, and
 ///   V̇ = −κ sᵀ Ĥ₀ s ≤ 0
 /// in continuous time: the Lyapunov function does not increase within single support (the tests

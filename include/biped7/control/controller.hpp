@@ -84,7 +84,7 @@ struct JointReference {
 template <class Scalar>
 struct HeldFeet {
   ContactState contacts;
-  FootKinematics<Scalar> feet[2];       ///< indexed by Side
+  FootKinematics<Scalar> feet[2];       ///< indexed by Side; a free foot's is not computed (stale)
   ContactConstraints<Scalar> c;         ///< J (rows × 9) and J̇ q̇
   Eigen::Matrix<Scalar, 3, 3> jbtjb;    ///< J_bᵀ J_b
   Eigen::LLT<Eigen::Matrix<Scalar, 3, 3>> jbtjb_llt;

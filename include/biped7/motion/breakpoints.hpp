@@ -426,7 +426,7 @@ GaitBreakpoints<Scalar> make_breakpoints(const Model& model, const GaitParams& p
   g.tc = Scalar(p.cycle_time);
   g.td = td;
   g.t_start = g.tc - td;
-  g.t_end = g.step_begin(n) + td;
+  g.t_end = g.lift_off(n);
   for (const TerrainSegment& s : p.terrain) g.steady.push_back(steady_hip<Scalar>(p, s, design));
   for (int k = 0; k < n; ++k) g.swings.push_back(detail::swing_breakpoints(model, p, g, k));
   const detail::HipBlocks<Scalar> hip(model, p, design, g);

@@ -21,7 +21,7 @@ bool counts_toward_stability_margin(const GaitParams& params, const GaitBreakpoi
                                     const GaitSample<Scalar>& sample) noexcept {
   if (sample.phase != Phase::single_support) return false;
   const double t = scalar_value(sample.time);
-  const double since = t - (scalar_value(bp.step_begin(sample.step)) + params.double_support_time);
+  const double since = t - scalar_value(bp.lift_off(sample.step));
   const double until = scalar_value(bp.step_begin(sample.step + 1)) - t;
   return since >= params.handover_time && until >= params.handover_time;
 }
