@@ -75,6 +75,12 @@ class ErrorsTableRow : public ::testing::TestWithParam<ErrorRow> {};
 
 TEST_P(ErrorsTableRow, EndsWithItsStatusAndExactlyItsErrorLine) {
   const ErrorRow& row = GetParam();
+#ifdef BIPED7_SANITIZER_BUILD
+  // An optimize that ends infeasible has run its whole search first: ten minutes under the
+  // sanitizers. The release pass checks its line; test_cli runs the optimizer's first walks here.
+  if (row.command.find("optimize") != std::string::npos && row.status == 4)
+    GTEST_SKIP() << "the optimizer's whole search, checked in the release pass";
+#endif
   namespace fs = std::filesystem;
   const fs::path dir = scratch_dir("biped7_errors_table_") / ("row" + std::to_string(row.number));
   fs::create_directories(dir);
