@@ -37,8 +37,7 @@ BENCHMARK(BM_Simulate10Steps)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Us
 
 // The two plants on the balanced gait (the default walk, 10 steps at 1 kHz, RK4), the adaptive
 // controller with the exact model (on the contact plant a 30 % mass error loses the robot in its
-// first step, and computed torque loses it in step 7 where the rear heel lifts 1 ms early,
-// docs/reproduction.md): the stepping alone, the plan set up outside the timing (target: the
+// first step, docs/reproduction.md): the stepping alone, the plan set up outside the timing (target: the
 // contact plant at least 100× real time). Arg 0: held, 1: contact. A run that stops or falls is
 // reported as an error, not timed.
 void BM_Simulate10StepsPlant(benchmark::State& state) {

@@ -469,4 +469,25 @@ TEST(ContactPlantWalk, WorkEqualsEnergyChangePlusLossesOverWholeWalks) {
   }
 }
 
+// Kinetic friction only takes energy: a foot's slide is never carried past its stop (the
+// instant its slip velocity crosses zero), beyond which its friction would push it along. Under
+// adaptive control with every link 30 % too heavy the robot is lost in step 0 on real feet, a
+// heel sliding to and fro under forces of kilonewtons: in no period does the friction loss fall
+// by more than 1e-6 J. (Stops met only at step ends gave back 0.58 J in one period. What is left
+// is the drift power of sticking rows, held at the acceleration level: kilonewtons times a
+// velocity drift of about 1e-7 m/s, up to 3e-7 J a period in this run.)
+TEST(ContactPlantWalk, FrictionNeverGivesEnergyBack) {
+  GaitParams gait;
+  double previous = 0, least = 0;
+  const SimulationResult r = run_simulation(table1_model(), gait, on_contact(ControllerKind::adaptive, 0.3),
+                                            [&](const SimulationRow& row) {
+                                              least = std::min(least, row.friction_loss - previous);
+                                              previous = row.friction_loss;
+                                            });
+  ASSERT_NE(r.fall, FallCause::none);
+  EXPECT_GT(r.steps[0].slip_distance, 1e-3);  // it slid
+  EXPECT_GT(least, -1e-6) << "friction gave back " << -least << " J in one period";
+  EXPECT_GE(r.friction_energy_lost, 0);
+}
+
 }  // namespace

@@ -26,19 +26,24 @@
 ///   the other point, a foot on one point becomes free);
 /// - a released point still touching the ground that would accelerate into it is taken back;
 /// - a sticking foot whose tangential force leaves the friction cone (|f_t| > μ f_n) slides,
-///   against the force that would have held it; a sliding foot whose slip stops or reverses
-///   sticks again (its remaining slip velocity, at most one step's worth, is removed by an
-///   impact onto the new mode, which leaves a foot that still slides sliding, and is counted in
-///   the impact losses).
-/// The mode is then held over one RK4 step.
+///   against the force that would have held it; a sliding foot whose slip has stopped sticks
+///   again (what is left of its slip velocity, below 1 µm/s, is removed by an impact onto the
+///   new mode, which leaves a foot that still slides sliding, and is counted in the impact
+///   losses), and slides the other way if the cone cannot hold it.
+/// The mode is then held over one RK4 step, up to the first event inside it.
 ///
-/// ## Touchdown: events located in time
-/// A point in the air that ends an RK4 step below the ground has touched it inside the step: the
-/// instant is found by regula falsi (Illinois) on its height over the step (each trial a fresh RK4
-/// step from the step's start), the state is advanced to it, and the rigid inelastic impact
-/// (dynamics/impact.hpp's map, here on the mode's own rows in the ground's frame) stops every
-/// point then on the ground (sticking impacts); a point whose impulse would pull is left out of
-/// the impact and stays free. The energy lost is counted.
+/// ## Events located in time: touchdowns and stopping slips
+/// A point in the air that ends an RK4 step below the ground has touched it inside the step, and
+/// a sliding foot whose slip velocity ends the step reversed has stopped inside it (held beyond
+/// that instant, its kinetic friction would push it along and do positive work): the earliest
+/// such instant is found by regula falsi (Illinois) on the point's height or the foot's slip
+/// velocity over the step (each trial a fresh RK4 step from the step's start), and the state is
+/// advanced to it. At a touchdown the rigid inelastic impact (dynamics/impact.hpp's map, here on
+/// the mode's own rows in the ground's frame) stops every point then on the ground (sticking
+/// impacts); a point whose impulse would pull is left out of the impact and stays free. The
+/// energy lost is counted. At a stopped slip the next active-set pass decides (above). A step
+/// is cut at most seven times; its eighth part integrates what is left, locating nothing (a
+/// point that chatters on the ground is then met at the next step).
 ///
 /// ## Falls
 /// The robot has fallen when a point of a link other than a foot (the torso's top, its hip, a
@@ -49,9 +54,9 @@
 ///
 /// ## Energy bookkeeping
 /// The plant integrates on the RK4 stages the work of the joint torques ∫ τᵀ q̇_j and the power of
-/// the contact forces ∫ λᵀ D q̇ (the kinetic friction while a foot slides: it dissipates, and the
-/// normal rows' drift power, which is negligible); with the impact losses they balance the change
-/// of mechanical energy: W_τ = ΔE + E_impact + E_friction.
+/// the contact forces ∫ λᵀ D q̇ (the kinetic friction while a foot slides, which dissipates since
+/// no slip is carried past its stop, and the rows' drift power, which is negligible); with the
+/// impact losses they balance the change of mechanical energy: W_τ = ΔE + E_impact + E_friction.
 /// Everything is noexcept and allocation-free.
 
 #include <algorithm>
@@ -433,6 +438,14 @@ class ContactPlant {
            Vector9<double>& q, Vector9<double>& qd, double& work, double& contact_work,
            std::array<double, 2>& slip) const noexcept;
   bool touchdown(double t, std::array<std::array<bool, foot_points>, 2> touching) noexcept;
+  // Sliding foot s's slip velocity at (q, q̇) times its slip's sign (positive while it slides the
+  // way its kinetic friction opposes; where it crosses zero the slip stops) [m/s].
+  double slide_velocity(std::size_t s, const Vector9<double>& q, const Vector9<double>& qd) const noexcept;
+  // An event inside an integration step: a point touching down, a sliding foot's slip stopping.
+  struct StepEvent {
+    enum Kind { none, touchdown, slip_stop } kind = none;
+    std::size_t side = 0, point = 0;
+  };
   bool impact(const ContactMode& next, Vector9<double>& plus, std::array<FootForces, 2>& impulses,
               double& lost) const noexcept;
   void update_slip(const std::array<GroundFrame, 2>& g, const FootKinematics<double> (&fk)[2]) noexcept;
@@ -582,6 +595,14 @@ inline DynamicsStatus ContactPlant::settle(double t, const Vector6<double>& tau,
     if (!changed) break;
   }
   return st;
+}
+
+inline double ContactPlant::slide_velocity(std::size_t s, const Vector9<double>& q,
+                                           const Vector9<double>& qd) const noexcept {
+  const FootMode& m = mode_.feet[s];
+  const Eigen::Index point = 2 * static_cast<Eigen::Index>(contact_point(m.contact()));
+  // The tangent of settle()'s ground frame, as update_slip() measures the slip.
+  return m.slip * ground_[s].tangent.dot(terms_at(q, qd).feet[s].jacobian.middleRows<2>(point) * qd);
 }
 
 // A sticking foot that moves along the ground (set in motion so, or pushed) slides; a sliding
@@ -764,8 +785,9 @@ inline PlantStatus ContactPlant::advance(double t, double span, int substeps, co
   const double h = span / substeps;
   for (int i = 0; i < substeps; ++i) {
     double at = t + i * h, remaining = h;
-    bool locate = true;  // off for the rest of the step after a touchdown that landed nothing
+    bool locate = true;  // touchdowns: off for the rest of the step after one that landed nothing
     for (int part = 0; part < 8 && remaining > 1e-15 * h; ++part) {
+      const bool last = part == 7;  // integrates what is left of the step, locating nothing
       ContactSolution sol;
       if (i == 0 && part == 0 && settled != nullptr)
         sol = *settled;
@@ -776,23 +798,52 @@ inline PlantStatus ContactPlant::advance(double t, double span, int substeps, co
       double work = 0, contact_work = 0;
       std::array<double, 2> slip{};
       if (!rk4(mode_, tau, remaining, &sol, q1, qd1, work, contact_work, slip)) return PlantStatus::dynamics_failed;
-      // A point in the air that ends below the ground: locate its touchdown.
-      std::array<std::array<double, foot_points>, 2> gap0{}, gap1{};
-      gap0 = gap_;  // settle's, at q0
+      // The first event inside the step, if any: a point in the air that ends below the ground
+      // (its gap), or a sliding foot whose slip has reversed (its slip velocity along its slip).
+      std::array<std::array<double, foot_points>, 2> gap1{};
       point_gaps(q1, qd1, gap1);
-      std::size_t ds = 2, dp = 0;
+      // The slip velocities at q0 are in settle()'s solution; those at q1 use q1's terms, just
+      // computed for its gaps.
+      std::array<double, 2> slide0{}, slide1{};
+      for (std::size_t s = 0; s < 2; ++s)
+        if (mode_.feet[s].slip != 0) {
+          slide0[s] = mode_.feet[s].slip * sol.feet[s].slip_velocity;
+          slide1[s] = slide_velocity(s, q1, qd1);
+        }
+      // The touchdown is the deepest point's; a slip's stop comes first if its slip velocity,
+      // interpolated linearly, crosses zero earlier than the point's height.
+      StepEvent event;
       double deepest = -1e-10;
       for (std::size_t s = 0; s < 2; ++s)
         for (std::size_t p = 0; p < foot_points; ++p)
-          if (locate && !mode_.feet[s].on[p] && gap1[s][p] < deepest) {
+          if (!last && locate && !mode_.feet[s].on[p] && gap1[s][p] < deepest) {
             deepest = gap1[s][p];
-            ds = s;
-            dp = p;
+            event = {StepEvent::touchdown, s, p};
           }
+      const auto crossing = [](double v0, double v1) { return v0 <= 0 ? 0.0 : v0 / (v0 - v1); };
+      double earliest = event.kind == StepEvent::touchdown
+                            ? crossing(gap_[event.side][event.point], gap1[event.side][event.point])
+                            : 2.0;
+      for (std::size_t s = 0; s < 2; ++s)
+        // settle() leaves a foot sliding only while it moves along its slip (or starts to).
+        if (!last && mode_.feet[s].slip != 0 && slide0[s] > slip_speed && slide1[s] < 0 &&
+            crossing(slide0[s], slide1[s]) < earliest) {
+          earliest = crossing(slide0[s], slide1[s]);
+          event = {StepEvent::slip_stop, s, 0};
+        }
+      // The event's value at a state: zero at the event, positive before it.
+      const auto value = [&](const Vector9<double>& q, const Vector9<double>& qd) {
+        if (event.kind == StepEvent::slip_stop) return slide_velocity(event.side, q, qd);
+        std::array<std::array<double, foot_points>, 2> gs{};
+        point_gaps(q, qd, gs);
+        return gs[event.side][event.point];
+      };
       double step = remaining;
-      if (ds < 2) {
-        // Regula falsi (Illinois) on the fraction of the step at which that point's height is 0.
-        double lo = 0, hi = 1, g_lo = gap0[ds][dp], g_hi = gap1[ds][dp];
+      if (event.kind != StepEvent::none) {
+        // Regula falsi (Illinois) on the fraction of the step at which the event's value is 0.
+        const double v0 = event.kind == StepEvent::slip_stop ? slide0[event.side] : gap_[event.side][event.point];
+        const double v1 = event.kind == StepEvent::slip_stop ? slide1[event.side] : gap1[event.side][event.point];
+        double lo = 0, hi = 1, g_lo = v0, g_hi = v1;
         int side_kept = 0;
         double s = 1;
         if (g_lo <= 0) {
@@ -804,9 +855,7 @@ inline PlantStatus ContactPlant::advance(double t, double span, int substeps, co
             double w = 0, cw = 0;
             std::array<double, 2> sl{};
             if (!rk4(mode_, tau, s * remaining, &sol, qs, qds, w, cw, sl)) return PlantStatus::dynamics_failed;
-            std::array<std::array<double, foot_points>, 2> gs{};
-            point_gaps(qs, qds, gs);
-            const double gv = gs[ds][dp];
+            const double gv = value(qs, qds);
             if (std::abs(gv) < 1e-12 || (hi - lo) < 1e-12) break;
             if (gv > 0) {
               lo = s;
@@ -840,14 +889,15 @@ inline PlantStatus ContactPlant::advance(double t, double span, int substeps, co
         fall_time_ = at;
         return PlantStatus::fell;
       }
-      if (ds < 2) {
+      // A slip stopped: the next settle() sticks the foot (or slides it the other way).
+      if (event.kind == StepEvent::touchdown) {
         // Every point in the air that is now on (or within a nanometre of) the ground lands.
         std::array<std::array<double, foot_points>, 2> gap{};
         point_gaps(q_, qd_, gap);
         std::array<std::array<bool, foot_points>, 2> lands{};
         for (std::size_t s = 0; s < 2; ++s)
           for (std::size_t p = 0; p < foot_points; ++p) lands[s][p] = !mode_.feet[s].on[p] && gap[s][p] < 1e-9;
-        lands[ds][dp] = true;
+        lands[event.side][event.point] = true;
         if (!touchdown(at, lands)) locate = false;
       }
     }
