@@ -443,7 +443,8 @@ class ContactPlant {
   double slide_velocity(std::size_t s, const Vector9<double>& q, const Vector9<double>& qd) const noexcept;
   // An event inside an integration step: a point touching down, a sliding foot's slip stopping.
   struct StepEvent {
-    enum Kind { none, touchdown, slip_stop } kind = none;
+    enum class Kind { none, touchdown, slip_stop };
+    Kind kind = Kind::none;
     std::size_t side = 0, point = 0;
   };
   bool impact(const ContactMode& next, Vector9<double>& plus, std::array<FootForces, 2>& impulses,
@@ -818,10 +819,10 @@ inline PlantStatus ContactPlant::advance(double t, double span, int substeps, co
         for (std::size_t p = 0; p < foot_points; ++p)
           if (!last && locate && !mode_.feet[s].on[p] && gap1[s][p] < deepest) {
             deepest = gap1[s][p];
-            event = {StepEvent::touchdown, s, p};
+            event = {StepEvent::Kind::touchdown, s, p};
           }
       const auto crossing = [](double v0, double v1) { return v0 <= 0 ? 0.0 : v0 / (v0 - v1); };
-      double earliest = event.kind == StepEvent::touchdown
+      double earliest = event.kind == StepEvent::Kind::touchdown
                             ? crossing(gap_[event.side][event.point], gap1[event.side][event.point])
                             : 2.0;
       for (std::size_t s = 0; s < 2; ++s)
@@ -829,20 +830,20 @@ inline PlantStatus ContactPlant::advance(double t, double span, int substeps, co
         if (!last && mode_.feet[s].slip != 0 && slide0[s] > slip_speed && slide1[s] < 0 &&
             crossing(slide0[s], slide1[s]) < earliest) {
           earliest = crossing(slide0[s], slide1[s]);
-          event = {StepEvent::slip_stop, s, 0};
+          event = {StepEvent::Kind::slip_stop, s, 0};
         }
       // The event's value at a state: zero at the event, positive before it.
       const auto value = [&](const Vector9<double>& q, const Vector9<double>& qd) {
-        if (event.kind == StepEvent::slip_stop) return slide_velocity(event.side, q, qd);
+        if (event.kind == StepEvent::Kind::slip_stop) return slide_velocity(event.side, q, qd);
         std::array<std::array<double, foot_points>, 2> gs{};
         point_gaps(q, qd, gs);
         return gs[event.side][event.point];
       };
       double step = remaining;
-      if (event.kind != StepEvent::none) {
+      if (event.kind != StepEvent::Kind::none) {
         // Regula falsi (Illinois) on the fraction of the step at which the event's value is 0.
-        const double v0 = event.kind == StepEvent::slip_stop ? slide0[event.side] : gap_[event.side][event.point];
-        const double v1 = event.kind == StepEvent::slip_stop ? slide1[event.side] : gap1[event.side][event.point];
+        const double v0 = event.kind == StepEvent::Kind::slip_stop ? slide0[event.side] : gap_[event.side][event.point];
+        const double v1 = event.kind == StepEvent::Kind::slip_stop ? slide1[event.side] : gap1[event.side][event.point];
         double lo = 0, hi = 1, g_lo = v0, g_hi = v1;
         int side_kept = 0;
         double s = 1;
@@ -890,7 +891,7 @@ inline PlantStatus ContactPlant::advance(double t, double span, int substeps, co
         return PlantStatus::fell;
       }
       // A slip stopped: the next settle() sticks the foot (or slides it the other way).
-      if (event.kind == StepEvent::touchdown) {
+      if (event.kind == StepEvent::Kind::touchdown) {
         // Every point in the air that is now on (or within a nanometre of) the ground lands.
         std::array<std::array<double, foot_points>, 2> gap{};
         point_gaps(q_, qd_, gap);
