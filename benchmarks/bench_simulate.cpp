@@ -37,9 +37,9 @@ BENCHMARK(BM_Simulate10Steps)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Us
 
 // The two plants on the balanced gait (the default walk, 10 steps at 1 kHz, RK4), the adaptive
 // controller with the exact model (on the contact plant a 30 % mass error loses the robot in its
-// first step, docs/reproduction.md): the stepping alone, the plan set up outside the timing (target: the
-// contact plant at least 100× real time). Arg 0: held, 1: contact. A run that stops or falls is
-// reported as an error, not timed.
+// first step, docs/reproduction.md): the stepping alone, the plan set up outside the timing
+// (target: the contact plant at least 100× real time). Arg 0: held, 1: contact. A run that stops
+// or falls is reported as an error, not timed.
 void BM_Simulate10StepsPlant(benchmark::State& state) {
   const biped7::Model model = biped7::load_model(BIPED7_BENCH_URDF);
   biped7::GaitParams gait;

@@ -148,6 +148,14 @@ struct FootGeometry {
 
 namespace contact_detail {
 
+// The velocity along the ground's tangent of the point that holds a foot in contact c (its
+// slip velocity) [m/s].
+inline double slip_velocity(FootContact c, const GroundFrame& ground, const FootKinematics<double>& foot,
+                            const Vector9<double>& qd) noexcept {
+  const Eigen::Index row = 2 * static_cast<Eigen::Index>(contact_point(c));
+  return ground.tangent.dot(foot.jacobian.middleRows<2>(row) * qd);
+}
+
 // At most six rows (two flat feet): fixed-size storage, the first `rows` used.
 using Rows = Eigen::Matrix<double, 6, 9>;
 using RowValues = Eigen::Matrix<double, 6, 1>;
@@ -318,8 +326,7 @@ inline DynamicsStatus contact_dynamics(const DynamicsTerms<double>& terms, const
       out.normal_acceleration[s][p] = n.dot(jp * out.qdd + feet[s].jdot_qd.segment<2>(2 * static_cast<Eigen::Index>(p)));
     }
     if (m.contact() == FootContact::free) continue;
-    const int point = static_cast<int>(contact_point(m.contact()));
-    ff.slip_velocity = ground[s].tangent.dot(feet[s].jacobian.middleRows<2>(2 * point) * qd);
+    ff.slip_velocity = slip_velocity(m.contact(), ground[s], feet[s], qd);
     foot_forces(m, geometry[s], mu, lambda, first[s], ff);
   }
   return DynamicsStatus::ok;
@@ -441,11 +448,13 @@ class ContactPlant {
   // Sliding foot s's slip velocity at (q, q̇) times its slip's sign (positive while it slides the
   // way its kinetic friction opposes; where it crosses zero the slip stops) [m/s].
   double slide_velocity(std::size_t s, const Vector9<double>& q, const Vector9<double>& qd) const noexcept;
-  // An event inside an integration step: a point touching down, a sliding foot's slip stopping.
+  // An event inside an integration step: a point touching down (its value the point's gap), a
+  // sliding foot's slip stopping (its slide_velocity); the value at the step's start and end.
   struct StepEvent {
     enum class Kind { none, touchdown, slip_stop };
     Kind kind = Kind::none;
     std::size_t side = 0, point = 0;
+    double start = 0, end = 0;
   };
   bool impact(const ContactMode& next, Vector9<double>& plus, std::array<FootForces, 2>& impulses,
               double& lost) const noexcept;
@@ -601,9 +610,8 @@ inline DynamicsStatus ContactPlant::settle(double t, const Vector6<double>& tau,
 inline double ContactPlant::slide_velocity(std::size_t s, const Vector9<double>& q,
                                            const Vector9<double>& qd) const noexcept {
   const FootMode& m = mode_.feet[s];
-  const Eigen::Index point = 2 * static_cast<Eigen::Index>(contact_point(m.contact()));
-  // The tangent of settle()'s ground frame, as update_slip() measures the slip.
-  return m.slip * ground_[s].tangent.dot(terms_at(q, qd).feet[s].jacobian.middleRows<2>(point) * qd);
+  // In settle()'s ground frame, as update_slip() measures the slip.
+  return m.slip * contact_detail::slip_velocity(m.contact(), ground_[s], terms_at(q, qd).feet[s], qd);
 }
 
 // A sticking foot that moves along the ground (set in motion so, or pushed) slides; a sliding
@@ -614,8 +622,7 @@ inline void ContactPlant::update_slip(const std::array<GroundFrame, 2>& g, const
   for (std::size_t s = 0; s < 2; ++s) {
     FootMode& m = mode_.feet[s];
     if (m.contact() == FootContact::free) continue;
-    const int point = static_cast<int>(contact_point(m.contact()));
-    const double v = g[s].tangent.dot(fk[s].jacobian.middleRows<2>(2 * point) * qd_);
+    const double v = contact_detail::slip_velocity(m.contact(), g[s], fk[s], qd_);
     if (m.slip == 0 && std::abs(v) > slip_speed) {
       m.slip = v > 0 ? 1 : -1;
     } else if (m.slip != 0 && v * m.slip <= slip_speed) {
@@ -723,8 +730,7 @@ inline bool ContactPlant::touchdown(double t, std::array<std::array<bool, foot_p
         next.feet[s].slip = 0;
         continue;
       }
-      const int point = static_cast<int>(contact_point(next.feet[s].contact()));
-      const double v = g[s].tangent.dot(fk[s].jacobian.middleRows<2>(2 * point) * qd_);
+      const double v = contact_detail::slip_velocity(next.feet[s].contact(), g[s], fk[s], qd_);
       next.feet[s].slip = v < 0 ? -1 : 1;
     }
     if (!any) return false;
@@ -819,18 +825,16 @@ inline PlantStatus ContactPlant::advance(double t, double span, int substeps, co
         for (std::size_t p = 0; p < foot_points; ++p)
           if (!last && locate && !mode_.feet[s].on[p] && gap1[s][p] < deepest) {
             deepest = gap1[s][p];
-            event = {StepEvent::Kind::touchdown, s, p};
+            event = {StepEvent::Kind::touchdown, s, p, gap_[s][p], gap1[s][p]};
           }
       const auto crossing = [](double v0, double v1) { return v0 <= 0 ? 0.0 : v0 / (v0 - v1); };
-      double earliest = event.kind == StepEvent::Kind::touchdown
-                            ? crossing(gap_[event.side][event.point], gap1[event.side][event.point])
-                            : 2.0;
+      double earliest = event.kind == StepEvent::Kind::touchdown ? crossing(event.start, event.end) : 2.0;
       for (std::size_t s = 0; s < 2; ++s)
         // settle() leaves a foot sliding only while it moves along its slip (or starts to).
         if (!last && mode_.feet[s].slip != 0 && slide0[s] > slip_speed && slide1[s] < 0 &&
             crossing(slide0[s], slide1[s]) < earliest) {
           earliest = crossing(slide0[s], slide1[s]);
-          event = {StepEvent::Kind::slip_stop, s, 0};
+          event = {StepEvent::Kind::slip_stop, s, 0, slide0[s], slide1[s]};
         }
       // The event's value at a state: zero at the event, positive before it.
       const auto value = [&](const Vector9<double>& q, const Vector9<double>& qd) {
@@ -842,9 +846,7 @@ inline PlantStatus ContactPlant::advance(double t, double span, int substeps, co
       double step = remaining;
       if (event.kind != StepEvent::Kind::none) {
         // Regula falsi (Illinois) on the fraction of the step at which the event's value is 0.
-        const double v0 = event.kind == StepEvent::Kind::slip_stop ? slide0[event.side] : gap_[event.side][event.point];
-        const double v1 = event.kind == StepEvent::Kind::slip_stop ? slide1[event.side] : gap1[event.side][event.point];
-        double lo = 0, hi = 1, g_lo = v0, g_hi = v1;
+        double lo = 0, hi = 1, g_lo = event.start, g_hi = event.end;
         int side_kept = 0;
         double s = 1;
         if (g_lo <= 0) {
